@@ -4,6 +4,7 @@ add_library(mfal_campaign STATIC
   campaign.cpp
   system.cpp
   journal.cpp
+  run_journal.cpp
   engine.cpp
   model_step.cpp
   tree_surrogate.cpp

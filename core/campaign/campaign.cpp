@@ -14,7 +14,7 @@ namespace {
 using nlohmann::json;
 
 [[noreturn]] void fail(const std::filesystem::path &file, const std::string &pointer, const std::string &what) {
-  throw InputError(file.string() + ": " + pointer + ": " + what);
+  throw InputError((file.empty() ? std::string("campaign") : file.string()) + ": " + pointer + ": " + what);
 }
 
 PluginRef plugin_ref(const json &v, const char *default_id) {

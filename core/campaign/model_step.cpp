@@ -20,15 +20,15 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 class BoProposer final : public Proposer {
  public:
-  BoProposer(const Campaign &c, const MethodSpec &m, const System &system, plugin::AcquisitionInstance acquisition,
-             uint64_t seed)
-      : multi_(m.name == "mfbo"), top_(system.top_level()), seed_(seed), lower_(system.space().lower),
-        upper_(system.space().upper), kernel_(c.model.kernel == "matern52" ? model::KernelType::Matern52
-                                                                           : model::KernelType::Rbf),
+  BoProposer(const Campaign &c, const MethodSpec &m, const ProposerSpace &space,
+             plugin::AcquisitionInstance acquisition, uint64_t seed)
+      : multi_(m.name == "mfbo"), top_(static_cast<uint32_t>(space.costs.size() - 1)), seed_(seed),
+        lower_(space.lower), upper_(space.upper),
+        kernel_(c.model.kernel == "matern52" ? model::KernelType::Matern52 : model::KernelType::Rbf),
         refit_every_(c.model.refit_every), restarts_(c.model.restarts), per_predicate_(c.model.type == "per-predicate"),
-        tree_(system.specification().nodes), num_predicates_(system.num_predicates()),
-        acquisition_(std::move(acquisition)), optimizer_(m.optimizer) {
-    const auto all = system.costs();
+        tree_(space.tree), num_predicates_(space.num_predicates), acquisition_(std::move(acquisition)),
+        optimizer_(m.optimizer) {
+    const auto &all = space.costs;
     costs_ = multi_ ? all : std::vector<double>{all.back()};
     width_.resize(static_cast<long>(lower_.size()));
     for (size_t k = 0; k < lower_.size(); ++k) width_[static_cast<long>(k)] = upper_[k] - lower_[k];
@@ -133,14 +133,24 @@ class BoProposer final : public Proposer {
 
 }  // namespace
 
+ProposerSpace proposer_space(const System &system) {
+  return {system.space().lower, system.space().upper, system.costs(), system.specification().nodes,
+          system.num_predicates()};
+}
+
 std::unique_ptr<Proposer> make_proposer(const Campaign &c, const MethodSpec &m, const System &system,
+                                        const plugin::Registry &registry, uint64_t seed) {
+  return make_proposer(c, m, proposer_space(system), registry, seed);
+}
+
+std::unique_ptr<Proposer> make_proposer(const Campaign &c, const MethodSpec &m, const ProposerSpace &space,
                                         const plugin::Registry &registry, uint64_t seed) {
   try {
     registry.find(m.acquisition, "acquisition");
   } catch (const InputError &e) {
     throw InputError(c.file.string() + ": /method/acquisition: " + e.what());
   }
-  return std::make_unique<BoProposer>(c, m, system, registry.create_acquisition(m.acquisition, m.acquisition_config),
+  return std::make_unique<BoProposer>(c, m, space, registry.create_acquisition(m.acquisition, m.acquisition_config),
                                       seed);
 }
 

@@ -12,12 +12,27 @@
 #include "plugin/registry.hpp"
 
 #include <memory>
+#include <vector>
 
 namespace mfal::campaign {
+
+// What the BO step needs to know of the system under test: the searched
+// box, the level costs and the specification's predicate tree. System gives
+// it; an ask/tell caller with no simulator plugins (the Python box engine)
+// states it.
+struct ProposerSpace {
+  std::vector<double> lower, upper;
+  std::vector<double> costs;       // per level, lowest first
+  std::vector<sdk::SpecNode> tree;  // empty: no per-predicate model
+  size_t num_predicates = 0;
+};
+ProposerSpace proposer_space(const System &system);
 
 // seed: the run seed (hyperparameter fits derive theirs from it and the
 // refit iteration).
 std::unique_ptr<Proposer> make_proposer(const Campaign &campaign, const MethodSpec &method, const System &system,
                                         const plugin::Registry &registry, uint64_t seed);
+std::unique_ptr<Proposer> make_proposer(const Campaign &campaign, const MethodSpec &method,
+                                        const ProposerSpace &space, const plugin::Registry &registry, uint64_t seed);
 
 }  // namespace mfal::campaign

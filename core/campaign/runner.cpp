@@ -4,6 +4,7 @@
 #include "campaign/journal.hpp"
 #include "campaign/model_step.hpp"
 #include "campaign/progress.hpp"
+#include "campaign/run_journal.hpp"
 #include "campaign/stats.hpp"
 #include "campaign/system.hpp"
 #include "common/errors.hpp"
@@ -71,24 +72,9 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   Engine engine(engine_config(c, m, job.seed, system->space().lower, system->space().upper, system->costs()),
                 std::move(proposer));
 
-  const std::filesystem::path dir = run_dir(job.out, m.label, job.seed);
-  const std::filesystem::path file = dir / "journal.jsonl";
-  const std::string hash = run_hash(c, m, job.seed);
-  std::unique_ptr<JournalWriter> writer;
-  if (std::filesystem::exists(file)) {
-    if (!options.resume)
-      throw InputError(file.string() + ": a journal exists already; pass --resume to continue it or choose another --out");
-    JournalContents j = read_journal(file);
-    if (j.header.value("hash", std::string()) != hash)
-      throw InputError(file.string() + ": the journal belongs to another campaign (hash " +
-                       j.header.value("hash", std::string("?")) + ", this campaign's run is " + hash + ")");
-    for (const auto &e : j.evaluations) engine.tell(e.request, e.result);
-    writer = std::make_unique<JournalWriter>(file, j.valid_bytes);
-  } else {
-    std::filesystem::create_directories(dir);
-    writer = std::make_unique<JournalWriter>(
-        file, json{{"hash", hash}, {"seed", job.seed}, {"campaign", c.name}, {"method", to_json(m)}});
-  }
+  const std::filesystem::path file = run_dir(job.out, m.label, job.seed) / "journal.jsonl";
+  const json header{{"hash", run_hash(c, m, job.seed)}, {"seed", job.seed}, {"campaign", c.name}, {"method", to_json(m)}};
+  const auto writer = open_run_journal(file, header, options.resume, engine);
 
   const uint32_t top = system->top_level();
   ProgressUpdate u;

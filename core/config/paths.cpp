@@ -6,6 +6,13 @@
 
 namespace mfal::config {
 
+namespace {
+std::filesystem::path &stand_in_dir() {
+  static std::filesystem::path dir;
+  return dir;
+}
+}  // namespace
+
 std::filesystem::path executable_path() {
   std::error_code ec;
   auto path = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -13,6 +20,10 @@ std::filesystem::path executable_path() {
   return path;
 }
 
-std::filesystem::path executable_dir() { return executable_path().parent_path(); }
+std::filesystem::path executable_dir() {
+  return stand_in_dir().empty() ? executable_path().parent_path() : stand_in_dir();
+}
+
+void set_executable_dir(const std::filesystem::path &dir) { stand_in_dir() = dir; }
 
 }  // namespace mfal::config

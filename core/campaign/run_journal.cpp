@@ -1,0 +1,24 @@
+#include "campaign/run_journal.hpp"
+
+#include "common/errors.hpp"
+
+namespace mfal::campaign {
+
+std::unique_ptr<JournalWriter> open_run_journal(const std::filesystem::path &file, const nlohmann::json &header,
+                                                bool resume, Engine &engine) {
+  if (!std::filesystem::exists(file)) {
+    std::filesystem::create_directories(file.parent_path());
+    return std::make_unique<JournalWriter>(file, header);
+  }
+  if (!resume)
+    throw InputError(file.string() + ": a journal exists already; pass --resume to continue it or choose another --out");
+  const std::string hash = header.value("hash", std::string());
+  JournalContents j = read_journal(file);
+  if (j.header.value("hash", std::string()) != hash)
+    throw InputError(file.string() + ": the journal belongs to another campaign (hash " +
+                     j.header.value("hash", std::string("?")) + ", this campaign's run is " + hash + ")");
+  for (const auto &e : j.evaluations) engine.tell(e.request, e.result);
+  return std::make_unique<JournalWriter>(file, j.valid_bytes);
+}
+
+}  // namespace mfal::campaign
