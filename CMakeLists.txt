@@ -23,6 +23,7 @@ find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(box2d REQUIRED)
 find_package(CLI11 REQUIRED)
+include(MfalPython)
 
 # Where the bundled plugins live, relative to the mfal binary, in the build
 # tree and in the install prefix (the binary finds them with no variable set).
@@ -34,6 +35,9 @@ add_subdirectory(sdk)
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(tools)
+if(MFAL_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 include(MfalInstall)
 
