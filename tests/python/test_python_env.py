@@ -1,0 +1,123 @@
+"""The python-env plugin: a numpy cart-pole behind the Gymnasium API matches
+the native cart-pole plugin step for step (from the mfal binary, whose
+plugin starts the interpreter, and inside this Python process, where the
+plugin uses the running one), and a Python exception in step fails that
+evaluation with the traceback while the interpreter and the instance carry
+on."""
+
+import json
+import os
+
+import mfal
+from support import PLUGIN_DIR, ScratchTest, env_with_plugins, mfal as mfal_cli
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PARAMS = [
+    {},
+    {"x0": 0.3, "theta0": 0.12, "theta_dot0": -0.04, "masspole": 0.14, "length": 0.42, "force_mag": 7.5},
+    {"x0": -1.7, "x_dot0": 0.05, "theta0": -0.2, "masspole": 0.05, "length": 0.6, "force_mag": 0.5},
+]
+NUMERIC = ("observations", "actions", "rewards", "signal_values")
+
+
+def simulate(simulator, params, out):
+    args = ["simulate", "--simulator", simulator, "--controller", "policy-cartpole", "--seed", "3", "--out", out]
+    for k, v in params.items():
+        args += ["--param", "%s=%r" % (k, v)]
+    mfal_cli(*args)
+    with open(out) as f:
+        return json.load(f)
+
+
+def flaky_manifest(folder):
+    doc = {"id": "flaky", "kind": "simulator", "plugin": "python-env",
+           "library": os.path.join(PLUGIN_DIR, "python-env", "libmfal_python-env.so"),
+           "abi": {"major": 1, "minor": 0}, "description": "test env that raises in step", "fidelity": 0, "cost": 1,
+           "config": {"env": "flaky_env:FlakyEnv", "python_path": [os.path.join(HERE, "envs")],
+                      "params": [{"name": "start", "lower": 0.0, "upper": 1.0, "set": "option"},
+                                 {"name": "fail", "lower": 0.0, "upper": 1.0}],
+                      "observations": ["position"], "action": {"discrete": 2},
+                      "signals": ["position", "reward"], "max_steps": 6}}
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, "flaky.plugin.json"), "w") as f:
+        json.dump(doc, f)
+
+
+class CartPoleBridgeTest(ScratchTest):
+    def assert_same_trace(self, python, native):
+        self.assertEqual(python["terminated_at"], native["terminated_at"])
+        self.assertEqual(python["truncated"], native["truncated"])
+        self.assertEqual(python["signals"], native["signals"])
+        self.assertEqual(python["obs_names"], native["obs_names"])
+        for key in NUMERIC:
+            a, b = python[key], native[key]
+            self.assertEqual(len(a), len(b), key)
+            for i, (ra, rb) in enumerate(zip(a, b)):
+                ra, rb = (ra if isinstance(ra, list) else [ra]), (rb if isinstance(rb, list) else [rb])
+                for va, vb in zip(ra, rb):
+                    self.assertLessEqual(abs(va - vb), 1e-9, "%s[%d]" % (key, i))
+
+    def test_matches_the_native_cartpole_from_the_cli(self):
+        lengths = set()
+        for i, params in enumerate(PARAMS):
+            with self.subTest(params=params):
+                python = simulate("python-cartpole", params, self.path("py%d.json" % i))
+                native = simulate("cartpole", params, self.path("native%d.json" % i))
+                self.assert_same_trace(python, native)
+                lengths.add(len(native["actions"]))
+        self.assertGreater(len(lengths), 1)  # the settings lead to different episodes
+
+    def test_matches_the_native_cartpole_inside_python(self):
+        def campaign(level):
+            return {"system": {"levels": [level], "controller": "policy-cartpole", "specification": "spec-cartpole"},
+                    "method": {"name": "random"}, "initial": {"points": [3]}, "budget": {"iterations": 3}}
+
+        native = mfal.Engine(campaign("cartpole"))
+        python = mfal.Engine(campaign("python-cartpole"))
+        count = 0
+        while (request := native.ask()) is not None:
+            same = python.ask()
+            self.assertEqual(list(same.x), list(request.x))
+            a, b = python.evaluate(same), native.evaluate(request)
+            self.assertLessEqual(abs(a["robustness"] - b["robustness"]), 1e-9)
+            self.assertEqual(a["steps"], b["steps"])
+            for pa, pb in zip(a["predicates"], b["predicates"]):
+                self.assertLessEqual(abs(pa - pb), 1e-9)
+            count += 1
+        self.assertEqual(count, 6)
+        self.assertIsNone(python.ask())
+
+
+class PythonExceptionTest(ScratchTest):
+    def setUp(self):
+        super().setUp()
+        flaky_manifest(self.path("plugins"))
+        os.environ["MFAL_PLUGIN_PATH"] = self.path("plugins")
+        self.addCleanup(os.environ.pop, "MFAL_PLUGIN_PATH", None)
+
+    def test_the_cli_reports_the_traceback(self):
+        env = env_with_plugins(self.path("plugins"))
+        args = ["simulate", "--simulator", "flaky", "--actions", self.write_json("a.json", [1] * 6)]
+        ok = mfal_cli(*args, "--param", "start=0.2", env=env)
+        self.assertEqual(len(json.loads(ok.stdout)["actions"]), 6)
+        bad = mfal_cli(*args, "--param", "start=0.2", "--param", "fail=1", env=env, check=False)
+        self.assertEqual(bad.returncode, 1)
+        self.assertIn("Traceback (most recent call last)", bad.stderr)
+        self.assertIn("flaky_env.FlakyError: the env broke at position 0.30", bad.stderr)
+        self.assertIn("flaky_env.py", bad.stderr)
+
+    def test_an_evaluation_fails_and_the_next_one_runs(self):
+        policy = {"policy": "flaky_env:push_right", "python_path": [os.path.join(HERE, "envs")]}
+        system = mfal.System({"system": {"levels": ["flaky"], "controller": {"id": "python-policy", "config": policy},
+                                         "specification": {"formula": "always (position <= 0.5)"}}})
+        fine = system.evaluate([0.2, 0.0], seed=1)
+        self.assertEqual(fine["steps"], 6)
+        self.assertAlmostEqual(fine["robustness"], 0.5 - 0.8, delta=1e-12)  # 0.2 + 6 pushes of 0.1
+        for _ in range(2):
+            with self.assertRaises(mfal.RunError) as caught:
+                system.evaluate([0.2, 1.0], seed=1)
+            message = str(caught.exception)
+            self.assertIn("Traceback (most recent call last)", message)
+            self.assertIn("FlakyError: the env broke at position 0.30", message)
+            again = system.evaluate([0.2, 0.0], seed=1)  # the instance and the interpreter carry on
+            self.assertEqual(again, {**fine, "wall_time": again["wall_time"]})
