@@ -1,13 +1,18 @@
 #!/usr/bin/env python3
-"""Convert a PyTorch / Stable-Baselines3 MLP policy into an mfal policy file.
+"""Convert a PyTorch / Stable-Baselines3 / ONNX MLP policy into an mfal policy file.
 
 The mfal policy format (schemas/policy.schema.json) is a deterministic MLP:
 observation normalisation (mean, std, clip), linear layers with tanh / relu /
-linear activations, and a head: discrete (argmax over the outputs) or
+sigmoid / linear activations, and a head: discrete (argmax over the outputs) or
 continuous (`squash`: low + (tanh(y) + 1) / 2 * (high - low), or `clip`:
 clamp(y, low, high)). The `mlp` controller plugin runs it.
 
 Input (positional): one of
+  * an ONNX model (.onnx, needs python3-onnx): a chain of Gemm or MatMul + Add
+    layers with constant weights, each optionally followed by Relu, Tanh or
+    Sigmoid (what torch.onnx.export writes for an nn.Sequential MLP); the
+    activations come from the graph, give the head with --head (a final Tanh
+    before a squash head is the head's own);
   * a state dict saved with torch.save(module.state_dict(), "policy.pt");
   * a Stable-Baselines3 model .zip (its policy.pth is read);
   * a .npz of arrays named like state-dict keys (numpy only, no torch needed).
@@ -126,9 +131,8 @@ def load_stats(path):
     return [float(v) for v in d["mean"]], [float(v) for v in d["var"]]
 
 
-def convert(args):
-    state = load_state_dict(args.input)
-    preset = PRESETS.get(args.preset, {}) if args.preset else {}
+def layers_from_state(state, args, preset):
+    """The mfal layers of a state dict: (layers, tensor names, hidden activation)."""
     prefixes = args.layers.split(",") if args.layers else preset.get("layers")
     if not prefixes:
         fail("give --preset or --layers")
@@ -150,8 +154,104 @@ def convert(args):
         layers.append({"weights": {"shape": [rows, cols], "data": flat}, "bias": bias,
                        "activation": activation if k + 1 < len(pairs) else "linear"})
         inputs = rows
-    obs_dim = shape(state[pairs[0][0]])[1]
-    outputs = inputs
+    return layers, [w for w, _ in pairs], activation
+
+
+ONNX_ACTIVATIONS = {"Relu": "relu", "Tanh": "tanh", "Sigmoid": "sigmoid"}
+ONNX_PASSTHROUGH = {"Identity", "Flatten"}
+
+
+def layers_from_onnx(path, squash_head):
+    """The mfal layers of an ONNX MLP: a chain of Gemm or MatMul (+ Add) with
+    constant weights, each optionally followed by Relu, Tanh or Sigmoid.
+    With a squash head, a final Tanh is the head's own (it is dropped)."""
+    import onnx
+    from onnx import numpy_helper
+
+    try:
+        model = onnx.load(path)
+    except Exception as e:  # onnx raises DecodeError and others
+        fail("%s: not an ONNX model: %s" % (path, e))
+    graph = model.graph
+    consts = {t.name: numpy_helper.to_array(t) for t in graph.initializer}
+    for node in graph.node:
+        if node.op_type == "Constant":
+            consts[node.output[0]] = numpy_helper.to_array(node.attribute[0].t)
+    inputs = [i.name for i in graph.input if i.name not in consts]
+    if len(inputs) != 1:
+        fail("%s: expected one graph input (the observation), got %s" % (path, inputs))
+    current = inputs[0]
+    layers, ops = [], []
+
+    def where(node):
+        return "%s: node %s (%s)" % (path, node.name or "?", node.op_type)
+
+    def attr(node, name, default):
+        for a in node.attribute:
+            if a.name == name:
+                return onnx.helper.get_attribute_value(a)
+        return default
+
+    for node in graph.node:
+        if node.op_type == "Constant":
+            continue
+        data_inputs = [i for i in node.input if i and i not in consts]
+        if data_inputs != [current]:
+            fail("%s: expected a chain from the observation; this node reads %s" % (where(node), list(node.input)))
+        ops.append(node.op_type)
+        if node.op_type == "Gemm":  # Y = alpha A B' + beta C, A = the observation row
+            if attr(node, "transA", 0):
+                fail("%s: transA is not supported" % where(node))
+            w = consts[node.input[1]].astype("float64") * attr(node, "alpha", 1.0)
+            w = w if attr(node, "transB", 0) else w.T  # mfal wants [outputs, inputs]
+            rows = w.shape[0]
+            b = consts[node.input[2]].astype("float64").reshape(-1) * attr(node, "beta", 1.0) \
+                if len(node.input) > 2 and node.input[2] else None
+            layers.append({"w": w, "b": b if b is not None else [0.0] * rows, "activation": "linear"})
+        elif node.op_type == "MatMul":
+            w = consts[node.input[1]].astype("float64").T
+            layers.append({"w": w, "b": [0.0] * w.shape[0], "activation": "linear"})
+        elif node.op_type == "Add":
+            if not layers or ops[-2:-1] != ["MatMul"]:
+                fail("%s: an Add must follow a MatMul" % where(node))
+            other = [i for i in node.input if i in consts]
+            layers[-1]["b"] = consts[other[0]].astype("float64").reshape(-1)
+        elif node.op_type in ONNX_ACTIVATIONS:
+            if not layers or layers[-1]["activation"] != "linear":
+                fail("%s: an activation must follow a linear layer" % where(node))
+            layers[-1]["activation"] = ONNX_ACTIVATIONS[node.op_type]
+        elif node.op_type not in ONNX_PASSTHROUGH:
+            fail("%s: unsupported operator (supported: Gemm, MatMul + Add, Relu, Tanh, Sigmoid)" % where(node))
+        current = node.output[0]
+    if not layers:
+        fail("%s: no Gemm or MatMul layer" % path)
+    if squash_head and layers[-1]["activation"] == "tanh":
+        layers[-1]["activation"] = "linear"  # the squash head applies tanh itself
+    out, cols = [], None
+    for k, l in enumerate(layers):
+        w = l["w"]
+        if cols is not None and w.shape[1] != cols:
+            fail("%s: layer %d takes %d inputs, the layer before gives %d" % (path, k, w.shape[1], cols))
+        if len(l["b"]) != w.shape[0]:
+            fail("%s: layer %d has %d outputs but a bias of %d" % (path, k, w.shape[0], len(l["b"])))
+        out.append({"weights": {"shape": list(w.shape), "data": [float(v) for v in w.reshape(-1)]},
+                    "bias": [float(v) for v in l["b"]], "activation": l["activation"]})
+        cols = w.shape[0]
+    hidden = sorted({l["activation"] for l in out[:-1]}) or ["linear"]
+    return out, ops, ",".join(hidden)
+
+
+def convert(args):
+    preset = PRESETS.get(args.preset, {}) if args.preset else {}
+    if args.input.endswith(".onnx"):
+        state = {}
+        head_given = args.head or preset.get("head", "discrete")
+        layers, tensors, activation = layers_from_onnx(args.input, head_given == "squash" or args.bounding == "squash")
+    else:
+        state = load_state_dict(args.input)
+        layers, tensors, activation = layers_from_state(state, args, preset)
+    obs_dim = layers[0]["weights"]["shape"][1]
+    outputs = layers[-1]["weights"]["shape"][0]
 
     head_kind = args.head or preset.get("head", "discrete")
     if head_kind == "auto-ppo":
@@ -196,7 +296,7 @@ def convert(args):
             "converted_from": args.input,
             "converter": "tools/convert_policy.py",
             "preset": args.preset,
-            "tensors": [w for w, _ in pairs],
+            "tensors": tensors,
             "hidden_activation": activation,
         },
         "layers": layers,
@@ -206,7 +306,7 @@ def convert(args):
 def main(argv=None):
     p = argparse.ArgumentParser(description="Convert a PyTorch / Stable-Baselines3 MLP policy to an mfal policy file.",
                                 epilog=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("input", help="state dict (.pt/.pth), SB3 model (.zip) or arrays (.npz)")
+    p.add_argument("input", help="ONNX model (.onnx), state dict (.pt/.pth), SB3 model (.zip) or arrays (.npz)")
     p.add_argument("--out", required=True, help="policy file to write")
     p.add_argument("--preset", choices=sorted(PRESETS))
     p.add_argument("--layers", help="comma-separated module names forming the network, in order")

@@ -34,6 +34,7 @@ const Eigen::MatrixXd &Mlp::forward(const Eigen::MatrixXd &x) {
       case Activation::tanh: a_[k + 1] = z.array().tanh().matrix(); break;
       case Activation::relu: a_[k + 1] = z.cwiseMax(0.0); break;
       case Activation::linear: a_[k + 1] = std::move(z); break;
+      case Activation::sigmoid: a_[k + 1] = (1.0 + (-z.array()).exp()).inverse().matrix(); break;
     }
   }
   return a_.back();
@@ -46,6 +47,7 @@ Eigen::MatrixXd Mlp::backward(const Eigen::MatrixXd &d_out, bool accumulate) {
       case Activation::tanh: d.array() *= 1.0 - a_[k + 1].array().square(); break;
       case Activation::relu: d.array() *= (a_[k + 1].array() > 0.0).cast<double>(); break;
       case Activation::linear: break;
+      case Activation::sigmoid: d.array() *= a_[k + 1].array() * (1.0 - a_[k + 1].array()); break;
     }
     if (accumulate) {
       gw_[k].noalias() += d * a_[k].transpose();

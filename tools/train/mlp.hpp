@@ -14,7 +14,7 @@
 #include <vector>
 
 namespace mfal::plugins::mlp {
-NLOHMANN_JSON_SERIALIZE_ENUM(Activation, {{Activation::tanh, "tanh"}, {Activation::relu, "relu"}, {Activation::linear, "linear"}})
+NLOHMANN_JSON_SERIALIZE_ENUM(Activation, {{Activation::tanh, "tanh"}, {Activation::relu, "relu"}, {Activation::linear, "linear"}, {Activation::sigmoid, "sigmoid"}})
 }  // namespace mfal::plugins::mlp
 
 namespace mfal::train {

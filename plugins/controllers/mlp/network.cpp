@@ -27,6 +27,7 @@ void PolicyNetwork::act(const double *obs, double *action) {
       case Activation::tanh: y = y.array().tanh().matrix(); break;
       case Activation::relu: y = y.cwiseMax(0.0); break;
       case Activation::linear: break;
+      case Activation::sigmoid: y = (1.0 + (-y.array()).exp()).inverse().matrix(); break;
     }
     x = &y;
   }

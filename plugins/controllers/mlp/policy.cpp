@@ -186,6 +186,7 @@ const char *to_string(Activation a) {
     case Activation::tanh: return "tanh";
     case Activation::relu: return "relu";
     case Activation::linear: return "linear";
+    case Activation::sigmoid: return "sigmoid";
   }
   return "linear";
 }
@@ -194,7 +195,8 @@ Activation activation_from_string(const std::string &name) {
   if (name == "tanh") return Activation::tanh;
   if (name == "relu") return Activation::relu;
   if (name == "linear") return Activation::linear;
-  throw PolicyError("unknown activation \"" + name + "\" (expected tanh, relu or linear)");
+  if (name == "sigmoid") return Activation::sigmoid;
+  throw PolicyError("unknown activation \"" + name + "\" (expected tanh, relu, sigmoid or linear)");
 }
 
 Policy parse_policy(const json &doc, const std::string &source) {

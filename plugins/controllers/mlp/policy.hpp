@@ -28,7 +28,7 @@ struct PolicyError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-enum class Activation { tanh, relu, linear };
+enum class Activation { tanh, relu, linear, sigmoid };  // sigmoid: 1 / (1 + exp(-z))
 enum class HeadType { discrete, continuous };
 enum class Bounding { squash, clip };
 
