@@ -1,2 +1,5 @@
 add_subdirectory(train)
 add_subdirectory(mfal)
+# The policy converter, installed as a command.
+install(PROGRAMS convert_policy.py DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME mfal-convert-policy
+        COMPONENT mfal_runtime)

@@ -25,7 +25,8 @@ from ._mfal import (  # noqa: F401
     plugin_problems,
     plugins,
     run,
+    summary_text,
 )
 
-__all__ = ["Campaign", "Engine", "InputError", "Model", "Request", "RunError", "System", "load_campaign", "plugin_problems",
-           "plugins", "run"]
+__all__ = ["Campaign", "Engine", "InputError", "Model", "Request", "RunError", "System", "load_campaign",
+           "plugin_problems", "plugins", "run", "summary_text"]

@@ -85,6 +85,13 @@ void bind_campaign(py::module_ &m) {
       "Every plugin found (bundled and on MFAL_PLUGIN_PATH), as `mfal plugins list --json` lists them.");
   m.def("plugin_problems", [] { return make_registry().problems(); },
         "The manifests that could not be registered, one message each.");
+  m.def(
+      "summary_text",
+      [](const fs::path &out) {
+        const auto record = campaign::load_results(out);
+        return campaign::summary_text(record, campaign::campaign_summary(record), out);
+      },
+      py::arg("out"), "The one-screen summary `mfal run` prints, for a results folder.");
   m.def("run", &run, py::arg("campaign"), py::arg("out") = py::none(), py::arg("resume") = false,
         py::arg("jobs") = 1, py::arg("quiet") = true,
         "Runs (or resumes) every run of a campaign into `out` (default: the campaign's output) as `mfal run` "
