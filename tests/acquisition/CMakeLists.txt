@@ -17,7 +17,7 @@ mfal_add_test(acquisition_next_point_test
           mfal_plugin_benchmarks
   LABELS acquisition)
 mfal_add_test(acquisition_benchmarks_test
-  SOURCES test_benchmarks.cpp
+  SOURCES test_benchmarks.cpp test_reliability.cpp
   LINK mfal_model mfal_plugin_host
   DEPENDS mfal_plugin_benchmarks
   LABELS acquisition)

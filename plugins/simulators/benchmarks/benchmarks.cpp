@@ -1,11 +1,14 @@
 // The benchmark functions as a simulator: a one-step episode whose
 // observation is the function value at the parameters. reset(x) computes
 // y = f_level(x); the one step (a single discrete action) ends the episode
-// with the same observation. Signals: y, then every x component. Reward 0.
+// with the same observation. Signals: y, then every x component, then (for
+// the reliability problems, which know their failure regions) `region`, the
+// 0-based failure region the point belongs to. Reward 0.
 // A falsification specification is then simply about y ("always y >= 0").
 //
 // Config: {"problem": "forrester" | "currin" | "park" | "borehole" |
-// "hartmann3", "level": "low" | "medium" | "high"} (medium only for hartmann3).
+// "hartmann3" | "four-branch" | "multimodal", "level": "low" | "medium" |
+// "high"} (medium only for hartmann3).
 #include "functions.hpp"
 
 #include <mfal/plugin.hpp>
@@ -43,6 +46,7 @@ class BenchmarkSimulator : public mfal::sdk::Simulator {
     d.layout.num_actions = 1;
     d.signal_names = {"y"};
     for (const auto &n : problem_->param_names) d.signal_names.push_back(n);
+    if (problem_->region) d.signal_names.push_back("region");
     d.time_step = 0.0;
     d.max_steps = 1;
     return d;
@@ -65,6 +69,7 @@ class BenchmarkSimulator : public mfal::sdk::Simulator {
   void signals(double *out) const override {
     out[0] = y_;
     std::copy(x_.begin(), x_.end(), out + 1);
+    if (problem_->region) out[1 + x_.size()] = problem_->region(x_.data());
   }
 
  private:

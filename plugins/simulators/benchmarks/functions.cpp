@@ -1,5 +1,7 @@
 #include "functions.hpp"
 
+#include "reliability.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -98,6 +100,8 @@ const std::vector<Problem> &problems() {
        {"low", "high"},
        &borehole},
       {"hartmann3", {"x1", "x2", "x3"}, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, {"low", "medium", "high"}, &hartmann3},
+      four_branch_problem(),
+      multimodal_problem(),
   };
   return all;
 }

@@ -19,6 +19,9 @@ struct Problem {
   std::vector<std::string> levels;      // lowest fidelity first; the last is the target
   // Value of level `level` (index into levels) at x (param_names.size() values).
   double (*evaluate)(std::size_t level, const double *x);
+  // The failure region x belongs to (0-based, the same partition on every
+  // level), for problems with several known failure regions; else null.
+  int (*region)(const double *x) = nullptr;
 };
 
 // All problems, in a fixed order.
