@@ -18,9 +18,9 @@ namespace {
 // Forrester high level observed at six points, with the minimiser (0.757)
 // in the gap between 0.55 and 0.9, where the posterior is most uncertain.
 const std::vector<double> kObserved = {0.0, 0.2, 0.4, 0.55, 0.9, 1.0};
-FixedModel forrester_model(double noise = 1e-8) {
+FixedModel forrester_model(double noise = 1e-8, double output_scale = 1.0) {
   std::vector<Observation> data;
-  for (double x : kObserved) data.push_back({{x}, 0, forrester(x)});
+  for (double x : kObserved) data.push_back({{x}, 0, output_scale * forrester(x)});
   Prior prior;
   prior.lengthscale = 0.15;
   prior.noise = noise;
@@ -263,4 +263,43 @@ TEST(RandomAcquisition, DeterministicUniformFromXAndSeed) {
   b.prepare(model.api(), 2);
   for (size_t i = 0; i < xs.size(); ++i) differ += b.evaluate(&xs[i], 1, 0, nullptr) != first[i];
   EXPECT_GT(differ, 990);
+}
+
+// The unit of the output must not matter: on the Forrester model with y
+// multiplied by 1e-6 ... 1e6 (the GP standardises its data, so its
+// predictions scale exactly), the information measures and random give the
+// same values and EI and LCB values scale with y, to 1e-7 of the largest value. Before
+// EP standardised its input, entropy search at 1e3 differed by tens of
+// percent. (EP's rank-one updates on the near-singular noise-free
+// posterior amplify rounding to ~1e-9.)
+TEST(Acquisitions, ValuesFollowTheOutputScale) {
+  struct Expect {
+    const char *id;
+    int power;  // value ∝ scale^power
+  };
+  const std::vector<double> xs = grid(25);
+  for (const Expect &e : {Expect{"entropy-search", 0}, Expect{"mes", 0}, Expect{"ei", 1}, Expect{"lcb", 1},
+                          Expect{"random", 0}}) {
+    const FixedModel unit_model = forrester_model();
+    AcquisitionInstance unit = bundled().create_acquisition(e.id);
+    unit.prepare(unit_model.api(), 13);
+    std::vector<double> reference;
+    for (double x : xs) reference.push_back(unit.evaluate(&x, 1, 0, nullptr));
+    const double largest = std::abs(*std::max_element(reference.begin(), reference.end(),
+                                                      [](double a, double b) { return std::abs(a) < std::abs(b); }));
+    for (int p = -6; p <= 6; ++p) {
+      const double s = std::pow(10.0, p);
+      const FixedModel model = forrester_model(1e-8, s);
+      AcquisitionInstance acq = bundled().create_acquisition(e.id);
+      acq.prepare(model.api(), 13);
+      const double factor = std::pow(s, e.power);
+      double worst = 0.0;
+      for (size_t i = 0; i < xs.size(); ++i) {
+        const double v = acq.evaluate(&xs[i], 1, 0, nullptr) / factor;
+        worst = std::max(worst, std::abs(v - reference[i]) / largest);
+        EXPECT_NEAR(v, reference[i], 1e-7 * largest) << e.id << " at scale 1e" << p << ", x = " << xs[i];
+      }
+      std::printf("%s at scale 1e%+d: largest relative deviation %.1e\n", e.id, p, worst);
+    }
+  }
 }

@@ -103,6 +103,30 @@ TEST(EpPmin, MatchesMonteCarlo) {
   std::printf("EP vs Monte Carlo: worst absolute error %.4f\n", worst);
 }
 
+// p_min does not depend on the unit of the values: EP on (s mu, s² Sigma)
+// gives the same probabilities as on (mu, Sigma) for s = 1e-6 ... 1e6, and
+// both match Monte Carlo on 20 correlated points (200 000 samples, standard
+// error <= 0.0012 per point). Before EP standardised its input, the largest
+// error was 0.10 at s = 30, 0.25 at 100 and 0.40 at 1000.
+TEST(EpPmin, ScaleInvariantAgainstMonteCarlo) {
+  for (uint64_t seed : {11u, 12u}) {
+    Eigen::VectorXd mu;
+    Eigen::MatrixXd sigma;
+    random_case(20, seed, mu, sigma);
+    const Eigen::VectorXd mc = monte_carlo_pmin(mu, sigma, 200000, seed);
+    const Eigen::VectorXd unit = acq::ep_pmin(mu, sigma).log_p.array().exp();
+    for (int e = -6; e <= 6; ++e) {
+      const double s = std::pow(10.0, e);
+      const Eigen::VectorXd offset = Eigen::VectorXd::Constant(20, 3.0 * s);  // a shift must not matter either
+      const Eigen::VectorXd ep = acq::ep_pmin(s * mu + offset, s * s * sigma).log_p.array().exp();
+      const double err = (ep - mc).cwiseAbs().maxCoeff();
+      std::printf("seed %d scale 1e%+d: EP vs Monte Carlo max error %.4f\n", int(seed), e, err);
+      EXPECT_LT(err, 0.01) << "scale 1e" << e;
+      EXPECT_LT((ep - unit).cwiseAbs().maxCoeff(), 1e-9) << "scale 1e" << e;
+    }
+  }
+}
+
 TEST(EpPmin, FrozenLogZReproducesEp) {
   Eigen::VectorXd mu;
   Eigen::MatrixXd sigma;
@@ -206,7 +230,7 @@ TEST(FrozenPmin, InformationGainMatchesRerunningEp) {
       }
       const double i_fast = mutual_information(fast, q), i_rerun = mutual_information(rerun, q);
       std::printf("seed %d noise %.2f: frozen %.4f rerun %.4f\n", int(seed), noise, i_fast, i_rerun);
-      EXPECT_NEAR(i_fast, i_rerun, 0.1 * i_rerun + 0.01);
+      EXPECT_NEAR(i_fast, i_rerun, 0.05 * i_rerun + 1e-3);  // the frozen sites run ~4 % high
     }
   }
 }

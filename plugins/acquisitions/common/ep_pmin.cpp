@@ -11,7 +11,7 @@
 namespace mfal::plugins::acquisition {
 namespace {
 
-constexpr double kTiny = 1.1920929e-07;  // smallest site update (float epsilon, as in Hennig's code)
+constexpr double kTiny = 1.1920929e-07;  // smallest site update in standardised units (float epsilon, as Hennig)
 // Outside |z| <= 6 the truncated cavity is either negligible mass (z < -6:
 // f_k is almost surely not below f_l, so P[f_k = min] ~ 0) or no truncation
 // at all (z > 6: the site is removed).
@@ -133,6 +133,16 @@ PminResult ep_pmin(const Eigen::VectorXd &mu, const Eigen::MatrixXd &sigma, cons
   PminResult out;
   out.log_p.resize(n);
   out.sites.resize(n);
+  if (n == 0) return out;
+  // EP runs on standardised values g = (f - centre) / scale, so that its
+  // smallest site update and its convergence tolerance mean the same at any
+  // unit of f. p_min is invariant under that map, and so is each site's
+  // normaliser; the sites convert back exactly because every c_l sums to
+  // zero (c_l'f = scale c_l'g): p_f = p_g / scale², m_f = m_g / scale.
+  const double mean_variance = sigma.diagonal().mean();
+  const double scale = mean_variance > 0.0 && std::isfinite(mean_variance) ? std::sqrt(mean_variance) : 1.0;
+  const Eigen::VectorXd mu_std = (mu.array() - mu.mean()) / scale;
+  const Eigen::MatrixXd sigma_std = sigma / (scale * scale);
   Eigen::VectorXd m(n), log_s(std::max(n - 1, 0));
   Eigen::MatrixXd v(n, n);
   for (int k = 0; k < n; ++k) {
@@ -141,8 +151,8 @@ PminResult ep_pmin(const Eigen::VectorXd &mu, const Eigen::MatrixXd &sigma, cons
     s.precision = Eigen::VectorXd::Zero(n - 1);
     s.precision_mean = Eigen::VectorXd::Zero(n - 1);
     log_s.setZero();
-    m = mu;
-    v = sigma;
+    m = mu_std;
+    v = sigma_std;
     for (int it = 0; it < options.max_sweeps; ++it) {
       const double change = sweep(s, m, v, options.damping, log_s);
       if (std::isnan(change)) {
@@ -152,6 +162,8 @@ PminResult ep_pmin(const Eigen::VectorXd &mu, const Eigen::MatrixXd &sigma, cons
       if (change < options.tolerance) break;
     }
     s.log_normaliser_sum = log_s.sum();
+    s.precision /= scale * scale;
+    s.precision_mean /= scale;
     s.log_z = s.failed ? -std::numeric_limits<double>::infinity() : frozen_log_z(s, mu, sigma);
     out.log_p[k] = s.log_z;
   }

@@ -24,7 +24,7 @@ namespace mfal::plugins::acquisition {
 
 struct EpOptions {
   int max_sweeps = 50;        // passes over all sites
-  double tolerance = 1e-3;    // stop when a sweep changes the sites by less (sum of |change|)
+  double tolerance = 1e-3;    // stop when a sweep changes the standardised sites by less (sum of |change|)
   double damping = 1.0;       // gamma in (0, 1]: fraction of each site update taken
 };
 
