@@ -1,8 +1,12 @@
 # Campaigns: system evaluation, journal, ask/tell engine, results, report
 # (owner: campaign).
-add_library(mfal_campaign STATIC
+# The campaign and the system under test alone: what evaluators need
+# (core/evaluation builds on it; the rest of the campaign builds on both).
+add_library(mfal_campaign_system STATIC
   campaign.cpp
-  system.cpp
+  system.cpp)
+target_link_libraries(mfal_campaign_system PUBLIC mfal_common mfal_config mfal_plugin_host)
+add_library(mfal_campaign STATIC
   journal.cpp
   engine.cpp
   model_step.cpp
@@ -12,6 +16,6 @@ add_library(mfal_campaign STATIC
   runner.cpp
   svg_plot.cpp
   report.cpp)
-target_link_libraries(mfal_campaign PUBLIC mfal_common mfal_config mfal_plugin_host mfal_model mfal_acquisition_opt)
+target_link_libraries(mfal_campaign PUBLIC mfal_campaign_system mfal_evaluation mfal_common mfal_config mfal_plugin_host mfal_model mfal_acquisition_opt)
 find_package(Threads REQUIRED)
 target_link_libraries(mfal_campaign PRIVATE Threads::Threads)

@@ -158,6 +158,11 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
   c.distinct_tolerance = doc.value("distinct_tolerance", c.distinct_tolerance);
   if (doc.contains("confirm_limit") && !doc.at("confirm_limit").is_null())
     c.confirm_limit = doc.at("confirm_limit").get<size_t>();
+  if (doc.contains("evaluation")) {
+    const json &ev = doc.at("evaluation");
+    if (ev.value("on_failure", std::string("skip")) == "counterexample")
+      c.evaluation.on_failure = evaluation::OnFailure::counterexample;
+  }
   c.output = doc.contains("output") ? std::filesystem::path(doc.at("output").get<std::string>())
                                     : std::filesystem::path("results") / c.name;
   return c;
@@ -208,6 +213,9 @@ json system_json(const Campaign &c) {
           {"distinct_tolerance", c.distinct_tolerance}};
   // Only when given, so the run hashes of campaigns without it stay as they were.
   if (c.confirm_limit) out["confirm_limit"] = *c.confirm_limit;
+  // The failure rule changes the run's decisions; isolation and timeout do
+  // not (a run may be resumed with another isolation).
+  if (c.evaluation.on_failure != evaluation::OnFailure::skip) out["evaluation"] = {{"on_failure", "counterexample"}};
   return out;
 }
 
@@ -221,6 +229,7 @@ json to_json(const Campaign &c) {
   j["methods"] = json::array();
   for (const auto &m : c.methods) j["methods"].push_back(to_json(m));
   j["seeds"] = c.seeds;
+  j["evaluation"] = {{"on_failure", c.evaluation.on_failure == evaluation::OnFailure::skip ? "skip" : "counterexample"}};
   j["output"] = c.output.string();
   return j;
 }

@@ -3,6 +3,8 @@
 // System (system.hpp) resolves the ids.
 #pragma once
 
+#include "evaluation/failure.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -62,6 +64,11 @@ struct BudgetSpec {
   std::optional<double> cost;
 };
 
+// What a failed evaluation means (campaign key "evaluation").
+struct EvaluationSpec {
+  evaluation::OnFailure on_failure = evaluation::OnFailure::skip;
+};
+
 struct Campaign {
   std::filesystem::path file;  // where it was read from (may be empty)
   nlohmann::json source;       // the document as written (results keep it for replay)
@@ -80,6 +87,7 @@ struct Campaign {
   std::string confirm = "end";  // "end" | "immediately" | "never"
   double distinct_tolerance = 0.01;
   std::optional<size_t> confirm_limit;  // confirmation runs per run; none = no limit
+  EvaluationSpec evaluation;
   std::filesystem::path output;
 
   uint32_t num_levels() const { return static_cast<uint32_t>(levels.size()); }

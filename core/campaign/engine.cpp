@@ -23,7 +23,12 @@ EngineConfig engine_config(const Campaign &c, const MethodSpec &m, uint64_t seed
   e.confirm = c.confirm;
   e.distinct_tolerance = c.distinct_tolerance;
   e.confirm_limit = c.confirm_limit;
+  e.on_failure = c.evaluation.on_failure;
   return e;
+}
+
+bool is_counterexample(const EvalResult &r, evaluation::OnFailure rule) {
+  return r.ok() ? r.robustness < 0.0 : rule == evaluation::OnFailure::counterexample;
 }
 
 namespace {
@@ -101,6 +106,7 @@ int Engine::iterations_done() const {
 Observations Engine::observations() const {
   Observations o;
   for (const auto &e : evaluations_) {
+    if (!e.result.ok()) continue;  // never a number for the model
     o.x.push_back(e.request.x);
     o.level.push_back(e.request.level);
     o.y.push_back(e.result.robustness);
@@ -122,10 +128,13 @@ std::optional<Request> Engine::next_confirmation() const {
   size_t done = 0;
   for (const auto &e : evaluations_) done += e.request.phase == "confirm";
   if (config_.confirm_limit && done >= *config_.confirm_limit) return std::nullopt;
+  // Failures that count as counterexamples come first (they are as bad as it gets).
+  auto rank = [](const Evaluation &e) { return e.result.ok() ? e.result.robustness : -INFINITY; };
   const Evaluation *best = nullptr;
   for (const auto &e : evaluations_) {
-    if (e.request.level == top || e.request.phase == "confirm" || !(e.result.robustness < 0.0)) continue;
-    if (best && !(e.result.robustness < best->result.robustness)) continue;  // ties: the earlier one
+    if (e.request.level == top || e.request.phase == "confirm" || !is_counterexample(e.result, config_.on_failure))
+      continue;
+    if (best && !(rank(e) < rank(*best))) continue;  // ties: the earlier one
     bool seen = false;
     for (const auto &t : evaluations_)
       if (t.request.level == top && (t.request.confirms == e.index || same_point(t.request.x, e.request.x, config_))) {

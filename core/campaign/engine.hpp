@@ -32,7 +32,8 @@
 
 namespace mfal::campaign {
 
-// The data a proposer sees: every evaluation so far, in journal order.
+// The data a proposer sees: every evaluation so far that gave a robustness
+// (failed ones are left out: they have no number), in journal order.
 struct Observations {
   std::vector<std::vector<double>> x;
   std::vector<uint32_t> level;
@@ -68,6 +69,7 @@ struct EngineConfig {
   std::string confirm = "end";
   double distinct_tolerance = 0.01;
   std::optional<size_t> confirm_limit;  // confirmations per run; none = no limit
+  evaluation::OnFailure on_failure = evaluation::OnFailure::skip;
 
   uint32_t num_levels() const { return static_cast<uint32_t>(costs.size()); }
   uint32_t top_level() const { return num_levels() - 1; }
@@ -75,6 +77,10 @@ struct EngineConfig {
 
 EngineConfig engine_config(const Campaign &c, const MethodSpec &m, uint64_t seed, const std::vector<double> &lower,
                            const std::vector<double> &upper, const std::vector<double> &costs);
+
+// Whether an evaluation counts as a counterexample: robustness < 0, or a
+// failed evaluation when the campaign's rule says failures count.
+bool is_counterexample(const EvalResult &result, evaluation::OnFailure rule);
 
 // The initial design as (level, x) pairs in evaluation order.
 std::vector<std::pair<uint32_t, std::vector<double>>> initial_design(const EngineConfig &config);

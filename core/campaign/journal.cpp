@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <fcntl.h>
@@ -32,6 +33,11 @@ json to_json(const Evaluation &e) {
          {"fit_time", q.fit_time},
          {"acq_time", q.acq_time}};
   if (q.confirms) j["confirms"] = *q.confirms;
+  j["status"] = r.ok() ? "ok" : "failed";
+  if (r.failure) {
+    j["robustness"] = nullptr;
+    j["failure"] = {{"reason", evaluation::to_string(r.failure->reason)}, {"message", r.failure->message}};
+  }
   return j;
 }
 
@@ -48,7 +54,15 @@ Evaluation evaluation_from_json(const json &j) {
   q.fit_time = j.value("fit_time", 0.0);
   q.acq_time = j.value("acq_time", 0.0);
   EvalResult &r = e.result;
-  r.robustness = j.at("robustness").get<double>();
+  if (j.value("status", std::string("ok")) == "failed") {
+    const json &f = j.at("failure");
+    const auto reason = evaluation::failure_reason(f.at("reason").get<std::string>());
+    if (!reason) throw std::runtime_error("unknown failure reason '" + f.at("reason").get<std::string>() + "'");
+    r.failure = evaluation::Failure{*reason, f.at("message").get<std::string>()};
+    r.robustness = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    r.robustness = j.at("robustness").get<double>();
+  }
   r.predicates = j.at("predicates").get<std::vector<double>>();
   r.steps = j.at("steps").get<uint64_t>();
   r.cost = j.at("cost").get<double>();
@@ -89,6 +103,9 @@ JournalContents read_journal(const std::filesystem::path &file) {
     pos = nl + 1;
     out.valid_bytes = pos;
   }
+  // No complete line at all: the run died (or the disk filled) while
+  // writing the header, so nothing of it was ever acknowledged.
+  if (out.header.is_null() && out.valid_bytes == 0) return out;
   if (out.header.is_null()) throw InputError(file.string() + ": the journal has no header line");
   return out;
 }
@@ -107,7 +124,15 @@ JournalWriter::JournalWriter(const std::filesystem::path &file, const json &head
   fd_ = open_or_throw(file, O_WRONLY | O_CREAT | O_EXCL);
   json h = header;
   h["type"] = "header";
-  write_line(h.dump());
+  try {
+    write_line(h.dump());
+  } catch (...) {
+    // A full disk must not leave a journal without its header behind.
+    ::close(fd_);
+    fd_ = -1;
+    ::unlink(file.c_str());
+    throw;
+  }
 }
 
 JournalWriter::JournalWriter(const std::filesystem::path &file, uint64_t valid_bytes) : file_(file) {

@@ -48,7 +48,9 @@ struct JournalContents {
 };
 
 // Reads a journal; throws InputError naming the file and line for a corrupt
-// line that is not the (torn) last one.
+// line that is not the (torn) last one. A file without one complete line
+// (the header was never written in full) reads as empty: null header,
+// valid_bytes 0.
 JournalContents read_journal(const std::filesystem::path &file);
 
 class JournalWriter {

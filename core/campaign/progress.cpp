@@ -59,6 +59,14 @@ void Progress::update(const ProgressUpdate &u) {
   std::fflush(out_);
 }
 
+void Progress::note(const std::string &line) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (quiet_) return;
+  if (dirty_ && tty_) std::fprintf(out_, "\r\033[K");
+  std::fprintf(out_, "%s\n", line.c_str());
+  std::fflush(out_);
+}
+
 void Progress::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (dirty_ && tty_ && !quiet_) std::fprintf(out_, "\n");

@@ -29,6 +29,8 @@ class Progress {
   // remaining-time estimate); quiet: print nothing.
   Progress(size_t runs, size_t total_evaluations, bool quiet, std::FILE *out = stderr);
   void update(const ProgressUpdate &u);
+  // A line of its own (a failed evaluation), unless quiet.
+  void note(const std::string &line);
   // Ends the live line.
   void finish();
 

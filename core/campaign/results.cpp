@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
@@ -16,6 +17,7 @@
 #include <sstream>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace mfal::campaign {
@@ -63,6 +65,7 @@ EngineConfig config_of(const CampaignRecord &rec, uint64_t seed) {
   e.upper = rec.system.upper;
   e.costs = rec.system.costs;
   e.distinct_tolerance = rec.campaign.distinct_tolerance;
+  e.on_failure = rec.campaign.evaluation.on_failure;
   return e;
 }
 
@@ -81,7 +84,7 @@ std::vector<Counterexample> counterexamples(const RunRecord &run, const Campaign
   std::vector<Counterexample> out;
   std::vector<std::vector<double>> distinct;  // top-level counterexample points seen
   for (const auto &e : run.evaluations) {
-    const bool negative = e.result.robustness < 0.0;
+    const bool negative = is_counterexample(e.result, cfg.on_failure);
     if (e.request.level == top && negative) {
       bool fresh = true;
       for (const auto &p : distinct) fresh = fresh && !same_point(p, e.request.x, cfg);
@@ -113,7 +116,7 @@ std::vector<Counterexample> counterexamples(const RunRecord &run, const Campaign
     if (!e) continue;
     c.confirmation = e->index;
     c.top_robustness = e->result.robustness;
-    c.status = e->result.robustness < 0.0 ? "confirmed" : "refuted";
+    c.status = is_counterexample(e->result, cfg.on_failure) ? "confirmed" : "refuted";
     if (!own && e->request.phase == "confirm") {
       c.status = "duplicate";
       c.duplicate_of = *e->request.confirms;
@@ -128,14 +131,15 @@ json run_summary(const RunRecord &run, const CampaignRecord &rec) {
   std::vector<double> cost(levels, 0.0);
   std::vector<int> evals(levels, 0), paper_per_level(levels, 0);
   double confirm_cost = 0.0, sim = 0.0, fit = 0.0, acq = 0.0;
-  int confirm_evals = 0, paper = 0, iterations = 0;
+  int confirm_evals = 0, paper = 0, iterations = 0, failed = 0;
   double min_top = std::numeric_limits<double>::infinity();
   for (const auto &e : run.evaluations) {
     const auto &q = e.request;
     sim += e.result.wall_time;
     fit += q.fit_time;
     acq += q.acq_time;
-    if (q.level == top) min_top = std::min(min_top, e.result.robustness);
+    failed += !e.result.ok();
+    if (q.level == top && e.result.ok()) min_top = std::min(min_top, e.result.robustness);
     if (q.phase == "confirm") {
       confirm_cost += e.result.cost;
       ++confirm_evals;
@@ -144,7 +148,7 @@ json run_summary(const RunRecord &run, const CampaignRecord &rec) {
     iterations += q.phase == "search";
     cost[q.level] += e.result.cost;
     ++evals[q.level];
-    if (e.result.robustness < 0.0) {
+    if (is_counterexample(e.result, rec.campaign.evaluation.on_failure)) {
       ++paper;
       ++paper_per_level[q.level];
     }
@@ -166,6 +170,7 @@ json run_summary(const RunRecord &run, const CampaignRecord &rec) {
           {"cost_per_level", cost},
           {"cost", total},
           {"confirmation", {{"evaluations", confirm_evals}, {"cost", confirm_cost}}},
+          {"failed_evaluations", failed},
           {"min_top_robustness", std::isfinite(min_top) ? json(min_top) : json()},
           {"time", {{"simulation", sim}, {"fitting", fit}, {"acquisition", acq}}}};
 }
@@ -215,29 +220,47 @@ json campaign_summary(const CampaignRecord &rec) {
 }
 
 void write_file_atomic(const std::filesystem::path &file, const std::string &text) {
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw RuntimeError(tmp.string() + ": cannot write: " + std::strerror(errno));
-    size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) {
-        ::close(fd);
-        throw RuntimeError(tmp.string() + ": cannot write: " + std::strerror(errno));
-      }
-      done += static_cast<size_t>(n);
-    }
-    ::fsync(fd);
+  // An unpredictable name created with O_EXCL (mkostemp): a file or symlink
+  // planted at a guessable temporary name cannot redirect the write; rename
+  // replaces a symlink at `file` itself, never its target.
+  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  std::string name = (dir / ("." + file.filename().string() + ".XXXXXX")).string();
+  const int fd = ::mkostemp(name.data(), O_CLOEXEC);
+  if (fd < 0) throw RuntimeError(file.string() + ": cannot create a temporary file beside it: " + std::strerror(errno));
+  auto give_up = [&](const std::string &what) {
+    const int err = errno;
     ::close(fd);
+    ::unlink(name.c_str());
+    throw RuntimeError(file.string() + ": " + what + ": " + std::strerror(err));
+  };
+  if (::fchmod(fd, 0644) != 0) give_up("cannot set permissions");
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) give_up("cannot write");
+    done += static_cast<size_t>(n);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) throw RuntimeError(file.string() + ": cannot rename into place: " + ec.message());
+  if (::fsync(fd) != 0) give_up("cannot write (fsync)");
+  ::close(fd);
+  if (::rename(name.c_str(), file.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(name.c_str());
+    throw RuntimeError(file.string() + ": cannot rename into place: " + std::strerror(err));
+  }
 }
 
 namespace {
+
+// A word the shell reads back unchanged: as it is when every character is
+// safe, else in single quotes (a quote inside written '\'').
+std::string shell_quote(const std::string &s) {
+  const bool safe = !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_./-+=:,@%") == std::string::npos;
+  if (safe) return s;
+  std::string out = "'";
+  for (char ch : s) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return out + "'";
+}
 
 std::string csv_field(const std::string &s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -252,7 +275,7 @@ std::string evaluations_csv(const CampaignRecord &rec) {
   for (const auto &p : rec.system.param_names) os << "," << csv_field(p);
   os << ",robustness";
   for (size_t i = 0; i < rec.system.predicate_texts.size(); ++i) os << ",predicate_" << i;
-  os << ",confirms,steps,cost,wall_time,fit_time,acq_time,seed_eval\n";
+  os << ",confirms,steps,cost,wall_time,fit_time,acq_time,seed_eval,status,failure\n";
   for (const auto &r : rec.runs)
     for (const auto &e : r.evaluations) {
       const auto &q = e.request;
@@ -264,7 +287,11 @@ std::string evaluations_csv(const CampaignRecord &rec) {
         os << "," << (i < e.result.predicates.size() ? number(e.result.predicates[i]) : "");
       os << "," << (q.confirms ? std::to_string(*q.confirms) : "") << "," << e.result.steps << ","
          << number(e.result.cost) << "," << number(e.result.wall_time) << "," << number(q.fit_time) << ","
-         << number(q.acq_time) << "," << q.seed << "\n";
+         << number(q.acq_time) << "," << q.seed << "," << (e.result.ok() ? "ok" : "failed") << ","
+         << (e.result.failure ? csv_field(std::string(evaluation::to_string(e.result.failure->reason)) + ": " +
+                                          e.result.failure->message)
+                              : "")
+         << "\n";
     }
   return os.str();
 }
@@ -305,7 +332,7 @@ static json counterexamples_json(const CampaignRecord &rec, const std::filesyste
              {"status", c.status},
              {"how", how},
              {"distinct_top_level", c.distinct_top},
-             {"replay", "mfal replay " + out.string() + " --counterexample " + std::to_string(list.size())}};
+             {"replay", "mfal replay " + shell_quote(out.string()) + " --counterexample " + std::to_string(list.size())}};
       if (c.confirmation) {
         j["confirmation"] = {{"evaluation", *c.confirmation}, {"robustness", *c.top_robustness}};
       }

@@ -7,6 +7,7 @@
 #include "campaign/stats.hpp"
 #include "campaign/system.hpp"
 #include "common/errors.hpp"
+#include "evaluation/in_process.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -58,6 +59,17 @@ size_t planned_evaluations(const Campaign &c, const MethodSpec &m) {
   return n;
 }
 
+// "MF-BO seed 3: evaluation 12 failed (level 0, x = [...], seed ...): crash: ...".
+std::string failure_line(const std::string &label, uint64_t run_seed, const Evaluation &e, const Space &space) {
+  std::ostringstream os;
+  os << std::setprecision(17) << label << " seed " << run_seed << ": evaluation " << e.index << " failed (level "
+     << e.request.level << ", x = {";
+  for (size_t i = 0; i < e.request.x.size(); ++i) os << (i ? ", " : "") << space.names[i] << ": " << e.request.x[i];
+  os << "}, evaluation seed " << e.request.seed << "): " << evaluation::to_string(e.result.failure->reason) << ": "
+     << e.result.failure->message << "; the run goes on";
+  return os.str();
+}
+
 void run_job(const Job &job, const plugin::Registry &registry, const RunOptions &options, Progress &progress) {
   const Campaign &c = *job.campaign;
   const MethodSpec &m = *job.method;
@@ -75,6 +87,8 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   const std::filesystem::path file = dir / "journal.jsonl";
   const std::string hash = run_hash(c, m, job.seed);
   std::unique_ptr<JournalWriter> writer;
+  // A journal without its header holds nothing: start it again.
+  if (options.resume && std::filesystem::exists(file) && read_journal(file).valid_bytes == 0) std::filesystem::remove(file);
   if (std::filesystem::exists(file)) {
     if (!options.resume)
       throw InputError(file.string() + ": a journal exists already; pass --resume to continue it or choose another --out");
@@ -97,18 +111,21 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   u.iterations = c.budget.iterations;
   u.best = NAN;
   auto account = [&](const Evaluation &e) {
-    if (e.request.level == top && (std::isnan(u.best) || e.result.robustness < u.best)) u.best = e.result.robustness;
+    if (e.request.level == top && e.result.ok() && (std::isnan(u.best) || e.result.robustness < u.best))
+      u.best = e.result.robustness;
     if (e.request.phase != "confirm") {
       u.cost += e.result.cost;
-      u.counterexamples += e.result.robustness < 0.0;
+      u.counterexamples += is_counterexample(e.result, c.evaluation.on_failure);
     }
   };
   for (const auto &e : engine.evaluations()) account(e);
+  std::unique_ptr<evaluation::Evaluator> evaluator = std::make_unique<evaluation::InProcessEvaluator>(*system);
   while (auto req = engine.ask()) {
-    const EvalResult r = system->evaluate(req->x, req->level, req->seed);
+    const EvalResult r = evaluation::evaluate(*evaluator, {engine.evaluations().size(), req->x, req->level, req->seed});
     engine.tell(*req, r);
     const Evaluation &e = engine.evaluations().back();
     writer->append(e);
+    if (r.failure) progress.note(failure_line(m.label, job.seed, e, system->space()));
     account(e);
     u.phase = req->phase;
     u.iteration = req->iteration;
@@ -172,7 +189,7 @@ void write_worst_trace(const CampaignRecord &rec, const plugin::Registry &regist
   const Evaluation *best = nullptr;
   for (const auto &r : rec.runs)
     for (const auto &e : r.evaluations)
-      if (e.request.level == top && (!best || e.result.robustness < best->result.robustness)) {
+      if (e.request.level == top && e.result.ok() && (!best || e.result.robustness < best->result.robustness)) {
         best = &e;
         best_run = &r;
       }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "campaign/campaign.hpp"
+#include "evaluation/failure.hpp"
 #include "plugin/registry.hpp"
 
 #include <mfal/cpp/specification.hpp>
@@ -38,11 +39,14 @@ struct Space {
 };
 
 struct EvalResult {
-  double robustness = 0.0;
-  std::vector<double> predicates;  // one per specification predicate
+  double robustness = 0.0;         // NaN when failed
+  std::vector<double> predicates;  // one per specification predicate; empty when failed
   uint64_t steps = 0;
-  double cost = 0.0;
-  double wall_time = 0.0;  // seconds
+  double cost = 0.0;               // charged whether it failed or not
+  double wall_time = 0.0;          // seconds
+  std::optional<evaluation::Failure> failure;  // set: the evaluation failed
+
+  bool ok() const { return !failure; }
 };
 
 // One episode as `mfal simulate --out` writes it.

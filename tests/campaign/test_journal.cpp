@@ -84,8 +84,10 @@ TEST(Journal, CorruptLinesNameFileAndLine) {
   const size_t third = text.find('\n', second) + 1;
   test::write_text(dir / "m.jsonl", text.substr(0, second) + text.substr(third));
   EXPECT_THROW(read_journal(dir / "m.jsonl"), InputError);
+  // An empty file holds nothing acknowledged: it reads as empty (a full disk
+  // must not block --resume), not as corrupt.
   test::write_text(dir / "n.jsonl", "");
-  EXPECT_THROW(read_journal(dir / "n.jsonl"), InputError);
+  EXPECT_TRUE(read_journal(dir / "n.jsonl").header.is_null());
 }
 
 }  // namespace

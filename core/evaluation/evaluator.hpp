@@ -1,0 +1,64 @@
+// Evaluations behind one interface. The engine's caller hands out tasks
+// (x, level, seed) and takes outcomes back in whatever order they finish;
+// whether they run in this process, in worker processes or on MPI ranks is
+// the implementation's business:
+//
+//   InProcessEvaluator   in this process, one at a time (fastest; a plugin
+//                        crash or hang takes the host with it)
+//   WorkerPool           forked worker processes on this machine (the
+//                        default): crash, abort, exit() and hang (timeout)
+//                        become failed outcomes and the worker is restarted
+//
+//   while (/* work left */) {
+//     while (ev.in_flight() < ev.capacity() && /* a proposal */) ev.submit(task);
+//     Outcome o = ev.wait_any();   // any finished task, by ticket
+//   }
+//
+// A plugin fault is never an exception here: it is an outcome whose
+// result.failure says why (reason, message), with the level's cost charged.
+// Exceptions mean the host is wrong (a task outside the box, a level out of
+// range, a broken precondition) or the machine is (fork failed).
+// One evaluator is used by one thread at a time.
+#pragma once
+
+#include "campaign/system.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mfal::evaluation {
+
+// One evaluation to run. Plain data, so it can cross a pipe or an MPI link.
+struct Task {
+  uint64_t ticket = 0;    // chosen by the caller, returned with the outcome
+  std::vector<double> x;  // searched parameters (inside the campaign's box)
+  uint32_t level = 0;
+  uint64_t seed = 0;
+};
+
+struct Outcome {
+  uint64_t ticket = 0;
+  campaign::EvalResult result;  // result.failure set when the evaluation failed
+};
+
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  // Tasks that can be in flight at once (at least 1).
+  virtual size_t capacity() const = 0;
+  // Tasks submitted whose outcome wait_any has not returned yet.
+  virtual size_t in_flight() const = 0;
+  // Starts a task. Requires in_flight() < capacity(); throws InputError for
+  // an x outside the box or a level out of range (nothing is started).
+  virtual void submit(Task task) = 0;
+  // Blocks until one in-flight task is done and returns its outcome.
+  // Requires in_flight() > 0.
+  virtual Outcome wait_any() = 0;
+};
+
+// submit + wait_any for a caller with one evaluation at a time. Requires an
+// idle evaluator.
+campaign::EvalResult evaluate(Evaluator &evaluator, Task task);
+
+}  // namespace mfal::evaluation

@@ -1,0 +1,11 @@
+# Evaluators: failed evaluations (NaN, throw) in process; crashes, aborts,
+# exit() and hangs in worker processes; the journal and engine keep failures
+# out of the model; a campaign with faulty evaluations runs to the end.
+set(MFAL_EVALUATION_FIXTURE_DIR "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+mfal_add_plugin(fx_faulty SOURCES plugins/fx_faulty.cpp OUTPUT_DIR "${MFAL_EVALUATION_FIXTURE_DIR}"
+  MANIFESTS plugins/fx-faulty.plugin.json)
+mfal_add_test(test_evaluation
+  SOURCES test_in_process.cpp test_failed_evaluations.cpp
+  LINK mfal_campaign
+  DEPENDS mfal_plugin_fx_faulty mfal_plugin_stl)
+target_compile_definitions(test_evaluation PRIVATE MFAL_EVALUATION_FIXTURE_DIR="${MFAL_EVALUATION_FIXTURE_DIR}")

@@ -1,0 +1,55 @@
+// Fixture: a simulator that misbehaves on request. Parameter "mode" picks
+// what step() does (its integer part): 0 behave (signal = y), 1 a NaN
+// signal, 2 throw, 3 SIGSEGV, 4 abort(), 5 exit(7), 6 hang. A parameter,
+// not a config, so one campaign meets every fault.
+#include <mfal/plugin.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+namespace {
+
+class Faulty : public mfal::sdk::Simulator {
+ public:
+  explicit Faulty(const mfal::sdk::CreateContext &) {}
+  mfal::sdk::SimulatorDescription describe() const override {
+    mfal::sdk::SimulatorDescription d;
+    d.params = {{"mode", 0.0, 7.0, 0.0}, {"y", -1.0, 1.0, 0.5}};
+    d.layout.obs_names = {"y"};
+    d.signal_names = {"y"};
+    d.time_step = 1.0;
+    d.max_steps = 3;
+    return d;
+  }
+  void reset(const double *params, uint64_t, double *obs) override {
+    mode_ = static_cast<int>(params[0]);
+    y_ = params[1];
+    obs[0] = y_;
+  }
+  mfal::sdk::StepOutcome step(const double *, double *obs) override {
+    switch (mode_) {
+      case 1: y_ = std::numeric_limits<double>::quiet_NaN(); break;
+      case 2: throw std::runtime_error("fx-faulty: asked to throw");
+      case 3: std::raise(SIGSEGV); break;
+      case 4: std::abort();
+      case 5: std::exit(7);
+      case 6: for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+      default: break;
+    }
+    obs[0] = 0.0;
+    return {};
+  }
+  void signals(double *out) const override { out[0] = y_; }
+
+ private:
+  int mode_ = 0;
+  double y_ = 0.0;
+};
+
+}  // namespace
+
+MFAL_PLUGIN(Faulty, "fx-faulty", "1.0.0", "fixture: NaN, throw, crash, abort, exit or hang on request")
