@@ -6,6 +6,8 @@ namespace mfal::campaign {
 
 std::unique_ptr<JournalWriter> open_run_journal(const std::filesystem::path &file, const nlohmann::json &header,
                                                 bool resume, Engine &engine) {
+  // A journal without its header holds nothing: start it again.
+  if (resume && std::filesystem::exists(file) && read_journal(file).valid_bytes == 0) std::filesystem::remove(file);
   if (!std::filesystem::exists(file)) {
     std::filesystem::create_directories(file.parent_path());
     return std::make_unique<JournalWriter>(file, header);

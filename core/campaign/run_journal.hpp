@@ -14,8 +14,9 @@ namespace mfal::campaign {
 
 // Creates `file` (and its folder) with `header`, or — when it exists and
 // `resume` is set — tells `engine` every evaluation it holds and continues
-// it. header["hash"] identifies the run (run_hash). Throws InputError when
-// the file exists without resume, or holds another run's journal.
+// it (a journal torn before its header ends holds nothing: it starts again).
+// header["hash"] identifies the run (run_hash). Throws InputError when the
+// file exists without resume, or holds another run's journal.
 std::unique_ptr<JournalWriter> open_run_journal(const std::filesystem::path &file, const nlohmann::json &header,
                                                 bool resume, Engine &engine);
 

@@ -12,12 +12,14 @@
 #include "campaign/results.hpp"
 #include "campaign/run_journal.hpp"
 #include "campaign/system.hpp"
+#include "evaluation/in_process.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <cmath>
+#include <limits>
 
 namespace mfal::python {
 
@@ -96,10 +98,25 @@ class PyEngine {
     if (journal_) journal_->append(engine_->evaluations().back());
   }
 
-  // Runs the campaign's own system on a request (campaign engines only).
+  // Runs the campaign's own system on a request (campaign engines only), as
+  // `mfal run` does: a plugin fault is a failed result.
   campaign::EvalResult evaluate(const Request &request) {
     if (!system_) throw InputError("evaluate: a box engine has no system; evaluate the request yourself and tell it");
-    return system_->evaluate(request.x, request.level, request.seed);
+    return evaluation::run_guarded(*system_, {engine_->evaluations().size(), request.x, request.level, request.seed});
+  }
+
+  // A request that could not be evaluated: recorded as failed (its cost
+  // charged), never shown to the model as a number.
+  void tell_failure(const Request &request, const std::string &message, const std::string &reason) {
+    const auto r = evaluation::failure_reason(reason);
+    if (!r) throw InputError("tell_failure: reason '" + reason + "' is not crash, timeout, non-finite or plugin-error");
+    if (request.level >= costs_.size())
+      throw InputError("tell_failure: level " + std::to_string(request.level) + " is not a level of this engine");
+    campaign::EvalResult result;
+    result.robustness = std::numeric_limits<double>::quiet_NaN();
+    result.cost = costs_[request.level];
+    result.failure = evaluation::Failure{*r, message};
+    tell_result(request, result);
   }
 
   void tell_result(const Request &request, const campaign::EvalResult &result) {
@@ -203,6 +220,10 @@ void bind_engine(py::module_ &m) {
            "The next request, or None when the run is complete; asking again before tell returns the same one.")
       .def("tell", &PyEngine::tell, py::arg("request"), py::arg("robustness"), py::arg("predicates") = py::none(),
            "Records a request's robustness (and per-predicate values); journals it when the engine has out.")
+      .def("tell_failure", &PyEngine::tell_failure, py::arg("request"), py::arg("message"),
+           py::arg("reason") = "plugin-error",
+           "Records that a request could not be evaluated (reason: crash, timeout, non-finite, plugin-error); "
+           "its cost is charged and the run goes on, as `mfal run` does with a failed evaluation.")
       .def(
           "evaluate",
           [](PyEngine &e, const Request &r, bool tell) {
@@ -215,7 +236,8 @@ void bind_engine(py::module_ &m) {
             return result_dict(result);
           },
           py::arg("request"), py::arg("tell") = true,
-          "Campaign engines: runs the campaign's system on the request (and tells the result unless tell=False).")
+          "Campaign engines: runs the campaign's system on the request as `mfal run` does (a plugin fault is a "
+          "failed result) and tells the result unless tell=False.")
       .def_property_readonly("evaluations",
                              [](const PyEngine &e) {
                                py::list out;

@@ -7,7 +7,8 @@
 
 namespace mfal::python {
 
-// {"robustness", "predicates", "steps", "cost", "wall_time"} (+ "trace").
+// {"robustness", "predicates", "steps", "cost", "wall_time", "failure"} (+ "trace").
+// failure: None, or {"reason", "message"}; robustness is then NaN.
 py::dict result_dict(const campaign::EvalResult &r, const campaign::Trace *trace = nullptr);
 
 }  // namespace mfal::python

@@ -157,6 +157,30 @@ class BoxEngineTest(ScratchTest):
         drive(second)
         self.assertEqual(decisions(second.evaluations), decisions(straight.evaluations))
 
+    def test_a_failed_evaluation_is_recorded_and_the_run_goes_on(self):
+        options = {"method": {"name": "bo", "acquisition": "ei"}, "initial": {"points": [3]},
+                   "budget": {"iterations": 3}, "seeds": [0]}
+        engine = mfal.Engine.box([0.0], [1.0], [2.0], options, out=self.path("f"))
+        statuses = []
+        while (request := engine.ask()) is not None:
+            if len(statuses) == 1:
+                engine.tell_failure(request, "my simulator diverged", reason="non-finite")
+            else:
+                engine.tell(request, forrester(float(request.x[0]), 1))
+            statuses.append(engine.evaluations[-1]["status"])
+        self.assertEqual(statuses, ["ok", "failed"] + ["ok"] * 4)
+        failed = engine.evaluations[1]
+        self.assertEqual(failed["failure"], {"reason": "non-finite", "message": "my simulator diverged"})
+        self.assertIsNone(failed["robustness"])
+        self.assertEqual(engine.search_cost, 12.0)  # the failure's cost is charged
+        engine.close()
+        resumed = mfal.Engine.box([0.0], [1.0], [2.0], options, out=self.path("f"), resume=True)
+        self.assertEqual(decisions(resumed.evaluations), decisions(engine.evaluations))
+        self.assertIsNone(resumed.ask())
+        fresh = mfal.Engine.box([0.0], [1.0], [2.0], options)
+        with self.assertRaisesRegex(mfal.InputError, "reason 'oops'"):
+            fresh.tell_failure(fresh.ask(), "x", "oops")
+
     def test_bad_box_input_is_an_input_error(self):
         with self.assertRaisesRegex(mfal.InputError, "lower < upper"):
             mfal.Engine.box([1.0], [0.0], [1.0])

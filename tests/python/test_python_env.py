@@ -2,14 +2,14 @@
 the native cart-pole plugin step for step (from the mfal binary, whose
 plugin starts the interpreter, and inside this Python process, where the
 plugin uses the running one), and a Python exception in step fails that
-evaluation with the traceback while the interpreter and the instance carry
-on."""
+evaluation with the traceback while the interpreter, the instance and the
+campaign carry on."""
 
 import json
 import os
 
 import mfal
-from support import PLUGIN_DIR, ScratchTest, env_with_plugins, mfal as mfal_cli
+from support import PLUGIN_DIR, ScratchTest, env_with_plugins, mfal as mfal_cli, read_journal
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PARAMS = [
@@ -106,18 +106,44 @@ class PythonExceptionTest(ScratchTest):
         self.assertIn("flaky_env.FlakyError: the env broke at position 0.30", bad.stderr)
         self.assertIn("flaky_env.py", bad.stderr)
 
-    def test_an_evaluation_fails_and_the_next_one_runs(self):
+    def flaky_campaign(self):
         policy = {"policy": "flaky_env:push_right", "python_path": [os.path.join(HERE, "envs")]}
-        system = mfal.System({"system": {"levels": ["flaky"], "controller": {"id": "python-policy", "config": policy},
-                                         "specification": {"formula": "always (position <= 0.5)"}}})
+        return {"name": "flaky", "system": {"levels": ["flaky"],
+                                            "controller": {"id": "python-policy", "config": policy},
+                                            "specification": {"formula": "always (position <= 0.5)"}},
+                "method": {"name": "random"}, "initial": {"points": [4]}, "budget": {"iterations": 8}, "seeds": [2]}
+
+    def test_an_evaluation_fails_and_the_next_one_runs(self):
+        system = mfal.System(self.flaky_campaign())
         fine = system.evaluate([0.2, 0.0], seed=1)
+        self.assertIsNone(fine["failure"])
         self.assertEqual(fine["steps"], 6)
         self.assertAlmostEqual(fine["robustness"], 0.5 - 0.8, delta=1e-12)  # 0.2 + 6 pushes of 0.1
         for _ in range(2):
-            with self.assertRaises(mfal.RunError) as caught:
-                system.evaluate([0.2, 1.0], seed=1)
-            message = str(caught.exception)
+            failed = system.evaluate([0.2, 1.0], seed=1)
+            self.assertEqual(failed["failure"]["reason"], "plugin-error")
+            message = failed["failure"]["message"]
+            self.assertIn("step: Python raised an exception", message)
             self.assertIn("Traceback (most recent call last)", message)
             self.assertIn("FlakyError: the env broke at position 0.30", message)
+            with self.assertRaisesRegex(mfal.RunError, "FlakyError"):
+                system.evaluate([0.2, 1.0], seed=1, trace=True)
             again = system.evaluate([0.2, 0.0], seed=1)  # the instance and the interpreter carry on
             self.assertEqual(again, {**fine, "wall_time": again["wall_time"]})
+
+    def test_mfal_run_goes_on_past_python_exceptions(self):
+        campaign = self.write_json("flaky.json", self.flaky_campaign())
+        p = mfal_cli("run", campaign, "--out", self.path("out"), "--quiet",
+                     env=env_with_plugins(self.path("plugins")))
+        self.assertIn("campaign flaky", p.stdout)
+        _, evaluations = read_journal(self.path("out", "runs", "random", "seed-2", "journal.jsonl"))
+        self.assertEqual(len(evaluations), 12)
+        failed = [e for e in evaluations if e["status"] == "failed"]
+        ok = [e for e in evaluations if e["status"] == "ok"]
+        self.assertTrue(failed and ok)
+        self.assertEqual(len(failed), sum(e["x"][1] > 0.5 for e in evaluations))  # exactly the fail > 0.5 points
+        for e in failed:
+            self.assertIn("FlakyError: the env broke at position", e["failure"]["message"])
+            self.assertIn("Traceback", e["failure"]["message"])
+        for e in ok:
+            self.assertAlmostEqual(e["robustness"], 0.5 - (e["x"][0] + 0.6), delta=1e-12)
