@@ -13,7 +13,7 @@ execute_process(
 set(MFAL_PYTHON_INSTALL_DIR "${default_python_dir}" CACHE STRING "Where `mfal` is installed, relative to the prefix")
 
 set(package_dir "${PROJECT_BINARY_DIR}/python/mfal")
-pybind11_add_module(mfal_python MODULE
+pybind11_add_module(mfal_python MODULE NO_EXTRAS  # no LTO: its serial link costs CI minutes
   src/module.cpp
   src/json_bridge.cpp
   src/host.cpp

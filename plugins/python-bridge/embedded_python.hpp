@@ -39,8 +39,10 @@ py::object to_python(const nlohmann::json &value);
 
 // Runs `body` with the GIL held; a Python exception becomes an sdk::Error
 // with `status` whose message is `what` and the formatted traceback. Calls on
-// an episode use MFAL_ERR_NUMERICAL (this input failed, the instance and the
-// interpreter carry on); creation uses MFAL_ERR_INVALID_ARGUMENT.
+// an episode use MFAL_ERR_INTERNAL (an exception in the plugin's Python code:
+// the host records a plugin error; the instance and the interpreter stay
+// usable, the next reset starts a fresh episode); creation uses
+// MFAL_ERR_INVALID_ARGUMENT (the config names something that does not work).
 template <class Body>
 auto with_python(const std::string &what, mfal_status status, Body &&body) -> decltype(body());
 

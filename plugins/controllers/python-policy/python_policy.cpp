@@ -12,7 +12,7 @@
 // The call gets the observation as a 1-D numpy array and returns the action
 // (a tuple's first item is taken: SB3's (action, state)). Discrete: one
 // integer in [0, n); continuous: action_dim numbers. A Python exception fails
-// that act with MFAL_ERR_NUMERICAL and the traceback as last error.
+// that act with MFAL_ERR_INTERNAL and the traceback as last error.
 #include "embedded_python.hpp"
 
 #include <mfal/plugin.hpp>
@@ -73,7 +73,7 @@ class PythonPolicy : public sdk::Controller {
   }
 
   void act(const double *obs, double *action) override {
-    bridge::with_python("act", MFAL_ERR_NUMERICAL, [&] {
+    bridge::with_python("act", MFAL_ERR_INTERNAL, [&] {
       py::array_t<double> o(layout_.obs_dim(), obs);
       py::object result = call_(float32_obs_ ? py::object(o.attr("astype")("float32")) : py::object(o), **call_kwargs_);
       if (py::isinstance<py::tuple>(result)) result = result.cast<py::tuple>()[0];

@@ -16,9 +16,9 @@
 //             "info.<key>" (from the latest info dict); default observations,
 //             parameters, reward
 //   "time_step", "max_steps" (episode limit: truncation)
-// A Python exception fails that call with MFAL_ERR_NUMERICAL and the
+// A Python exception fails that call with MFAL_ERR_INTERNAL and the
 // traceback as the instance's last error; the instance and the interpreter
-// carry on.
+// stay usable (the next reset starts a fresh episode).
 #include "common/config.hpp"
 #include "embedded_python.hpp"
 
@@ -87,7 +87,7 @@ class PythonEnv : public sdk::Simulator {
 
   void reset(const double *params, uint64_t seed, double *obs) override {
     params_.assign(params, params + desc_.params.size());
-    bridge::with_python("reset", MFAL_ERR_NUMERICAL, [&] {
+    bridge::with_python("reset", MFAL_ERR_INTERNAL, [&] {
       py::dict options = reset_options_.attr("copy")();
       for (size_t i = 0; i < bindings_.size(); ++i) {
         if (bindings_[i].as_option)
@@ -108,7 +108,7 @@ class PythonEnv : public sdk::Simulator {
 
   sdk::StepOutcome step(const double *action, double *obs) override {
     sdk::StepOutcome outcome;
-    bridge::with_python("step", MFAL_ERR_NUMERICAL, [&] {
+    bridge::with_python("step", MFAL_ERR_INTERNAL, [&] {
       py::object a;
       if (desc_.layout.discrete) {
         a = py::int_(static_cast<long long>(action[0]));
@@ -140,7 +140,7 @@ class PythonEnv : public sdk::Simulator {
         case SignalSource::Kind::Param: out[i] = params_[s.index]; break;
         case SignalSource::Kind::Reward: out[i] = reward_; break;
         case SignalSource::Kind::Info:
-          out[i] = bridge::with_python("signals", MFAL_ERR_NUMERICAL, [&] {
+          out[i] = bridge::with_python("signals", MFAL_ERR_INTERNAL, [&] {
             const py::dict info = info_.cast<py::dict>();
             if (!info.contains(s.key))
               throw sdk::NumericalError("signals: the env's info has no '" + s.key + "' (signal '" +
