@@ -310,7 +310,7 @@ def main(argv=None):
     p.add_argument("--out", required=True, help="policy file to write")
     p.add_argument("--preset", choices=sorted(PRESETS))
     p.add_argument("--layers", help="comma-separated module names forming the network, in order")
-    p.add_argument("--activation", choices=["tanh", "relu", "linear"], help="activation of the hidden layers")
+    p.add_argument("--activation", choices=["tanh", "relu", "sigmoid", "linear"], help="activation of the hidden layers")
     p.add_argument("--head", help="discrete, continuous (= clip), squash or clip")
     p.add_argument("--bounding", choices=["squash", "clip"], help="continuous head bounding")
     p.add_argument("--low", help="continuous action lower bounds, comma-separated")
