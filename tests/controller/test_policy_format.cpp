@@ -186,7 +186,7 @@ TEST(PolicyFormat, OtherErrorsNameThePointer) {
     const char *message;
   } cases[] = {
       {"/version", 2, "/version: unsupported version 2"},
-      {"/layers/0/activation", "sigmoid", "/layers/0/activation: unknown activation \"sigmoid\""},
+      {"/layers/0/activation", "softplus", "/layers/0/activation: unknown activation \"softplus\""},
       {"/observation/std/1", 0.0, "/observation/std/1: must be positive"},
       {"/head/bounding", "wrap", "/head/bounding: expected \"squash\" or \"clip\""},
       {"/head/type", "beta", "/head/type: expected \"discrete\" or \"continuous\""},
@@ -264,7 +264,7 @@ TEST(PolicySchema, AgreesWithTheParser) {
     EXPECT_NO_THROW(mlp::parse_policy(doc, file.string()));
   }
   json bad = small_policy({{"type", "discrete"}, {"num_actions", 2}});
-  bad["layers"][0]["activation"] = "sigmoid";
+  bad["layers"][0]["activation"] = "softplus";
   EXPECT_FALSE(schema.accepts(bad));
   bad = small_policy({{"type", "continuous"}});  // no bounding
   EXPECT_FALSE(schema.accepts(bad));
