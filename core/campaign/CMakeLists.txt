@@ -8,6 +8,8 @@ add_library(mfal_campaign STATIC
   model_step.cpp
   tree_surrogate.cpp
   results.cpp
+  efficacy.cpp
+  failure_rates.cpp
   progress.cpp
   runner.cpp
   svg_plot.cpp

@@ -141,6 +141,8 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     const json &b = doc.at("budget");
     c.budget.iterations = b.value("iterations", c.budget.iterations);
     if (b.contains("cost") && !b.at("cost").is_null()) c.budget.cost = b.at("cost").get<double>();
+    if (b.contains("total_cost") && !b.at("total_cost").is_null())
+      c.budget.total_cost = b.at("total_cost").get<double>();
   }
 
   if (!doc.contains("seeds")) {
@@ -208,6 +210,7 @@ json system_json(const Campaign &c) {
           {"distinct_tolerance", c.distinct_tolerance}};
   // Only when given, so the run hashes of campaigns without it stay as they were.
   if (c.confirm_limit) out["confirm_limit"] = *c.confirm_limit;
+  if (c.budget.total_cost) out["budget"]["total_cost"] = *c.budget.total_cost;
   return out;
 }
 

@@ -59,7 +59,8 @@ struct InitialSpec {
 
 struct BudgetSpec {
   int iterations = 30;
-  std::optional<double> cost;
+  std::optional<double> cost;        // initial design + search
+  std::optional<double> total_cost;  // every evaluation, confirmations included
 };
 
 struct Campaign {

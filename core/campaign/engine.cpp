@@ -92,6 +92,18 @@ double Engine::search_cost() const {
   return c;
 }
 
+double Engine::total_cost() const {
+  double c = 0.0;
+  for (const auto &e : evaluations_) c += e.result.cost;
+  return c;
+}
+
+bool Engine::affordable(double cost, bool search) const {
+  constexpr double slack = 1e-12;  // costs are sums of decimals
+  if (search && config_.budget.cost && search_cost() + cost > *config_.budget.cost + slack) return false;
+  return !config_.budget.total_cost || total_cost() + cost <= *config_.budget.total_cost + slack;
+}
+
 int Engine::iterations_done() const {
   int n = 0;
   for (const auto &e : evaluations_) n += e.request.phase == "search";
@@ -122,6 +134,7 @@ std::optional<Request> Engine::next_confirmation() const {
   size_t done = 0;
   for (const auto &e : evaluations_) done += e.request.phase == "confirm";
   if (config_.confirm_limit && done >= *config_.confirm_limit) return std::nullopt;
+  if (!affordable(config_.costs.at(top), false)) return std::nullopt;
   const Evaluation *best = nullptr;
   for (const auto &e : evaluations_) {
     if (e.request.level == top || e.request.phase == "confirm" || !(e.result.robustness < 0.0)) continue;
@@ -166,10 +179,9 @@ std::optional<Request> Engine::ask() {
 
   const int iteration = iterations_done() + 1;
   if (!search_over_ && iteration <= config_.budget.iterations) {
-    const double spent = search_cost();
     const double cheapest = config_.method == "mfbo" ? *std::min_element(config_.costs.begin(), config_.costs.end())
                                                      : config_.costs.back();
-    if (!config_.budget.cost || spent + cheapest <= *config_.budget.cost + 1e-12) {
+    if (affordable(cheapest, true)) {
       Request r;
       r.phase = "search";
       r.iteration = iteration;
@@ -188,8 +200,7 @@ std::optional<Request> Engine::ask() {
         r.fit_time = p.fit_time;
         r.acq_time = p.acq_time;
       }
-      if (!config_.budget.cost || spent + config_.costs.at(r.level) <= *config_.budget.cost + 1e-12)
-        return pending_ = r;
+      if (affordable(config_.costs.at(r.level), true)) return pending_ = r;
     }
     search_over_ = true;  // the cost budget cannot pay for the next evaluation
   }

@@ -12,7 +12,9 @@
 // an uninterrupted run makes. Requests and evaluations are plain data.
 //
 // Order of requests: the initial design (lowest level first); then search
-// iterations until the iteration or cost budget is spent; with confirm
+// iterations until the iteration or cost budget is spent (budget.cost counts
+// the design and the search; budget.total_cost counts every evaluation, and
+// no request — search or confirmation — is made that would exceed it); with confirm
 // "immediately", a top-level confirmation right after each lower-level
 // evaluation with robustness < 0; with confirm "end", after the search,
 // the confirmations of the distinct lower-level counterexamples not yet seen
@@ -98,13 +100,18 @@ class Engine {
 
   const EngineConfig &config() const { return config_; }
   const std::vector<Evaluation> &evaluations() const { return evaluations_; }
-  // Cost of the initial design and the search (what the budget counts).
+  // Cost of the initial design and the search (what budget.cost counts).
   double search_cost() const;
+  // Cost of every evaluation told, confirmations included (what
+  // budget.total_cost counts).
+  double total_cost() const;
   // Number of search iterations told.
   int iterations_done() const;
 
  private:
   std::optional<Request> next_confirmation() const;
+  // Whether the budgets leave room for one more evaluation of `cost`.
+  bool affordable(double cost, bool search) const;
   Observations observations() const;
 
   EngineConfig config_;

@@ -32,6 +32,7 @@ json to_json(const Evaluation &e) {
          {"fit_time", q.fit_time},
          {"acq_time", q.acq_time}};
   if (q.confirms) j["confirms"] = *q.confirms;
+  if (r.region) j["region"] = *r.region;
   return j;
 }
 
@@ -53,6 +54,7 @@ Evaluation evaluation_from_json(const json &j) {
   r.steps = j.at("steps").get<uint64_t>();
   r.cost = j.at("cost").get<double>();
   r.wall_time = j.value("wall_time", 0.0);
+  if (j.contains("region")) r.region = j.at("region").get<int>();
   return e;
 }
 

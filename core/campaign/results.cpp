@@ -1,5 +1,6 @@
 #include "campaign/results.hpp"
 
+#include "campaign/efficacy.hpp"
 #include "campaign/stats.hpp"
 #include "common/errors.hpp"
 #include "config/json_file.hpp"
@@ -167,6 +168,7 @@ json run_summary(const RunRecord &run, const CampaignRecord &rec) {
           {"cost", total},
           {"confirmation", {{"evaluations", confirm_evals}, {"cost", confirm_cost}}},
           {"min_top_robustness", std::isfinite(min_top) ? json(min_top) : json()},
+          {"efficacy", to_json(run_efficacy(run, rec))},
           {"time", {{"simulation", sim}, {"fitting", fit}, {"acquisition", acq}}}};
 }
 
@@ -183,6 +185,9 @@ json campaign_summary(const CampaignRecord &rec) {
   json methods = json::array();
   for (const auto &label : order) {
     const auto &ss = by_label[label];
+    std::vector<RunEfficacy> efficacy;
+    for (const auto &r : rec.runs)
+      if (r.label == label) efficacy.push_back(run_efficacy(r, rec));
     auto field = [&](const std::function<double(const json &)> &get) {
       std::vector<double> v;
       for (const auto &s : ss)
@@ -202,13 +207,17 @@ json campaign_summary(const CampaignRecord &rec) {
          {"min_top_robustness", field([](const json &s) {
             return s.at("min_top_robustness").is_null() ? std::numeric_limits<double>::quiet_NaN()
                                                         : s.at("min_top_robustness").get<double>();
-          })}});
+          })},
+         {"efficacy", method_efficacy(efficacy)}});
   }
   return {{"campaign", rec.campaign.name},
           {"experiment", rec.campaign.experiment},
           {"counts",
            {{"paper_count", "evaluations of the initial design and search, on any level, with robustness < 0 (the paper's count)"},
-            {"confirmed", "distinct top-level counterexamples (top-level robustness < 0, from the search or a confirmation)"}}},
+            {"confirmed", "distinct top-level counterexamples (top-level robustness < 0, from the search or a confirmation)"},
+            {"efficacy", "per total cost (confirmation runs included): cost to the first confirmed counterexample, "
+                         "distinct confirmed per unit cost, failure regions found (core/campaign/efficacy.hpp); "
+                         "over seeds mean and 95 % Student-t half-width (ci95), Kaplan-Meier median cost to the first"}}},
           {"system", to_json(rec.system)},
           {"methods", methods},
           {"runs", runs}};
@@ -310,6 +319,7 @@ static json counterexamples_json(const CampaignRecord &rec, const std::filesyste
         j["confirmation"] = {{"evaluation", *c.confirmation}, {"robustness", *c.top_robustness}};
       }
       if (c.duplicate_of) j["duplicate_of"] = {{"evaluation", *c.duplicate_of}};
+      if (const auto &region = r.evaluations.at(c.index).result.region) j["region"] = *region;
       list.push_back(j);
     }
   return {{"counts",

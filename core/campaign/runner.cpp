@@ -1,5 +1,6 @@
 #include "campaign/runner.hpp"
 
+#include "campaign/efficacy.hpp"
 #include "campaign/engine.hpp"
 #include "campaign/journal.hpp"
 #include "campaign/model_step.hpp"
@@ -363,6 +364,8 @@ std::string suite_table(const std::vector<CampaignRecord> &records) {
   os << "mean ± std over seeds. paper count: evaluations with robustness < 0 on any level (the paper's count);\n"
         "confirmed: distinct top-level counterexamples; top evals, saved and cost: initial design + search;\n"
         "confirm cost: the top-level confirmation runs of lower-level counterexamples.\n";
+  // Campaigns with a total-cost budget: the equal-spend efficacy figures.
+  if (const std::string e = efficacy_table(records); !e.empty()) os << "\n" << e;
   return os.str();
 }
 

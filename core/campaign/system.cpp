@@ -188,6 +188,9 @@ EvalResult System::evaluate(const std::vector<double> &x, uint32_t level, uint64
   out.predicates = r.predicates;
   out.steps = steps;
   out.cost = lv.cost;
+  const auto region = std::find(desc.signal_names.begin(), desc.signal_names.end(), "region");
+  if (region != desc.signal_names.end())
+    out.region = static_cast<int>(std::lround(rows[rows.size() - num_signals + static_cast<size_t>(region - desc.signal_names.begin())]));
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -43,6 +43,9 @@ struct EvalResult {
   uint64_t steps = 0;
   double cost = 0.0;
   double wall_time = 0.0;  // seconds
+  // The simulator's `region` signal at the episode's last step, when it has
+  // one: the known failure region of the point (analytic benchmarks).
+  std::optional<int> region;
 };
 
 // One episode as `mfal simulate --out` writes it.
