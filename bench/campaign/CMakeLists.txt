@@ -4,3 +4,9 @@
 # journals of a results (or suite) folder.
 add_executable(campaign_timing campaign_timing.cpp)
 target_link_libraries(campaign_timing PRIVATE mfal_campaign)
+
+# failure_rates CAMPAIGN [SAMPLES] [SEED]: failure fraction per level and the
+# lower levels' spurious / missed counterexamples (failure_rates.sh runs it
+# over campaigns/efficacy).
+add_executable(failure_rates failure_rates_main.cpp)
+target_link_libraries(failure_rates PRIVATE mfal_campaign)

@@ -1,5 +1,7 @@
 #include "campaign/report.hpp"
 
+#include "campaign/efficacy.hpp"
+
 #include "campaign/stats.hpp"
 #include "campaign/svg_plot.hpp"
 #include "common/errors.hpp"
@@ -120,6 +122,19 @@ std::vector<double> count_by_iteration(const RunRecord &r, int iterations) {
     for (int k = e.request.phase == "initial" ? 0 : e.request.iteration; k <= iterations; ++k) out[static_cast<size_t>(k)] += 1;
   }
   // Past the last iteration a run that stopped early (cost budget) keeps its count.
+  return out;
+}
+
+// Distinct confirmed counterexamples within each grid cost (a run that ended
+// earlier keeps its final count).
+std::vector<double> confirmed_by_cost(const RunEfficacy &e, const std::vector<double> &grid) {
+  std::vector<double> out;
+  size_t k = 0;
+  double count = 0;
+  for (double c : grid) {
+    while (k < e.curve_cost.size() && e.curve_cost[k] <= c + 1e-12) count = e.curve_confirmed[k++];
+    out.push_back(count);
+  }
   return out;
 }
 
@@ -259,6 +274,77 @@ std::string worst_section(const json &w) {
   return os.str();
 }
 
+std::string ci_html(const json &j, int prec) {
+  if (j.at("mean").is_null()) return "-";
+  std::string s = fmt(j.at("mean").get<double>(), prec);
+  if (!j.at("ci95").is_null()) s += " &#177; " + fmt(j.at("ci95").get<double>(), prec);
+  return s;
+}
+
+// Real failures per total cost, per method (core/campaign/efficacy.hpp).
+std::string efficacy_html(const std::vector<Group> &groups) {
+  std::ostringstream os;
+  os << "<h3>Real failures per total cost</h3>\n<table>\n<tr><th class=\"l\">method</th><th>total cost</th>"
+        "<th>found in</th><th>median cost to 1st confirmed</th><th>distinct confirmed</th>"
+        "<th>confirmed / cost</th><th>regions found</th></tr>\n";
+  bool exact = false;
+  for (const auto &g : groups) {
+    std::vector<RunEfficacy> runs;
+    for (const RunRecord *r : g.runs) {
+      runs.push_back(run_efficacy(*r, *g.record));
+      exact = exact || runs.back().regions_exact;
+    }
+    const json e = method_efficacy(runs);
+    const json &f = e.at("first_confirmed");
+    os << "<tr><td class=\"l\"><span class=\"swatch\" style=\"background:" << g.colour << "\"></span>"
+       << xml_escape(g.label) << "</td><td>" << ci_html(e.at("total_cost"), 1) << "</td><td>" << f.at("found").get<size_t>()
+       << " of " << f.at("runs").get<size_t>() << "</td><td>"
+       << (f.at("median_cost").is_null() ? std::string("not reached") : fmt(f.at("median_cost").get<double>(), 1))
+       << "</td><td>" << ci_html(e.at("confirmed"), 1) << "</td><td>" << ci_html(e.at("confirmed_per_cost"), 4)
+       << "</td><td>" << ci_html(e.at("regions_found"), 2) << "</td></tr>\n";
+  }
+  os << "</table>\n<p class=\"note\">mean &#177; 95 % confidence interval (Student t) over seeds; total cost "
+        "includes the confirmation runs. <b>found in</b>: runs with a confirmed (top-level) counterexample; the median "
+        "cost to the first one is Kaplan&#8211;Meier's (runs without one censored at their total cost). "
+        "<b>regions</b>: "
+     << (exact ? "the benchmark's known failure regions (exact)"
+               : "clusters of confirmed counterexamples (single linkage, 10 % of each parameter's range)")
+     << ".</p>\n";
+  return os.str();
+}
+
+// Where the failures are: the confirmed counterexamples of every run (the
+// first 40), with what `mfal replay` needs to show one again.
+std::string counterexample_table(const std::vector<const ReportInput *> &inputs) {
+  const CampaignRecord &first = inputs.front()->record;
+  std::ostringstream os;
+  os << "<h3>Confirmed counterexamples</h3>\n<table>\n<tr><th class=\"l\">campaign</th><th class=\"l\">method</th>"
+        "<th>seed</th>";
+  for (const auto &p : first.system.param_names) os << "<th>" << xml_escape(p) << "</th>";
+  os << "<th>level</th><th>robustness</th><th>top-level robustness</th><th class=\"l\">status</th>"
+        "<th class=\"l\">replay</th></tr>\n";
+  size_t shown = 0, total = 0;
+  for (const ReportInput *in : inputs) {
+    size_t id = 0;  // the counterexample's id in counterexamples.json
+    for (const auto &r : in->record.runs)
+      for (const auto &c : counterexamples(r, in->record)) {
+        const size_t this_id = id++;
+        if (!c.distinct_top) continue;
+        if (++total > 40) continue;
+        ++shown;
+        os << "<tr><td class=\"l\">" << xml_escape(in->record.campaign.name) << "</td><td class=\"l\">"
+           << xml_escape(r.label) << "</td><td>" << r.seed << "</td>";
+        for (double v : c.x) os << "<td>" << fmt(v, 4) << "</td>";
+        os << "<td>" << c.level << "</td><td>" << fmt(c.robustness, 4) << "</td><td>"
+           << (c.top_robustness ? fmt(*c.top_robustness, 4) : "-") << "</td><td class=\"l\">" << c.status
+           << "</td><td class=\"l\"><code>mfal replay DIR --counterexample " << this_id << "</code></td></tr>\n";
+      }
+  }
+  os << "</table>\n<p class=\"note\">" << shown << " of " << total
+     << " distinct confirmed counterexamples; DIR is the campaign's results folder.</p>\n";
+  return total ? os.str() : std::string();
+}
+
 std::string experiment_section(const std::string &experiment, const std::vector<const ReportInput *> &inputs) {
   std::vector<Group> groups;
   for (const ReportInput *in : inputs)
@@ -324,6 +410,8 @@ std::string experiment_section(const std::string &experiment, const std::vector<
         "and search, any level) with robustness &lt; 0, as the paper counts; <b>confirmed</b>: distinct top-level "
         "counterexamples (found on the top level or confirmed there).</p>\n";
 
+  os << efficacy_html(groups) << counterexample_table(inputs);
+
   // Charts.
   int iterations = 0;
   double max_cost = 0;
@@ -337,13 +425,16 @@ std::string experiment_section(const std::string &experiment, const std::vector<
   LineChart by_it("Counterexamples found (paper count)", "search iteration (0 = after the initial design)",
                   "counterexamples", 520, 300);
   LineChart by_c("Counterexamples found vs cost", "cost spent (confirmations included)", "counterexamples", 520, 300);
+  LineChart conf_c("Distinct confirmed counterexamples vs total cost", "total cost (confirmations included)",
+                   "distinct confirmed", 520, 300);
+  conf_c.include_y(0);
   LineChart rho_c("Minimum top-level robustness vs cost", "cost spent (confirmations included)", "min robustness", 520,
                   300);
   by_it.include_y(0);
   by_c.include_y(0);
   rho_c.add_rule({0.0, "falsified below", "#6b7280"});
   for (const auto &g : groups) {
-    std::vector<std::vector<double>> it_runs, c_runs, rho_runs;
+    std::vector<std::vector<double>> it_runs, c_runs, rho_runs, conf_runs;
     const uint32_t top = static_cast<uint32_t>(g.record->system.costs.size() - 1);
     for (const RunRecord *r : g.runs) {
       it_runs.push_back(count_by_iteration(*r, iterations));
@@ -351,13 +442,15 @@ std::string experiment_section(const std::string &experiment, const std::vector<
       by_cost(*r, top, cost_grid, cnt, rho);
       c_runs.push_back(cnt);
       rho_runs.push_back(rho);
+      conf_runs.push_back(confirmed_by_cost(run_efficacy(*r, *g.record), cost_grid));
     }
     by_it.add(series(g.label, g.colour, curve(it_grid, it_runs), true, true));
     by_c.add(series(g.label, g.colour, curve(cost_grid, c_runs), true, true));
     rho_c.add(series(g.label, g.colour, curve(cost_grid, rho_runs), true, true));
+    conf_c.add(series(g.label, g.colour, curve(cost_grid, conf_runs), true, true));
   }
   os << "<h3>Progress (mean line, &#177; 1 std band over seeds)</h3>\n<div class=\"grid\">\n"
-     << by_it.svg() << by_c.svg() << rho_c.svg() << "</div>\n";
+     << by_it.svg() << by_c.svg() << conf_c.svg() << rho_c.svg() << "</div>\n";
   bool strips = false;
   for (const auto &g : groups)
     if (g.method == "mfbo" && g.record->system.simulators.size() > 1) {

@@ -19,4 +19,7 @@ mfal_add_plugin(stl
     spec-cartpole.plugin.json
     spec-mountaincar.plugin.json
     spec-lunarlander.plugin.json
+    spec-cartpole-code.plugin.json
+    spec-mountaincar-code.plugin.json
+    spec-lunarlander-code.plugin.json
   LINK mfal_stl nlohmann_json::nlohmann_json)

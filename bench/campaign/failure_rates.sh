@@ -1,0 +1,13 @@
+#!/bin/sh
+# failure_rates.sh BUILD_DIR [SAMPLES]: the failure fraction per level (95 %
+# Wilson interval) and each lower level's spurious / missed counterexamples
+# for every campaign of campaigns/efficacy, over SAMPLES (default 2000)
+# uniform points of its box (seed 0). These are the figures of
+# campaigns/efficacy/README.md.
+set -eu
+build=${1:?usage: failure_rates.sh BUILD_DIR [SAMPLES]}
+samples=${2:-2000}
+root=$(cd "$(dirname "$0")/../.." && pwd)
+for c in "$root"/campaigns/efficacy/*.json; do
+  MFAL_PLUGIN_PATH="$build/plugins" "$build/bench/campaign/failure_rates" "$c" "$samples" 0
+done
