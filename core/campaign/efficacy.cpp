@@ -61,7 +61,7 @@ RunEfficacy run_efficacy(const RunRecord &run, const CampaignRecord &rec) {
   bool all_have_region = true;
   for (const auto &e : run.evaluations) {
     out.total_cost += e.result.cost;
-    if (e.request.level == top && e.result.robustness < 0.0) {
+    if (e.request.level == top && is_counterexample(e.result, rec.campaign.evaluation.on_failure)) {
       bool fresh = true;
       for (const auto &p : distinct) fresh = fresh && !same_point(p, e.request.x, cfg);
       if (fresh) {
