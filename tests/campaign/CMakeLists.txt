@@ -22,4 +22,5 @@ mfal_add_test(test_campaign_default CLI
 mfal_add_test(test_campaign_code_specs
   SOURCES test_code_specs.cpp helpers.cpp
   LINK mfal_campaign Boost::headers
-  DEPENDS mfal_plugin_stl mfal_plugin_cartpole mfal_plugin_mountaincar mfal_plugin_lunarlander mfal_plugin_mlp)
+  DEPENDS mfal_plugin_stl mfal_plugin_cartpole mfal_plugin_mountaincar mfal_plugin_lunarlander mfal_plugin_mlp
+          mfal_plugin_benchmarks)

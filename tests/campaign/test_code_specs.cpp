@@ -1,6 +1,9 @@
 // The specifications as the authors' code computes them (spec-*-code), on
 // the real systems: how they combine their predicates, and where they
-// differ from the paper's text (spec-*).
+// differ from the paper's text (spec-*); and the documented failure
+// fractions (campaigns/efficacy/README.md) on independent samples.
+#include "campaign/failure_rates.hpp"
+#include "campaign/stats.hpp"
 #include "campaign/system.hpp"
 #include "helpers.hpp"
 
@@ -8,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace mfal::campaign {
 namespace {
@@ -43,8 +47,10 @@ TEST(CodeSpecs, CartpoleIsTheDisjunctionOfTheThreeAlways) {
 TEST(CodeSpecs, MountaincarStaysOrReachesTheGoal) {
   System code = system_for("mountaincar", "policy-mountaincar", "spec-mountaincar-code");
   const EvalResult r = code.evaluate(point(code, {}), 0, 0);
-  ASSERT_EQ(r.predicates.size(), 3u);  // always in region, always |v|, eventually goal
-  EXPECT_EQ(r.robustness, std::max(std::min(r.predicates[0], r.predicates[1]), r.predicates[2]));
+  // always position >= -0.6, always position <= -0.4 (`always` splits the
+  // conjunction), always |v| <= 0.02, eventually goal.
+  ASSERT_EQ(r.predicates.size(), 4u);
+  EXPECT_EQ(r.robustness, std::max(std::min({r.predicates[0], r.predicates[1], r.predicates[2]}), r.predicates[3]));
   EXPECT_GT(r.robustness, 0.0);  // the shipped policy reaches the goal at the defaults
 }
 
@@ -58,6 +64,54 @@ TEST(CodeSpecs, LunarlanderReadsTheLastStepOfTheEpisode) {
   const double expected = std::min({0.1 - std::abs(at("x")), M_PI / 4 - std::abs(at("angle")), 0.2 - std::abs(at("angular_velocity"))});
   EXPECT_NEAR(r.robustness, expected, 1e-12);
   EXPECT_GT(trace.signals.size(), 2u);  // a whole episode, not the code's first step
+}
+
+System benchmark(const std::string &problem) {
+  const nlohmann::json doc = {{"system", {{"levels", {problem + "-low", problem + "-high"}},
+                                          {"specification", {{"formula", "always (y >= 0)"}}}}}};
+  return System(parse_campaign(doc, problem + ".json"), test::registry());
+}
+
+// The documented fraction lies in the 95 % Wilson interval of a fresh
+// sample (another seed, so not the sample that produced the figure).
+void expect_documented(System &system, double documented_top, size_t samples, uint64_t seed) {
+  const FailureRates r = measure_failure_rates(system, samples, seed);
+  const Interval ci = wilson95(r.levels.back().failures, r.samples);
+  EXPECT_LE(ci.lo, documented_top) << system.simulator_id(system.top_level());
+  EXPECT_GE(ci.hi, documented_top) << system.simulator_id(system.top_level());
+}
+
+TEST(FailureRates, CartpoleCodeSpecFailsOnAboutFivePercent) {
+  System s = system_for("cartpole", "policy-cartpole", "spec-cartpole-code");
+  expect_documented(s, 0.053, 400, 7);
+}
+
+// The analytic benchmarks' Monte Carlo figures against a dense reference:
+// the failure fraction of a 800 x 800 grid of cell centres (0.4971 and
+// 0.2710) lies in the interval of the 2,000 documented samples, and those
+// samples give exactly the documented counts.
+TEST(FailureRates, AnalyticBenchmarksAgreeWithTheGrid) {
+  for (auto [problem, grid, low, top, spurious, missed] :
+       {std::tuple{"four-branch", 0.4971, 889u, 988u, 19u, 118u}, std::tuple{"multimodal", 0.2710, 757u, 549u, 255u, 47u}}) {
+    System s = benchmark(problem);
+    const FailureRates r = measure_failure_rates(s, 2000, 0);
+    EXPECT_EQ(r.levels[0].failures, low) << problem;
+    EXPECT_EQ(r.levels[1].failures, top) << problem;
+    EXPECT_EQ(r.levels[0].spurious, spurious) << problem;
+    EXPECT_EQ(r.levels[0].missed, missed) << problem;
+    const Interval ci = wilson95(r.levels[1].failures, r.samples);
+    EXPECT_LE(ci.lo, grid) << problem;
+    EXPECT_GE(ci.hi, grid) << problem;
+  }
+}
+
+TEST(FailureRates, WilsonInterval) {
+  // Wilson (1927) for 106 of 2000: [0.04401, 0.06370] (by hand).
+  const Interval ci = wilson95(106, 2000);
+  EXPECT_NEAR(ci.lo, 0.044010, 1e-5);
+  EXPECT_NEAR(ci.hi, 0.063703, 1e-5);
+  EXPECT_EQ(wilson95(0, 50).lo, 0.0);
+  EXPECT_GT(wilson95(0, 50).hi, 0.0);
 }
 
 }  // namespace
