@@ -1,6 +1,6 @@
 # Install rules shared by the whole tree: the SDK as a CMake package
 # (find_package(mfal) gives mfal::sdk and mfal_configure_plugin), and the
-# schemas the binary reads at run time. The mfal binary and the bundled
+# schemas the binary reads at run time, and the policy converter. The mfal binary and the bundled
 # plugins install themselves (tools/mfal, mfal_add_plugin).
 include(CMakePackageConfigHelpers)
 
@@ -32,3 +32,7 @@ install(FILES
 
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/schemas/" DESTINATION "${MFAL_INSTALL_DATA_DIR}/schemas"
   COMPONENT mfal_runtime FILES_MATCHING PATTERN "*.json")
+
+# The PyTorch / Stable-Baselines3 policy converter (plugins/controllers/mlp/README.md).
+install(PROGRAMS "${PROJECT_SOURCE_DIR}/tools/convert_policy.py" DESTINATION "${MFAL_INSTALL_DATA_DIR}/tools"
+  COMPONENT mfal_runtime)

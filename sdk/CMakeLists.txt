@@ -1,4 +1,5 @@
-# The SDK: C99 headers of the plugin ABI and the header-only C++ helper.
+# The SDK: C99 headers of the plugin ABI, the header-only C helper (mfal/c/)
+# and the header-only C++ helper.
 # A third party's plugin needs this target and nothing else.
 add_library(mfal_sdk INTERFACE)
 add_library(mfal::sdk ALIAS mfal_sdk)

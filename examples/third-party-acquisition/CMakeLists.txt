@@ -5,6 +5,11 @@
 cmake_minimum_required(VERSION 3.25)
 project(third_party_acquisition LANGUAGES CXX)
 
+# Optimised unless the user asks otherwise.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
 find_package(mfal 0.1 REQUIRED)
 
 add_library(probability_of_improvement MODULE probability_of_improvement.cpp)

@@ -39,3 +39,20 @@ set_tests_properties(foundation.install.install PROPERTIES FIXTURES_SETUP mfal_i
 set_tests_properties(foundation.install.example PROPERTIES FIXTURES_REQUIRED mfal_installed FIXTURES_SETUP mfal_example)
 set_tests_properties(foundation.install.check foundation.install.list PROPERTIES
   FIXTURES_REQUIRED "mfal_installed;mfal_example")
+
+# The pure-C example, built with strict C99 warnings against the install and
+# checked against a Python integration (python3 is on the test install line;
+# a build without it, e.g. the quick start, leaves this one test out).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME foundation.install.c_example
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-test/prefix
+    -DEXAMPLE_SRC=${PROJECT_SOURCE_DIR}/examples/c-simulator
+    -DEXAMPLE_BUILD=${CMAKE_CURRENT_BINARY_DIR}/install-test/c-example
+    -DPYTHON=${Python3_EXECUTABLE} -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/pendulum_reference.py
+    -DSTEP=c_example -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+  set_tests_properties(foundation.install.c_example PROPERTIES
+  LABELS "foundation;install" TIMEOUT 300 FIXTURES_REQUIRED mfal_installed)
+else()
+  message(STATUS "python3 not found: foundation.install.c_example left out")
+endif()

@@ -6,6 +6,10 @@
 #                 example plugin exports only its entry symbol
 #   STEP=list     the installed mfal lists the installed bundled plugins (all
 #                 four kinds) with no MFAL_PLUGIN_PATH, and the example with it
+#   STEP=c_example  build examples/c-simulator (pure C99, strict warnings as
+#                 errors) against PREFIX, check both manifests, evaluate it
+#                 against an independent Python integration (REFERENCE) and
+#                 run its campaign
 cmake_minimum_required(VERSION 3.25)
 
 function(run)
@@ -30,6 +34,7 @@ if(STEP STREQUAL "install")
   file(REMOVE_RECURSE "${PREFIX}")
   run("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}")
   foreach(f bin/mfal include/mfal/base.h include/mfal/plugin.hpp include/mfal/cpp/simulator.hpp
+          include/mfal/c/plugin.h include/mfal/c/config.h share/mfal/tools/convert_policy.py
           share/mfal/schemas/plugin-manifest.schema.json share/mfal/schemas/campaign.schema.json)
     if(NOT EXISTS "${PREFIX}/${f}")
       message(FATAL_ERROR "not installed: ${PREFIX}/${f}")
@@ -97,6 +102,49 @@ elseif(STEP STREQUAL "list")
   endif()
   run("${CMAKE_COMMAND}" -E env "MFAL_PLUGIN_PATH=${EXAMPLE_BUILD}" "${mfal}" plugins list)
   expect_contains("${out}" "spring ")
+elseif(STEP STREQUAL "c_example")
+  file(REMOVE_RECURSE "${EXAMPLE_BUILD}")
+  run("${CMAKE_COMMAND}" -S "${EXAMPLE_SRC}" -B "${EXAMPLE_BUILD}" "-DCMAKE_PREFIX_PATH=${PREFIX}"
+      -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF "-DCMAKE_C_FLAGS=-std=c99 -Wall -Wextra -pedantic -Werror")
+  # No build type given: the example defaults itself to Release.
+  file(STRINGS "${EXAMPLE_BUILD}/CMakeCache.txt" build_type REGEX "^CMAKE_BUILD_TYPE:")
+  expect_contains("${build_type}" "=Release")
+  run("${CMAKE_COMMAND}" --build "${EXAMPLE_BUILD}")
+  foreach(level low high)
+    run("${CMAKE_COMMAND}" -E env --unset=MFAL_PLUGIN_PATH "${mfal}" plugins check
+        "${EXAMPLE_BUILD}/pendulum-${level}.plugin.json")
+    expect_contains("${out}" "parameters  2: theta0 in [-1, 1] (default 0.5), damping in [0, 0.5] (default 0.1)")
+    expect_contains("${out}" "'pendulum-${level}' passed every check")
+    expect_contains("${out}" "episode     deterministic: 100 steps")
+  endforeach()
+  # The low level's one semi-implicit Euler step of 0.05 s from theta = 0.5,
+  # omega = 0 (default damping 0.1): omega = -0.05 * 9.81 sin(0.5) = -0.235158,
+  # theta = 0.5 + 0.05 omega = 0.488242.
+  run("${mfal}" plugins check "${EXAMPLE_BUILD}/pendulum-low.plugin.json")
+  expect_contains("${out}" "observation [0.488242, -0.235158]")
+  set(env "${CMAKE_COMMAND}" -E env "MFAL_PLUGIN_PATH=${EXAMPLE_BUILD}")
+  foreach(case "1;0;1;20" "0.3;0.5;0;1" "-0.9;0.05;1;20")
+    list(GET case 0 theta0)
+    list(GET case 1 damping)
+    list(GET case 2 level)
+    list(GET case 3 substeps)
+    run(${env} "${mfal}" evaluate "${EXAMPLE_SRC}/campaign.json" --level ${level}
+        --param theta0=${theta0} --param damping=${damping})
+    string(JSON rho GET "${out}" robustness)
+    run("${PYTHON}" "${REFERENCE}" ${theta0} ${damping} ${substeps})
+    string(STRIP "${out}" expected)
+    # CMake cannot compare floats: Python does, to 1e-12 relative.
+    execute_process(COMMAND "${PYTHON}" -c
+      "import sys; a, b = map(float, sys.argv[1:]); sys.exit(abs(a - b) > 1e-12 * max(1.0, abs(b)))"
+      "${rho}" "${expected}" RESULT_VARIABLE same)
+    if(NOT same EQUAL 0)
+      message(FATAL_ERROR "pendulum (${case}): mfal says ${rho}, the Python reference ${expected}")
+    endif()
+  endforeach()
+  file(REMOVE_RECURSE "${EXAMPLE_BUILD}/results")
+  run(${env} "${mfal}" run "${EXAMPLE_SRC}/campaign.json" --out "${EXAMPLE_BUILD}/results" --quiet)
+  file(READ "${EXAMPLE_BUILD}/results/summary.json" summary)
+  expect_contains("${summary}" "pendulum-high")
 else()
   message(FATAL_ERROR "unknown STEP '${STEP}'")
 endif()

@@ -2,7 +2,8 @@
 # -Werror: each header on its own (object libraries) and all together in
 # programs that exercise them; ctest runs the programs.
 set(strict -Wall -Wextra -pedantic -Werror)
-set(c_headers base.h layout.h simulator.h controller.h specification.h model.h acquisition.h mfal.h)
+set(c_headers base.h layout.h simulator.h controller.h specification.h model.h acquisition.h mfal.h
+  c/config.h c/plugin.h)
 set(cxx_headers plugin.hpp cpp/acquisition.hpp cpp/context.hpp cpp/controller.hpp cpp/errors.hpp cpp/layout.hpp
   cpp/model_view.hpp cpp/simulator.hpp cpp/specification.hpp)
 
@@ -46,4 +47,11 @@ foreach(std 17 20)
   add_dependencies(foundation_sdk_cxx${std} foundation_sdk_alone_cxx17)
   add_test(NAME foundation.sdk.cxx${std} COMMAND foundation_sdk_cxx${std})
 endforeach()
-set_tests_properties(foundation.sdk.c99 foundation.sdk.cxx17 foundation.sdk.cxx20 PROPERTIES LABELS foundation)
+# The C helper's config reader, strict C99.
+add_executable(foundation_sdk_c_config sdk_c_config.c)
+target_link_libraries(foundation_sdk_c_config PRIVATE mfal::sdk)
+set_target_properties(foundation_sdk_c_config PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(foundation_sdk_c_config PRIVATE ${strict})
+add_test(NAME foundation.sdk.c_config COMMAND foundation_sdk_c_config)
+
+set_tests_properties(foundation.sdk.c_config foundation.sdk.c99 foundation.sdk.cxx17 foundation.sdk.cxx20 PROPERTIES LABELS foundation)
