@@ -2,6 +2,9 @@
 # (owner: campaign).
 add_library(mfal_campaign STATIC
   campaign.cpp
+  check.cpp
+  formula_error.cpp
+  plugin_folders.cpp
   system.cpp
   journal.cpp
   engine.cpp

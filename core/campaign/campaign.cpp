@@ -5,6 +5,8 @@
 #include "config/json_file.hpp"
 #include "config/schemas.hpp"
 
+#include <algorithm>
+#include <fstream>
 #include <set>
 
 namespace mfal::campaign {
@@ -44,10 +46,32 @@ MethodSpec parse_method(const json &v) {
   return m;
 }
 
+// The names of /space/params in the order the file writes them
+// (nlohmann::json sorts keys; the order is the user's, so results keep it).
+std::vector<std::string> written_param_order(const std::filesystem::path &file) {
+  std::ifstream in(file);
+  const auto doc = nlohmann::ordered_json::parse(in, nullptr, /*allow_exceptions=*/false);
+  std::vector<std::string> names;
+  if (doc.is_object() && doc.contains("space") && doc.at("space").is_object() && doc.at("space").contains("params") &&
+      doc.at("space").at("params").is_object())
+    for (const auto &item : doc.at("space").at("params").items()) names.push_back(item.key());
+  return names;
+}
+
 }  // namespace
 
 Campaign load_campaign(const std::filesystem::path &file) {
-  return parse_campaign(config::load_json_file(file), file);
+  Campaign c = parse_campaign(config::load_json_file(file), file);
+  order_params(c, written_param_order(file));
+  return c;
+}
+
+void order_params(Campaign &c, const std::vector<std::string> &order) {
+  auto rank = [&](const ParamSpec &p) {
+    return static_cast<size_t>(std::find(order.begin(), order.end(), p.name) - order.begin());
+  };
+  std::stable_sort(c.params.begin(), c.params.end(),
+                   [&](const ParamSpec &a, const ParamSpec &b) { return rank(a) < rank(b); });
 }
 
 Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
@@ -100,7 +124,10 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
   if (doc.contains("method") && doc.contains("methods"))
     fail(file, "/methods", "give either 'method' or 'methods', not both");
   if (doc.contains("methods")) {
-    for (const json &m : doc.at("methods")) c.methods.push_back(parse_method(m));
+    for (const json &m : doc.at("methods")) {
+      c.methods.push_back(parse_method(m));
+      c.methods.back().pointer = "/methods/" + std::to_string(c.methods.size() - 1);
+    }
   } else {
     c.methods.push_back(parse_method(doc.value("method", json::object())));
   }
@@ -160,6 +187,10 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     c.confirm_limit = doc.at("confirm_limit").get<size_t>();
   c.output = doc.contains("output") ? std::filesystem::path(doc.at("output").get<std::string>())
                                     : std::filesystem::path("results") / c.name;
+  if (doc.contains("plugins"))
+    for (const json &folder : doc.at("plugins"))
+      c.plugin_folders.push_back(
+          std::filesystem::absolute(file.parent_path() / folder.get<std::string>()).lexically_normal());
   return c;
 }
 

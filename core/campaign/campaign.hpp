@@ -42,6 +42,7 @@ struct MethodSpec {
   std::string acquisition = "entropy-search";
   nlohmann::json acquisition_config = nlohmann::json::object();
   OptimizerSpec optimizer;
+  std::string pointer = "/method";  // where it is in the campaign file ("/methods/N")
 };
 
 struct ModelSpec {
@@ -81,6 +82,7 @@ struct Campaign {
   double distinct_tolerance = 0.01;
   std::optional<size_t> confirm_limit;  // confirmation runs per run; none = no limit
   std::filesystem::path output;
+  std::vector<std::filesystem::path> plugin_folders;  // "plugins", made absolute against the file's folder
 
   uint32_t num_levels() const { return static_cast<uint32_t>(levels.size()); }
 };
@@ -89,8 +91,12 @@ struct Campaign {
 // defaults. Throws mfal::InputError naming the file and the JSON pointer.
 Campaign load_campaign(const std::filesystem::path &file);
 // The same for a document already in memory; `file` is for messages and the
-// default name.
+// default name. A json object does not keep its keys' order: the searched
+// parameters come sorted by name until order_params puts them in the order
+// the user wrote (load_campaign does, from the file).
 Campaign parse_campaign(const nlohmann::json &doc, const std::filesystem::path &file);
+// Puts c.params in `order` (names not in it keep their place at the end).
+void order_params(Campaign &c, const std::vector<std::string> &order);
 
 // The campaign with every default written out (what summary.json records).
 nlohmann::json to_json(const Campaign &c);

@@ -106,7 +106,13 @@ class BoProposer final : public Proposer {
     o.num_candidates = static_cast<size_t>(optimizer_.candidates);
     o.num_starts = static_cast<size_t>(optimizer_.starts);
     o.max_evaluations = static_cast<size_t>(optimizer_.max_evals);
-    const auto next = acquisition::next_point(*host.api(), acquisition_, o);
+    const auto next = [&] {
+      try {
+        return acquisition::next_point(*host.api(), acquisition_, o);
+      } catch (const plugin::PluginError &e) {
+        throw plugin::PluginError("iteration " + std::to_string(iteration) + ": " + e.what(), e.status);
+      }
+    }();
     p.acq_time = seconds_since(t_acq);
     p.x = next.x;
     p.level = multi_ ? next.level : top_;
@@ -138,10 +144,17 @@ std::unique_ptr<Proposer> make_proposer(const Campaign &c, const MethodSpec &m, 
   try {
     registry.find(m.acquisition, "acquisition");
   } catch (const InputError &e) {
-    throw InputError(c.file.string() + ": /method/acquisition: " + e.what());
+    throw InputError(c.file.string() + ": " + m.pointer + "/acquisition: " + e.what());
   }
-  return std::make_unique<BoProposer>(c, m, system, registry.create_acquisition(m.acquisition, m.acquisition_config),
-                                      seed);
+  auto acquisition = [&] {
+    try {
+      return registry.create_acquisition(m.acquisition, m.acquisition_config);
+    } catch (const InputError &e) {
+      const std::string at = m.acquisition_config.empty() ? "/acquisition" : "/acquisition_config";
+      throw InputError(c.file.string() + ": " + m.pointer + at + ": " + e.what());
+    }
+  }();
+  return std::make_unique<BoProposer>(c, m, system, std::move(acquisition), seed);
 }
 
 }  // namespace mfal::campaign

@@ -359,6 +359,7 @@ CampaignRecord load_results(const std::filesystem::path &out) {
   try {
     rec.campaign = parse_campaign(doc.at("source"), doc.at("file").get<std::string>());
     rec.system = system_info_from_json(doc.at("system"));
+    order_params(rec.campaign, rec.system.param_names);  // the run's order (the source's keys are sorted)
   } catch (const json::exception &e) {
     throw InputError(file.string() + ": " + e.what());
   }

@@ -1,8 +1,10 @@
 #include "campaign/runner.hpp"
 
+#include "campaign/check.hpp"
 #include "campaign/engine.hpp"
 #include "campaign/journal.hpp"
 #include "campaign/model_step.hpp"
+#include "campaign/plugin_folders.hpp"
 #include "campaign/progress.hpp"
 #include "campaign/stats.hpp"
 #include "campaign/system.hpp"
@@ -156,13 +158,18 @@ SystemInfo prepare_output(const Campaign &c, const plugin::Registry &registry, c
   SystemInfo info;
   {
     std::lock_guard<std::mutex> lock(registry_mutex);
-    info = system_info(System(c, registry));
+    info = system_info(check_campaign(c, registry));
   }
   const auto file = out / "campaign.json";
   if (std::filesystem::exists(file) && !resume)
     throw InputError(out.string() + ": holds results already; pass --resume to continue them or choose another --out");
   std::filesystem::create_directories(out);
-  write_file_atomic(file, json{{"file", c.file.string()}, {"source", c.source}, {"system", to_json(info)}}.dump(2) + "\n");
+  write_file_atomic(file, json{{"file", c.file.string()},
+                               {"source", c.source},
+                               {"system", to_json(info)},
+                               {"manifests", resolved_manifests(c, registry)}}
+                                  .dump(2) +
+                              "\n");
   return info;
 }
 

@@ -1,5 +1,7 @@
 #include "campaign/system.hpp"
 
+#include "campaign/formula_error.hpp"
+#include "campaign/plugin_folders.hpp"
 #include "common/errors.hpp"
 
 #include <algorithm>
@@ -36,6 +38,34 @@ std::string where(const Campaign &c, const std::string &pointer) {
   return (c.file.empty() ? std::string("campaign") : c.file.string()) + ": " + pointer + ": ";
 }
 
+// Runs `make` (a registry lookup or a plugin create); an InputError it
+// throws is the campaign's mistake, so it is reported at `pointer`.
+template <class Make>
+auto at(const Campaign &c, const std::string &pointer, Make &&make) -> decltype(make()) {
+  try {
+    return make();
+  } catch (const InputError &e) {
+    throw InputError(where(c, pointer) + e.what());
+  }
+}
+
+// The specification's create, with a formula error shown at the campaign's
+// formula with its caret.
+plugin::SpecificationInstance create_specification(const Campaign &c, const plugin::Registry &registry,
+                                                   const std::vector<std::string> &signals, double time_step) {
+  at(c, "/system/specification", [&] { return &registry.find(c.specification.id, "specification"); });
+  try {
+    return registry.create_specification(c.specification.id, signals, time_step, c.specification.config);
+  } catch (const InputError &e) {
+    const auto formula = c.specification.config.find("formula");
+    if (formula != c.specification.config.end() && formula->is_string() && c.source.contains("system") &&
+        c.source.at("system").value("specification", nlohmann::json()).contains("formula"))
+      if (auto shown = formula_error_with_caret(e.what(), formula->get<std::string>()))
+        throw InputError(where(c, "/system/specification/formula") + *shown);
+    throw InputError(where(c, "/system/specification") + e.what());
+  }
+}
+
 }  // namespace
 
 System::System(const Campaign &c, const plugin::Registry &registry) {
@@ -43,12 +73,7 @@ System::System(const Campaign &c, const plugin::Registry &registry) {
   for (size_t i = 0; i < c.levels.size(); ++i) {
     const LevelSpec &spec = c.levels[i];
     const std::string ptr = "/system/levels/" + std::to_string(i);
-    const plugin::Manifest *manifest = nullptr;
-    try {
-      manifest = &registry.find(spec.simulator, "simulator");
-    } catch (const InputError &e) {
-      throw InputError(where(c, ptr) + e.what());
-    }
+    const plugin::Manifest *manifest = at(c, ptr, [&] { return &registry.find(spec.simulator, "simulator"); });
     if (manifest->fidelity) {
       if (last_fidelity && *manifest->fidelity <= *last_fidelity)
         throw InputError(where(c, ptr) + "levels must be listed lowest fidelity first, but '" + spec.simulator +
@@ -56,27 +81,24 @@ System::System(const Campaign &c, const plugin::Registry &registry) {
                          std::to_string(*last_fidelity));
       last_fidelity = manifest->fidelity;
     }
-    plugin::SimulatorInstance sim = registry.create_simulator(spec.simulator, spec.config);
+    plugin::SimulatorInstance sim = at(c, spec.config.empty() ? ptr : ptr + "/config",
+                                       [&] {
+                                         return registry.create_simulator(
+                                             spec.simulator, with_campaign_paths(c, registry, spec.simulator, spec.config));
+                                       });
     const auto &desc = sim.description();
     std::optional<plugin::ControllerInstance> ctrl;
     if (c.controller) {
-      try {
-        registry.find(c.controller->id, "controller");
-      } catch (const InputError &e) {
-        throw InputError(where(c, "/system/controller") + e.what());
-      }
-      ctrl.emplace(registry.create_controller(c.controller->id, sim.layout(), c.controller->config));
+      at(c, "/system/controller", [&] { return &registry.find(c.controller->id, "controller"); });
+      ctrl.emplace(at(c, "/system/controller", [&] {
+        return registry.create_controller(c.controller->id, sim.layout(),
+                                          with_campaign_paths(c, registry, c.controller->id, c.controller->config));
+      }));
     } else if (desc.layout.action_dim() > 0 && !(desc.layout.discrete && desc.layout.num_actions <= 1)) {
       throw InputError(where(c, "/system/controller") + "simulator '" + spec.simulator +
                        "' takes actions, so the campaign needs a controller");
     }
-    try {
-      registry.find(c.specification.id, "specification");
-    } catch (const InputError &e) {
-      throw InputError(where(c, "/system/specification") + e.what());
-    }
-    plugin::SpecificationInstance sp = registry.create_specification(c.specification.id, desc.signal_names,
-                                                                     desc.time_step, c.specification.config);
+    plugin::SpecificationInstance sp = create_specification(c, registry, desc.signal_names, desc.time_step);
     // Every level must take the same parameters as the first.
     std::vector<std::string> names;
     for (const auto &p : desc.params) names.push_back(p.name);

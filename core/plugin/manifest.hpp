@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mfal::plugin {
 
@@ -27,6 +28,7 @@ struct Manifest {
   nlohmann::json config = nlohmann::json::object();
   std::optional<int> fidelity;    // simulators: larger = more accurate
   std::optional<double> cost;     // simulators: cost of one evaluation
+  std::vector<std::string> config_paths;  // config keys holding file paths
 
   // "id (path)" for messages.
   std::string where() const { return "'" + id + "' (" + path.string() + ")"; }

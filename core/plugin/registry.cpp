@@ -16,11 +16,46 @@ bool is_manifest(const std::filesystem::path &p) {
   return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-std::string known_ids(const std::vector<Manifest> &manifests, const std::string &kind) {
-  std::string out;
+// Edit distance (Levenshtein), for "did you mean".
+size_t distance(const std::string &a, const std::string &b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// "unknown simulator 'x'; did you mean 'y' or 'z'? (…)": the three nearest
+// ids of the kind (or all of them when there are few), and where more
+// plugins can come from.
+std::string unknown_id(const std::vector<Manifest> &manifests, const std::string &id, const std::string &kind) {
+  std::vector<std::pair<size_t, std::string>> near;
   for (const auto &m : manifests)
-    if (kind.empty() || m.kind == kind) out += (out.empty() ? "" : ", ") + m.id;
-  return out.empty() ? "none" : out;
+    if (kind.empty() || m.kind == kind) near.emplace_back(distance(id, m.id), m.id);
+  std::sort(near.begin(), near.end());
+  const size_t total = near.size();
+  if (total > 5) {
+    const size_t limit = std::max<size_t>(2, id.size() / 3);
+    near.erase(std::remove_if(near.begin(), near.end(), [&](const auto &n) { return n.first > limit; }), near.end());
+    if (near.size() > 3) near.resize(3);
+  }
+  std::string out = "unknown " + (kind.empty() ? std::string("plugin") : kind) + " '" + id + "'";
+  for (size_t k = 0; k < near.size(); ++k)
+    out += (k == 0 ? (total > 5 ? "; did you mean '" : "; known: '") : k + 1 == near.size() ? "' or '" : "', '") +
+           near[k].second + (k + 1 == near.size() ? (total > 5 ? "'?" : "'") : "");
+  return out + " (`mfal plugins list` shows all " + std::to_string(total) +
+         "; plugins in other folders: list them in the campaign's \"plugins\" or in MFAL_PLUGIN_PATH)";
+}
+
+const char *article(const std::string &kind) {
+  return !kind.empty() && std::string("aeiou").find(kind[0]) != std::string::npos ? "an " : "a ";
 }
 
 }  // namespace
@@ -60,7 +95,8 @@ void Registry::scan(const std::filesystem::path &folder) {
     try {
       add_manifest(file);
     } catch (const InputError &e) {
-      problems_.emplace_back(e.what());
+      // Nested folders on the search path reach a broken manifest twice: one message.
+      if (std::find(problems_.begin(), problems_.end(), e.what()) == problems_.end()) problems_.emplace_back(e.what());
     }
   }
 }
@@ -78,16 +114,17 @@ const Manifest &Registry::add_manifest(const std::filesystem::path &file) {
 const Manifest &Registry::find(const std::string &id) const {
   for (const auto &m : manifests_)
     if (m.id == id) return m;
-  throw InputError("unknown plugin '" + id + "' (known: " + known_ids(manifests_, "") + ")");
+  throw InputError(unknown_id(manifests_, id, ""));
 }
 
 const Manifest &Registry::find(const std::string &id, const std::string &kind) const {
   for (const auto &m : manifests_) {
     if (m.id != id) continue;
-    if (m.kind != kind) throw InputError("plugin '" + id + "' is a " + m.kind + ", not a " + kind);
+    if (m.kind != kind)
+      throw InputError("plugin '" + id + "' is " + article(m.kind) + m.kind + ", not " + article(kind) + kind);
     return m;
   }
-  throw InputError("unknown " + kind + " '" + id + "' (known: " + known_ids(manifests_, kind) + ")");
+  throw InputError(unknown_id(manifests_, id, kind));
 }
 
 std::shared_ptr<Library> Registry::library(const Manifest &manifest) const {

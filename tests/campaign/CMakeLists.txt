@@ -11,7 +11,7 @@ mfal_add_test(test_campaign_core
   LINK mfal_campaign Boost::headers
   DEPENDS ${campaign_test_plugins})
 mfal_add_test(test_campaign_cli CLI
-  SOURCES test_cli.cpp helpers.cpp
+  SOURCES test_cli.cpp test_validate.cpp test_campaign_paths.cpp helpers.cpp
   LINK mfal_campaign Boost::headers
   DEPENDS ${campaign_test_plugins} mfal_plugin_cartpole mfal_plugin_mlp)
 mfal_add_test(test_campaign_default CLI

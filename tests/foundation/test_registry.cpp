@@ -56,6 +56,20 @@ TEST(Registry, AddManifestRefusesADuplicateNamingBothFiles) {
   }
 }
 
+// Among many ids only the nearest few are suggested (edit distance).
+TEST(Registry, UnknownIdSuggestsTheNearest) {
+  Registry r({std::filesystem::path(MFAL_PLUGIN_DIR)});  // the bundled manifests
+  try {
+    r.find("forrester-hihg", "simulator");
+    FAIL();
+  } catch (const InputError &e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("unknown simulator 'forrester-hihg'; did you mean 'forrester-high' or 'forrester-low'? (", 0), 0u)
+        << what;
+    EXPECT_NE(what.find("MFAL_PLUGIN_PATH"), std::string::npos) << what;
+  }
+}
+
 TEST(Registry, FindNamesWhatIsKnown) {
   Registry r({std::filesystem::path(MFAL_FIXTURE_DIR) / "good"});
   EXPECT_EQ(r.find("fx-neg-mean").kind, "acquisition");
@@ -63,13 +77,15 @@ TEST(Registry, FindNamesWhatIsKnown) {
     r.find("nope", "controller");
     FAIL();
   } catch (const InputError &e) {
-    EXPECT_STREQ(e.what(), "unknown controller 'nope' (known: fx-proportional)");
+    EXPECT_STREQ(e.what(),
+                 "unknown controller 'nope'; known: 'fx-proportional' (`mfal plugins list` shows all 1; plugins in "
+                 "other folders: list them in the campaign's \"plugins\" or in MFAL_PLUGIN_PATH)");
   }
   try {
     r.find("fx-neg-mean", "simulator");
     FAIL();
   } catch (const InputError &e) {
-    EXPECT_STREQ(e.what(), "plugin 'fx-neg-mean' is a acquisition, not a simulator");
+    EXPECT_STREQ(e.what(), "plugin 'fx-neg-mean' is an acquisition, not a simulator");
   }
 }
 

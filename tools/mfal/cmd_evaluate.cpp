@@ -5,6 +5,7 @@
 #include "commands.hpp"
 
 #include "campaign/campaign.hpp"
+#include "campaign/plugin_folders.hpp"
 #include "campaign/results.hpp"
 #include "campaign/system.hpp"
 #include "common/errors.hpp"
@@ -25,7 +26,7 @@ struct EvaluateArgs {
 
 int evaluate_command(const EvaluateArgs &a) {
   const campaign::Campaign c = campaign::load_campaign(a.campaign);
-  const plugin::Registry registry(plugin::Registry::default_search_path());
+  const plugin::Registry registry = campaign::campaign_registry({c});
   campaign::System system(c, registry);
   const auto &space = system.space();
   if (a.level < 0 || static_cast<uint32_t>(a.level) >= system.num_levels())

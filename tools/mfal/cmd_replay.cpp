@@ -4,6 +4,7 @@
 // of `mfal simulate --out`, to FILE or stdout.
 #include "commands.hpp"
 
+#include "campaign/plugin_folders.hpp"
 #include "campaign/results.hpp"
 #include "campaign/system.hpp"
 #include "common/errors.hpp"
@@ -36,7 +37,7 @@ int replay_command(const ReplayArgs &a) {
     if (r.label == cx.at("label").get<std::string>() && r.seed == cx.at("seed").get<uint64_t>()) run = &r;
   if (!run) throw InputError(fs::path(a.dir).string() + ": the journal of counterexample " + std::to_string(a.index) + " is missing");
   const auto &e = run->evaluations.at(cx.at("evaluation").get<size_t>());
-  const plugin::Registry registry(plugin::Registry::default_search_path());
+  const plugin::Registry registry = campaign::results_registry(a.dir);  // what the run used
   campaign::System system(rec.campaign, registry);
   const uint32_t level = a.top ? system.top_level() : e.request.level;
   campaign::Trace trace;

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 
 #include "campaign/campaign.hpp"
+#include "campaign/plugin_folders.hpp"
 #include "campaign/report.hpp"
 #include "campaign/results.hpp"
 #include "campaign/runner.hpp"
@@ -27,11 +28,11 @@ struct RunArgs {
 int run_command(const RunArgs &a) {
   namespace fs = std::filesystem;
   if (a.jobs < 1) throw InputError("--jobs: must be at least 1");
-  const plugin::Registry registry(plugin::Registry::default_search_path());
   campaign::RunOptions options{a.resume, a.jobs, a.quiet};
   if (fs::is_directory(a.path)) {
     std::vector<campaign::Campaign> campaigns;
     for (const auto &file : campaign::campaign_files(a.path)) campaigns.push_back(campaign::load_campaign(file));
+    const plugin::Registry registry = campaign::campaign_registry(campaigns);
     const fs::path out = a.out.empty() ? fs::path("results") / fs::path(a.path).lexically_normal().filename() : fs::path(a.out);
     const auto records = campaign::run_suite(campaigns, registry, out, options);
     campaign::write_file_atomic(out / "suite.json", campaign::suite_json(records).dump(2) + "\n");
@@ -42,6 +43,7 @@ int run_command(const RunArgs &a) {
     return 0;
   }
   const campaign::Campaign c = campaign::load_campaign(a.path);
+  const plugin::Registry registry = campaign::campaign_registry({c});
   const fs::path out = a.out.empty() ? c.output : fs::path(a.out);
   const auto record = campaign::run_campaign(c, registry, out, options);
   campaign::write_report(out, out / "report.html");

@@ -4,11 +4,11 @@
 //    "tree", "tree_is_exact", "rows", "signals", "time_step"}
 #include "commands.hpp"
 
+#include "campaign/formula_error.hpp"
 #include "common/errors.hpp"
 #include "plugin/registry.hpp"
 #include "trace_file.hpp"
 
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -31,20 +31,6 @@ Ordered tree_json(const std::vector<sdk::SpecNode> &nodes, uint32_t k = 0) {
   return {{n.op == MFAL_SPEC_MIN ? "min" : n.op == MFAL_SPEC_MAX ? "max" : "neg", children}};
 }
 
-// The plugin's message for a formula that does not parse starts at
-// "formula:LINE:COL:"; show it with the offending line and a caret.
-[[noreturn]] void rethrow_formula_error(const InputError &e, const std::string &formula) {
-  const std::string what = e.what();
-  const size_t at = what.find("formula:");
-  size_t line = 0, column = 0;
-  if (at == std::string::npos || std::sscanf(what.c_str() + at, "formula:%zu:%zu:", &line, &column) != 2) throw e;
-  std::istringstream in(formula);
-  std::string text;
-  for (size_t k = 0; k < line && std::getline(in, text); ++k) {
-  }
-  throw InputError(what.substr(at) + "\n  " + text + "\n  " + std::string(column > 0 ? column - 1 : 0, ' ') + "^");
-}
-
 int eval(const SpecEvalOptions &o) {
   if (o.formula.empty() == o.spec.empty()) throw InputError("spec eval: give exactly one of --formula and --spec");
   const TraceFile trace = read_trace_file(o.trace);
@@ -59,7 +45,8 @@ int eval(const SpecEvalOptions &o) {
       spec = std::make_unique<plugin::SpecificationInstance>(
           registry.create_specification("stl", trace.signals, time_step, {{"formula", o.formula}}));
     } catch (const InputError &e) {
-      rethrow_formula_error(e, o.formula);
+      if (auto shown = campaign::formula_error_with_caret(e.what(), o.formula)) throw InputError(*shown);
+      throw;
     }
   }
   const auto result = spec->robustness(trace.values.data(), trace.rows, trace.signals.size());

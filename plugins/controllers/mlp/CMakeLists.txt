@@ -8,6 +8,6 @@ target_link_libraries(mfal_mlp_policy PUBLIC mfal::sdk Eigen3::Eigen nlohmann_js
 
 mfal_add_plugin(mlp
   SOURCES mlp_controller.cpp
-  MANIFESTS policy-cartpole.plugin.json policy-mountaincar.plugin.json policy-lunarlander.plugin.json
+  MANIFESTS mlp.plugin.json policy-cartpole.plugin.json policy-mountaincar.plugin.json policy-lunarlander.plugin.json
   DATA cartpole.policy.json mountaincar.policy.json lunarlander.policy.json
   LINK mfal_mlp_policy)

@@ -22,8 +22,10 @@ class MlpController : public mfal::sdk::Controller {
     }
     auto it = config.find("policy");
     if (!config.is_object() || it == config.end() || !it->is_string() || it->get<std::string>().empty())
-      throw mfal::sdk::InvalidArgument("config: /policy: expected the policy file's path (relative to " +
-                                       ctx.resource_dir() + ")");
+      throw mfal::sdk::InvalidArgument(
+          "config: /policy: expected the policy file's path, e.g. {\"id\": \"mlp\", \"config\": {\"policy\": "
+          "\"my_policy.json\"}} (in a campaign relative to the campaign file, in a manifest to " +
+          ctx.resource_dir() + ")");
     const std::string path = ctx.resource_path(it->get<std::string>());
     Policy policy;
     try {

@@ -1,0 +1,20 @@
+// Every check `mfal run` makes before it simulates, in one place, so that
+// `mfal validate` and `mfal run` accept and reject the same campaigns: the
+// plugin ids resolve (to the right kinds), every plugin accepts its merged
+// configuration (formula, controller layout, level overrides), the levels'
+// parameters and fidelity order agree, the searched and fixed parameters
+// exist with non-empty boxes, and each method's acquisition and model can be
+// set up. Errors are InputErrors naming the campaign file and JSON pointer.
+#pragma once
+
+#include "campaign/campaign.hpp"
+#include "campaign/system.hpp"
+#include "plugin/registry.hpp"
+
+namespace mfal::campaign {
+
+// Returns the System the checks built (run uses it for the results' system
+// description).
+System check_campaign(const Campaign &campaign, const plugin::Registry &registry);
+
+}  // namespace mfal::campaign
