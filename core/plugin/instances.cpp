@@ -1,5 +1,6 @@
 #include "plugin/instances.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <iostream>
 
@@ -15,7 +16,13 @@ bool is_input_status(mfal_status st) { return st == MFAL_ERR_INVALID_ARGUMENT ||
 [[noreturn]] void fail_status(const Manifest &m, const char *what, mfal_status st, const char *plugin_message,
                               bool input_on_bad_argument) {
   std::string message = prefix(m) + ": " + what + ": " + mfal_status_text(st);
-  if (plugin_message && *plugin_message) message += std::string(": ") + plugin_message;
+  if (plugin_message && *plugin_message) {
+    // A plugin that names the call itself ("reset: ...") is not prefixed twice.
+    std::string text = plugin_message;
+    const std::string call = std::string(what) + ": ";
+    if (text.rfind(call, 0) == 0) text.erase(0, call.size());
+    message += ": " + text;
+  }
   if (input_on_bad_argument && is_input_status(st)) throw InputError(message);
   throw PluginError(message, st);
 }
@@ -47,12 +54,18 @@ void require_finite(const Manifest &m, const char *what, const char *name, const
   throw InputError(prefix(m) + ": describe: " + message);
 }
 
-// Warnings and errors a plugin logs go to stderr, tagged with its id.
+std::atomic<int32_t> log_threshold{MFAL_LOG_WARNING};
+
+const char *level_name(int32_t level) {
+  return level >= MFAL_LOG_ERROR ? "error" : level == MFAL_LOG_WARNING ? "warning" : level == MFAL_LOG_INFO ? "info" : "debug";
+}
+
+// What a plugin logs at or above the threshold goes to stderr, tagged with
+// its id.
 void log_to_stderr(void *context, int32_t level, const char *message) {
-  if (level < MFAL_LOG_WARNING || !message) return;
+  if (level < log_threshold.load(std::memory_order_relaxed) || !message) return;
   const auto *m = static_cast<const Manifest *>(context);
-  std::cerr << "mfal: plugin '" << m->id << "': " << (level >= MFAL_LOG_ERROR ? "error" : "warning") << ": "
-            << message << "\n";
+  std::cerr << "mfal: plugin '" << m->id << "': " << level_name(level) << ": " << message << "\n";
 }
 
 // The create_info for one create call, with its error buffer.
@@ -124,6 +137,8 @@ void check_layout(const Manifest &m, const mfal_io_layout &l) {
 }
 
 }  // namespace
+
+void set_log_threshold(int32_t level) { log_threshold.store(level, std::memory_order_relaxed); }
 
 // ---------------------------------------------------------------- simulator
 
@@ -317,9 +332,17 @@ void AcquisitionInstance::prepare(const mfal_model_api &model, uint64_t seed) {
 double AcquisitionInstance::evaluate(const double *x, size_t dim, uint32_t level, double *gradient) {
   double value = 0.0;
   double *g = has_gradient() ? gradient : nullptr;
-  invoke(manifest(), handle_, "evaluate", [&](auto *a, auto *q) { return a->evaluate(q, x, dim, level, &value, g); });
-  require_finite(manifest(), "evaluate", "value", &value, 1);
-  if (g) require_finite(manifest(), "evaluate", "gradient", g, dim);
+  try {
+    invoke(manifest(), handle_, "evaluate", [&](auto *a, auto *q) { return a->evaluate(q, x, dim, level, &value, g); });
+    require_finite(manifest(), "evaluate", "value", &value, 1);
+    if (g) require_finite(manifest(), "evaluate", "gradient", g, dim);
+  } catch (const PluginError &e) {
+    // Where it failed, so the failure can be reproduced.
+    std::string point;
+    for (size_t i = 0; i < dim; ++i) point += (i ? ", " : "") + json(x[i]).dump();
+    throw PluginError(std::string(e.what()) + " (at model level " + std::to_string(level) + ", x = [" + point + "])",
+                      e.status);
+  }
   return value;
 }
 

@@ -34,6 +34,11 @@
 
 namespace mfal::plugin {
 
+// The lowest level of the messages plugins log that reach stderr (an
+// mfal_log_level; default MFAL_LOG_WARNING, `--verbose` lowers it to
+// MFAL_LOG_DEBUG). [thread-safe]
+void set_log_threshold(int32_t level);
+
 // A failed call into a plugin, with the plugin's status code.
 struct PluginError : mfal::RuntimeError {
   PluginError(const std::string &message, mfal_status code) : mfal::RuntimeError(message), status(code) {}

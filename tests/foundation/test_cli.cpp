@@ -2,6 +2,7 @@
 // bad input (posix_spawn, no shell).
 #include "fixtures.hpp"
 #include "process.hpp"
+#include "scratch.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -50,7 +51,33 @@ TEST(Cli, ListShowsThePluginsOnTheSearchPath) {
   EXPECT_EQ(r.out.rfind("ID ", 0), 0u) << r.out;
   for (const char *id : {"fx-integrator", "fx-integrator-offset", "fx-proportional", "fx-min-signal", "fx-neg-mean"})
     EXPECT_CONTAINS(r.out, id);
-  EXPECT_CONTAINS(r.out, good_fixture("fx_integrator", "fx-integrator").string());
+  EXPECT_CONTAINS(r.out, "in " + good_fixture("fx_integrator", "fx-integrator").parent_path().string() + "/\n");
+  // One folder's plugins together, each line within the terminal.
+  const size_t offset_at = r.out.find("fx-integrator-offset"), plain_at = r.out.find("fx-integrator ");
+  ASSERT_NE(offset_at, std::string::npos);
+  ASSERT_NE(plain_at, std::string::npos);
+  EXPECT_EQ(r.out.substr(plain_at, offset_at - plain_at).find("\nin "), std::string::npos)
+      << "a folder line between two plugins of one folder: " << r.out;
+}
+
+TEST(Cli, ListFitsTheTerminalAndJsonKeepsEverything) {
+  const auto r = run_process({MFAL_BINARY, "plugins", "list"}, {{"COLUMNS", "80"}, {"MFAL_PLUGIN_PATH", std::nullopt}});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  size_t start = 0, lines = 0;
+  for (size_t end; (end = r.out.find('\n', start)) != std::string::npos; start = end + 1, ++lines)
+    if (r.out.compare(start, 3, "in ") != 0) EXPECT_LE(end - start, 80u) << r.out.substr(start, end - start);
+  EXPECT_GT(lines, 20u);
+  // The simulators of one environment are listed together, lowest fidelity first.
+  const size_t noise = r.out.find("\ncartpole-noise "), exact = r.out.find("\ncartpole "),
+               mountaincar = r.out.find("\nmountaincar ");
+  ASSERT_NE(noise, std::string::npos);
+  EXPECT_LT(exact, mountaincar);
+  EXPECT_EQ(r.out.substr(std::min(noise, exact), std::max(noise, exact) - std::min(noise, exact)).find("\nmountaincar"),
+            std::string::npos);
+  const auto full = nlohmann::json::parse(mfal({"plugins", "list", "--json"}).out);
+  size_t longest = 0;
+  for (const auto &p : full) longest = std::max(longest, p.at("description").get<std::string>().size());
+  EXPECT_GT(longest, 80u) << "nothing needed cutting: the width test proves nothing";
 }
 
 TEST(Cli, ListJsonHasEveryField) {
@@ -123,10 +150,56 @@ TEST(Cli, CheckRunsEachKind) {
   r = mfal({"plugins", "check", good_fixture("fx_neg_mean", "fx-neg-mean").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_CONTAINS(r.out, "created; flags: gradient");
+  // The acquisition really runs: prepare, evaluate on both levels, twice.
+  EXPECT_CONTAINS(r.out, "model       toy 2-D model on [0, 1]^2, 2 levels (costs 1, 5), 6 + 3 observations\n");
+  EXPECT_CONTAINS(r.out, "prepare     ok (seed 7)\n");
+  EXPECT_CONTAINS(r.out, "evaluate    ok at 4 points: level 0 [");
+  EXPECT_CONTAINS(r.out, "; level 1 [");
+  EXPECT_CONTAINS(r.out, "determinism ok: 8 values identical after a second prepare and on a fresh instance\n");
+  EXPECT_CONTAINS(r.out, "gradient    ok: largest relative difference to central differences ");
+
+  r = mfal({"plugins", "check", good_fixture("fx_integrator", "fx-integrator").string()});
+  EXPECT_CONTAINS(r.out, "episode     deterministic: 20 steps (default parameters, seed 1) identical twice on one "
+                         "instance and once on a fresh one\n");
 
   r = mfal({"plugins", "check", good_fixture("fx_proportional", "fx-proportional").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_CONTAINS(r.out, "not created: a controller is created for a simulator's layout");
+}
+
+// Plugins' info and debug messages appear with --verbose (before or after
+// the subcommand), and only then.
+TEST(Cli, VerboseShowsPluginMessagesBelowWarning) {
+  const std::string manifest = good_fixture("fx_integrator", "fx-integrator").string();
+  const auto quiet = mfal({"plugins", "check", manifest});
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  for (const auto &args : std::vector<std::vector<std::string>>{{"--verbose", "plugins", "check", manifest},
+                                                                {"plugins", "check", manifest, "-v"}}) {
+    const auto r = mfal(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_CONTAINS(r.err, "mfal: plugin 'fx-integrator': info: created with dt 0.100000\n");
+    EXPECT_CONTAINS(r.err, "mfal: plugin 'fx-integrator': debug: max_steps 20\n");
+    EXPECT_EQ(r.out, quiet.out);
+  }
+}
+
+// A failing acquisition in a run names the iteration, the level and the
+// point, and the plugin's own message.
+TEST(Cli, FailingAcquisitionInARunNamesIterationLevelAndPoint) {
+  const auto dir = scratch_dir("cli-failing-acquisition");
+  const nlohmann::json campaign = {
+      {"system", {{"levels", {"forrester-low", "forrester-high"}}, {"specification", {{"formula", "always (y >= 0)"}}}}},
+      {"method", {{"name", "mfbo"}, {"acquisition", "fx-acq-fail-above"}, {"acquisition_config", {{"at", 0.6}}}}},
+      {"initial", {{"points", {3, 2}}}},
+      {"budget", {{"iterations", 2}}},
+      {"plugins", {kBroken + "/fx_bad_acquisition"}}};
+  const std::string file = write_file(dir, "c.json", campaign.dump());
+  const auto r = mfal({"run", file, "--out", (dir / "out").string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_CONTAINS(r.err, "mfal: iteration 1: plugin 'fx-acq-fail-above' (");
+  EXPECT_CONTAINS(r.err, "): evaluate: numerical failure: fx-bad-acquisition: deliberate failure (at model level ");
+  EXPECT_CONTAINS(r.err, ", x = [0.");
 }
 
 struct BadCheck {
@@ -151,6 +224,14 @@ TEST(Cli, CheckFailsWithOneLineAndExit2) {
       {broken_fixture("fx_throws", "fx-throws").string(), "step: internal error: fx-throws: deliberate C++ exception"},
       {broken_fixture("fx_throws_raw", "fx-throws-raw").string(), "the plugin let a C++ exception cross the C ABI"},
       {broken_fixture("fx_nan", "fx-nan").string(), "step: the plugin returned a non-finite reward (nan)"},
+      {broken_fixture("fx_drift", "fx-drift").string(),
+       "determinism: the same parameters and seed gave another episode on the same instance: at step 1"},
+      {broken_fixture("fx_bad_acquisition", "fx-acq-fail-above").string(),
+       "evaluate: numerical failure: fx-bad-acquisition: deliberate failure (at model level 0, x = [0.8, 0.15])"},
+      {broken_fixture("fx_bad_acquisition", "fx-acq-drift").string(),
+       "determinism: evaluate at level 0, x = [0.2, 0.3] gave "},
+      {broken_fixture("fx_bad_acquisition", "fx-acq-wrong-gradient").string(),
+       "gradient: at level 0, x = [0.2, 0.3] the plugin's gradient "},
   };
   for (const auto &c : cases) {
     const auto r = mfal({"plugins", "check", c.manifest});

@@ -157,7 +157,7 @@ TEST_F(Instances, AcquisitionSeesTheModelThroughTheHostApi) {
   EXPECT_DOUBLE_EQ(g[0], -1.0);
   EXPECT_DOUBLE_EQ(g[1], -3.0);
   EXPECT_CONTAINS(error_of<PluginError>([&] { acq.evaluate(x, 3, 0, nullptr); }),
-                  "evaluate: invalid argument: evaluate: expected dimension 2");
+                  "evaluate: invalid argument: expected dimension 2 (at model level 0, x = [0.5, -0.25, -1.0])");
 }
 
 TEST_F(Instances, PlainCPluginRunsAndReportsItsOwnErrors) {
@@ -165,7 +165,7 @@ TEST_F(Instances, PlainCPluginRunsAndReportsItsOwnErrors) {
   double obs = 0, action = 0;
   const std::string m = error_of<PluginError>([&] { sim.step(&action, &obs); });
   EXPECT_CONTAINS(m, "plugin 'fx-c-counter' (");
-  EXPECT_CONTAINS(m, "step: call not allowed in this state: step: call reset first");
+  EXPECT_CONTAINS(m, "): step: call not allowed in this state: call reset first");
   sim.reset({3.0}, 0, &obs);
   sim.step(&action, &obs);
   EXPECT_DOUBLE_EQ(obs, 4.0);
@@ -233,8 +233,11 @@ TEST_F(Instances, BadArgumentsFromTheHostSideAreInputErrors) {
   auto sim = registry_.create_simulator("fx-integrator");
   double obs = 0;
   EXPECT_CONTAINS(error_of<InputError>([&] { sim.reset({1.0}, 0, &obs); }), "reset: expected 2 parameters, got 1");
-  EXPECT_CONTAINS(error_of<InputError>([&] { sim.reset({0.0, NAN}, 0, &obs); }),
-                  "reset: invalid argument: reset: parameter 'b' is not finite");
+  // The helper names the call in its message; the host does not repeat it.
+  const std::string not_finite = error_of<InputError>([&] { sim.reset({0.0, NAN}, 0, &obs); });
+  EXPECT_CONTAINS(not_finite, "(" + registry_.find("fx-integrator").path.string() +
+                                  "): reset: invalid argument: parameter 'b' is not finite");
+  EXPECT_EQ(not_finite.find("reset: invalid argument: reset:"), std::string::npos) << not_finite;
   EXPECT_CONTAINS(error_of<InputError>([&] { registry_.create_simulator("fx-integrator", nlohmann::json::array()); }),
                   "configuration overrides for plugin 'fx-integrator' must be a JSON object");
 }

@@ -8,6 +8,7 @@ add_executable(mfal
   cmd_spec.cpp
   trace_file.cpp
   cmd_plugins.cpp
+  plugin_check.cpp
   cmd_validate.cpp
   cmd_simulate.cpp
   cmd_policy.cpp

@@ -2,6 +2,7 @@
 // own cmd_<name>.cpp (see commands.hpp).
 #include "commands.hpp"
 #include "common/errors.hpp"
+#include "plugin/instances.hpp"
 
 #include <iostream>
 
@@ -9,6 +10,10 @@ int main(int argc, char **argv) {
   CLI::App app{"mfal: falsify learning-based controllers by multi-fidelity Bayesian optimisation"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("mfal ") + MFAL_VERSION);
+
+  bool verbose = false;
+  app.fallthrough();  // --verbose after the subcommand too
+  app.add_flag("--verbose,-v", verbose, "Show the info and debug messages plugins log (default: warnings and errors)");
 
   mfal::cli::Action run;
   mfal::cli::register_plugins_command(app, run);
@@ -30,6 +35,7 @@ int main(int argc, char **argv) {
     return code == 0 ? 0 : 2;
   }
   if (!run) return 0;
+  if (verbose) mfal::plugin::set_log_threshold(MFAL_LOG_DEBUG);
   try {
     return run();
   } catch (const mfal::InputError &e) {

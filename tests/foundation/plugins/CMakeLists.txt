@@ -31,7 +31,12 @@ mfal_add_plugin(fx_throws SOURCES broken/fx_throws.cpp OUTPUT_DIR "${broken}" MA
 mfal_add_plugin(fx_throws_raw SOURCES broken/fx_throws_raw.cpp OUTPUT_DIR "${broken}"
   MANIFESTS broken/fx-throws-raw.plugin.json)
 mfal_add_plugin(fx_nan SOURCES broken/fx_nan.cpp OUTPUT_DIR "${broken}" MANIFESTS broken/fx-nan.plugin.json)
-list(APPEND MFAL_FIXTURE_TARGETS mfal_plugin_fx_throws mfal_plugin_fx_throws_raw mfal_plugin_fx_nan)
+mfal_add_plugin(fx_drift SOURCES broken/fx_drift.cpp OUTPUT_DIR "${broken}" MANIFESTS broken/fx-drift.plugin.json)
+mfal_add_plugin(fx_bad_acquisition SOURCES broken/fx_bad_acquisition.cpp LINK nlohmann_json::nlohmann_json
+  OUTPUT_DIR "${broken}"
+  MANIFESTS broken/fx-acq-fail-above.plugin.json broken/fx-acq-drift.plugin.json broken/fx-acq-wrong-gradient.plugin.json)
+list(APPEND MFAL_FIXTURE_TARGETS mfal_plugin_fx_throws mfal_plugin_fx_throws_raw mfal_plugin_fx_nan mfal_plugin_fx_drift
+  mfal_plugin_fx_bad_acquisition)
 
 # Manifests that point at the good libraries in a bad way.
 foreach(manifest fx-bad-config fx-abi-mismatch fx-missing-data)

@@ -18,6 +18,9 @@ class Integrator : public mfal::sdk::Simulator {
     dt_ = config.value("dt", 0.1);
     max_steps_ = config.value("max_steps", 20);
     if (!(dt_ > 0)) throw mfal::sdk::InvalidArgument("fx-integrator: config 'dt' must be positive, got " + std::to_string(dt_));
+    // Below warning: shown only with `mfal --verbose`.
+    ctx.log(MFAL_LOG_INFO, "created with dt " + std::to_string(dt_));
+    ctx.log(MFAL_LOG_DEBUG, "max_steps " + std::to_string(max_steps_));
     if (config.contains("offset_file")) {
       const std::string file = ctx.resource_path(config["offset_file"].get<std::string>());
       std::ifstream in(file);

@@ -1,0 +1,44 @@
+// Fixture acquisition (value: the negative posterior mean) that misbehaves
+// as its config says: {"mode": "fail-above", "at": A} fails with a
+// numerical error where x[0] > A; "drift": prepare's results depend on how
+// many instances were created before (not a function of the seed);
+// "wrong-gradient": declares a gradient and returns twice the true one.
+#include <mfal/plugin.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+namespace {
+
+int instances = 0;  // shared by every instance of the library: the drift
+
+class BadAcquisition : public mfal::sdk::Acquisition {
+ public:
+  explicit BadAcquisition(const mfal::sdk::CreateContext &ctx) : offset_(1e-3 * instances++) {
+    const auto config = nlohmann::json::parse(ctx.config_json());
+    mode_ = config.value("mode", std::string());
+    at_ = config.value("at", 0.5);
+  }
+  uint32_t flags() const override { return mode_ == "wrong-gradient" ? MFAL_ACQ_HAS_GRADIENT : 0u; }
+  void prepare(const mfal::sdk::ModelView &model, uint64_t) override { model_ = model; }
+  double evaluate(const double *x, uint32_t level, double *gradient) override {
+    if (mode_ == "fail-above" && x[0] > at_) throw mfal::sdk::NumericalError("fx-bad-acquisition: deliberate failure");
+    double mean = 0.0, var = 0.0;
+    grad_.resize(model_.dim());
+    model_.predict(x, level, mean, var, gradient ? grad_.data() : nullptr, nullptr);
+    if (gradient)
+      for (size_t i = 0; i < grad_.size(); ++i) gradient[i] = -2.0 * grad_[i];
+    return -mean + (mode_ == "drift" ? offset_ : 0.0);
+  }
+
+ private:
+  std::string mode_;
+  double at_ = 0.5, offset_ = 0.0;
+  mfal::sdk::ModelView model_;
+  std::vector<double> grad_;
+};
+
+}  // namespace
+
+MFAL_PLUGIN(BadAcquisition, "fx-bad-acquisition", "1.0.0", "fixture: a misbehaving acquisition")
