@@ -45,6 +45,9 @@ struct EvalResult {
   double cost = 0.0;               // charged whether it failed or not
   double wall_time = 0.0;          // seconds
   std::optional<evaluation::Failure> failure;  // set: the evaluation failed
+  // The simulator's `region` signal at the episode's last step, when it has
+  // one: the known failure region of the point (analytic benchmarks).
+  std::optional<int> region;
 
   bool ok() const { return !failure; }
 };
