@@ -4,9 +4,12 @@
 # (core/evaluation builds on it; the rest of the campaign builds on both).
 add_library(mfal_campaign_system STATIC
   campaign.cpp
+  formula_error.cpp
+  plugin_folders.cpp
   system.cpp)
 target_link_libraries(mfal_campaign_system PUBLIC mfal_common mfal_config mfal_plugin_host)
 add_library(mfal_campaign STATIC
+  check.cpp
   journal.cpp
   run_journal.cpp
   engine.cpp
