@@ -64,8 +64,11 @@ struct BudgetSpec {
   std::optional<double> cost;
 };
 
-// What a failed evaluation means (campaign key "evaluation").
+// Where evaluations run and what a failed one means (campaign key "evaluation").
+enum class Isolation { process, in_process };
 struct EvaluationSpec {
+  Isolation isolation = Isolation::process;  // worker processes: crashes and hangs cost one evaluation
+  std::optional<double> timeout;             // seconds per evaluation (worker processes only)
   evaluation::OnFailure on_failure = evaluation::OnFailure::skip;
 };
 

@@ -7,7 +7,8 @@
 #include "campaign/stats.hpp"
 #include "campaign/system.hpp"
 #include "common/errors.hpp"
-#include "evaluation/in_process.hpp"
+#include "campaign/folder_lock.hpp"
+#include "evaluation/make_evaluator.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -119,7 +120,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     }
   };
   for (const auto &e : engine.evaluations()) account(e);
-  std::unique_ptr<evaluation::Evaluator> evaluator = std::make_unique<evaluation::InProcessEvaluator>(*system);
+  const std::unique_ptr<evaluation::Evaluator> evaluator = evaluation::make_evaluator(c.evaluation, *system);
   while (auto req = engine.ask()) {
     const EvalResult r = evaluation::evaluate(*evaluator, {engine.evaluations().size(), req->x, req->level, req->seed});
     engine.tell(*req, r);
@@ -222,6 +223,9 @@ void finish(Prepared &p, const plugin::Registry &registry) {
 
 std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, const std::vector<std::filesystem::path> &outs,
                                     const plugin::Registry &registry, const RunOptions &options) {
+  // One run per results folder at a time, held until the results are written.
+  std::vector<std::unique_ptr<FolderLock>> locks;
+  for (const auto &out : outs) locks.push_back(std::make_unique<FolderLock>(out));
   std::vector<Prepared> prepared(campaigns.size());
   size_t total = 0, runs = 0;
   for (size_t i = 0; i < campaigns.size(); ++i) {

@@ -2,5 +2,8 @@
 # worker processes that survive crashes and hangs (owner: reliability).
 add_library(mfal_evaluation STATIC
   evaluator.cpp
-  in_process.cpp)
+  in_process.cpp
+  worker_protocol.cpp
+  worker_pool.cpp
+  make_evaluator.cpp)
 target_link_libraries(mfal_evaluation PUBLIC mfal_campaign_system)

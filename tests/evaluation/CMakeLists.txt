@@ -5,7 +5,14 @@ set(MFAL_EVALUATION_FIXTURE_DIR "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
 mfal_add_plugin(fx_faulty SOURCES plugins/fx_faulty.cpp OUTPUT_DIR "${MFAL_EVALUATION_FIXTURE_DIR}"
   MANIFESTS plugins/fx-faulty.plugin.json)
 mfal_add_test(test_evaluation
-  SOURCES test_in_process.cpp test_failed_evaluations.cpp
+  SOURCES test_in_process.cpp test_worker_pool.cpp test_failed_evaluations.cpp
   LINK mfal_campaign
   DEPENDS mfal_plugin_fx_faulty mfal_plugin_stl)
-target_compile_definitions(test_evaluation PRIVATE MFAL_EVALUATION_FIXTURE_DIR="${MFAL_EVALUATION_FIXTURE_DIR}")
+mfal_add_test(test_evaluation_cli CLI
+  SOURCES test_campaign_failures.cpp
+  LINK mfal_campaign
+  DEPENDS mfal_plugin_fx_faulty mfal_plugin_stl)
+target_include_directories(test_evaluation_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/foundation)
+foreach(t test_evaluation test_evaluation_cli)
+  target_compile_definitions(${t} PRIVATE MFAL_EVALUATION_FIXTURE_DIR="${MFAL_EVALUATION_FIXTURE_DIR}")
+endforeach()

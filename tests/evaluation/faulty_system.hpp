@@ -4,6 +4,7 @@
 
 #include "campaign/campaign.hpp"
 #include "campaign/system.hpp"
+#include "evaluation/evaluator.hpp"
 #include "plugin/registry.hpp"
 
 #include <nlohmann/json.hpp>

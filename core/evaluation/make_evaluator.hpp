@@ -1,0 +1,17 @@
+// The evaluator a campaign asks for (campaign key "evaluation"): worker
+// processes by default, this process on request.
+#pragma once
+
+#include "campaign/campaign.hpp"
+#include "evaluation/evaluator.hpp"
+
+#include <memory>
+
+namespace mfal::evaluation {
+
+// `capacity`: evaluations in flight at once (worker processes; the
+// in-process evaluator always has 1). `system` must outlive the evaluator.
+std::unique_ptr<Evaluator> make_evaluator(const campaign::EvaluationSpec &spec, campaign::System &system,
+                                          size_t capacity = 1);
+
+}  // namespace mfal::evaluation

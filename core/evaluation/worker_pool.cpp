@@ -1,0 +1,230 @@
+#include "evaluation/worker_pool.hpp"
+
+#include "common/errors.hpp"
+#include "evaluation/in_process.hpp"
+#include "evaluation/worker_protocol.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace mfal::evaluation {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Held from socketpair to closing the child's end in the parent, so that no
+// other thread's worker inherits this worker's end: a worker's death must
+// close its socket, or the pool would not see it.
+std::mutex fork_mutex;
+
+// The worker: tasks in, outcomes out, until the pool closes the socket.
+[[noreturn]] void worker_main(campaign::System &system, int fd) {
+  try {
+    for (;;) {
+      const auto frame = protocol::receive_frame(fd);
+      if (!frame) ::_exit(0);
+      const auto task = protocol::decode_task(*frame);
+      if (!task) ::_exit(2);
+      const Outcome outcome{task->ticket, run_guarded(system, *task)};
+      if (!protocol::send_frame(fd, protocol::encode(outcome))) ::_exit(0);
+    }
+  } catch (...) {
+    ::_exit(3);
+  }
+}
+
+std::string describe_status(int status) {
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "the worker process was killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) + ")";
+  }
+  if (WIFEXITED(status))
+    return "the worker process exited with status " + std::to_string(WEXITSTATUS(status)) + " in the middle of the evaluation";
+  return "the worker process ended (wait status " + std::to_string(status) + ")";
+}
+
+}  // namespace
+
+WorkerPool::WorkerPool(campaign::System &system, size_t workers, std::optional<double> timeout)
+    : system_(system), workers_(std::max<size_t>(1, workers)) {
+  if (timeout) {
+    if (!(*timeout > 0.0) || !std::isfinite(*timeout)) throw InputError("evaluation timeout must be a positive number of seconds");
+    timeout_ = std::chrono::duration<double>(*timeout);
+  }
+  for (auto &w : workers_) start(w);
+}
+
+WorkerPool::~WorkerPool() {
+  for (auto &w : workers_)
+    if (w.pid > 0) stop(w, true);
+}
+
+size_t WorkerPool::in_flight() const {
+  size_t n = ready_.size();
+  for (const auto &w : workers_) n += w.task.has_value();
+  return n;
+}
+
+void WorkerPool::start(Worker &w) {
+  int fds[2];
+  std::lock_guard<std::mutex> lock(fork_mutex);
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
+    throw RuntimeError(std::string("worker pool: socketpair failed: ") + std::strerror(errno));
+  // Unwritten buffered output would otherwise be written twice, once by the worker.
+  std::fflush(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw RuntimeError(std::string("worker pool: fork failed: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(0);
+    ::close(fds[0]);
+    ::dup2(2, 1);  // stdout carries the command's results: a plugin's prints go to stderr
+    worker_main(system_, fds[1]);
+  }
+  ::close(fds[1]);
+  w.pid = pid;
+  w.fd = fds[0];
+  ++started_;
+}
+
+int WorkerPool::stop(Worker &w, bool kill_first) {
+  int status = 0;
+  bool reaped = false;
+  // A worker that closed its socket gets a moment to finish dying, so that
+  // its own signal or exit status is what we report.
+  for (int i = 0; !kill_first && !reaped && i < 400; ++i) {
+    reaped = ::waitpid(w.pid, &status, WNOHANG) == w.pid;
+    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (!reaped) {
+    ::kill(w.pid, SIGKILL);
+    while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  ::close(w.fd);
+  w.pid = -1;
+  w.fd = -1;
+  return status;
+}
+
+Outcome WorkerPool::fail(Worker &w, FailureReason reason, const std::string &message) {
+  Outcome o;
+  o.ticket = w.task->ticket;
+  o.result.robustness = std::numeric_limits<double>::quiet_NaN();
+  o.result.cost = system_.cost(w.task->level);
+  o.result.wall_time = std::chrono::duration<double>(Clock::now() - w.started).count();
+  o.result.failure = Failure{reason, message};
+  w.task.reset();
+  return o;
+}
+
+std::optional<Clock::time_point> WorkerPool::deadline(const Worker &w) const {
+  if (!timeout_) return std::nullopt;
+  return w.started + std::chrono::duration_cast<Clock::duration>(*timeout_);
+}
+
+void WorkerPool::submit(Task task) {
+  if (in_flight() >= capacity()) throw RuntimeError("worker pool: submit with every worker busy");
+  if (task.level >= system_.num_levels())
+    throw InputError("level " + std::to_string(task.level) + " out of range (the campaign has " +
+                     std::to_string(system_.num_levels()) + " levels)");
+  system_.space().check(task.x);
+  Worker *idle = nullptr;
+  for (auto &w : workers_)
+    if (!w.task) {
+      idle = &w;
+      break;
+    }
+  if (idle->pid < 0) start(*idle);
+  idle->task = std::move(task);
+  idle->started = Clock::now();
+  if (!protocol::send_frame(idle->fd, protocol::encode(*idle->task))) {
+    // The worker died between tasks (nothing of ours was running): a fresh one gets the task.
+    stop(*idle, false);
+    start(*idle);
+    if (!protocol::send_frame(idle->fd, protocol::encode(*idle->task))) {
+      const int status = stop(*idle, true);
+      ready_.push_back(fail(*idle, FailureReason::crash, "a fresh worker process could not take the task: " + describe_status(status)));
+    }
+  }
+}
+
+Outcome WorkerPool::wait_any() {
+  if (!ready_.empty()) {
+    Outcome o = std::move(ready_.front());
+    ready_.pop_front();
+    return o;
+  }
+  if (in_flight() == 0) throw RuntimeError("worker pool: wait_any with nothing in flight");
+  for (;;) {
+    const auto now = Clock::now();
+    std::vector<pollfd> fds;
+    std::vector<Worker *> who;
+    // Slices of at most 100 ms: a worker whose socket a grandchild keeps
+    // open is still noticed when it dies.
+    auto wake = now + std::chrono::milliseconds(100);
+    for (auto &w : workers_) {
+      if (!w.task) continue;
+      if (const auto d = deadline(w)) {
+        if (*d <= now) {
+          stop(w, true);
+          return fail(w, FailureReason::timeout,
+                      "no result within the evaluation timeout of " + std::to_string(timeout_->count()) +
+                          " s; the worker process was killed (a new one takes the next evaluation)");
+        }
+        wake = std::min(wake, *d);
+      }
+      fds.push_back({w.fd, POLLIN, 0});
+      who.push_back(&w);
+    }
+    const int ms = static_cast<int>(
+        std::max<long long>(1, std::chrono::duration_cast<std::chrono::milliseconds>(wake - now).count() + 1));
+    const int n = ::poll(fds.data(), fds.size(), ms);
+    if (n < 0 && errno != EINTR) throw RuntimeError(std::string("worker pool: poll failed: ") + std::strerror(errno));
+    for (size_t i = 0; i < fds.size(); ++i) {
+      Worker &w = *who[i];
+      int status = 0;
+      if (fds[i].revents == 0) {
+        if (::waitpid(w.pid, &status, WNOHANG) == w.pid) {
+          ::close(w.fd);
+          w.fd = -1;
+          w.pid = -1;
+          return fail(w, FailureReason::crash, describe_status(status));
+        }
+        continue;
+      }
+      // A frame has started: it is written at once, so a second is plenty.
+      const auto frame = protocol::receive_frame(w.fd, Clock::now() + std::chrono::seconds(1));
+      const auto outcome = frame ? protocol::decode_outcome(*frame) : std::nullopt;
+      if (!outcome || outcome->ticket != w.task->ticket) {
+        const bool garbled = frame.has_value();
+        status = stop(w, garbled);
+        return fail(w, FailureReason::crash, garbled ? "the worker process sent a malformed result (killed)" : describe_status(status));
+      }
+      Outcome o = *outcome;
+      o.result.cost = system_.cost(w.task->level);
+      w.task.reset();
+      return o;
+    }
+  }
+}
+
+}  // namespace mfal::evaluation

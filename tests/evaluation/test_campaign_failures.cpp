@@ -1,0 +1,172 @@
+// `mfal run` on a campaign whose simulator crashes, aborts, exits, throws
+// and returns NaN at some points: every seed runs to the end (exit 0), each
+// failure is in the journal with its reason and in the results, the message
+// names x, level and seed; on_failure "counterexample" counts them. And the
+// results folder's lock: a second run on a folder in use is refused (exit 2)
+// naming the holder.
+#include "faulty_system.hpp"
+#include "process.hpp"
+#include "scratch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <signal.h>
+
+namespace mfal::evaluation::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+mfal::test::ProcessResult mfal_cli(const std::vector<std::string> &args) {
+  std::vector<std::string> argv{MFAL_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return mfal::test::run_process(argv, {{"MFAL_PLUGIN_PATH", std::string(MFAL_EVALUATION_FIXTURE_DIR)}});
+}
+
+// A random search over fx-faulty with modes in [0, max_mode).
+std::string campaign_file(const fs::path &dir, double max_mode, const json &evaluation) {
+  json doc{{"name", "faulty"},
+           {"system", {{"levels", {"fx-faulty"}}, {"specification", {{"formula", "always (y > 0)"}}}}},
+           {"space", {{"params", {{"mode", {{"lower", 0}, {"upper", max_mode}}}, {"y", json::object()}}}}},
+           {"method", {{"name", "random"}}},
+           {"initial", {{"points", {4}}}},
+           {"budget", {{"iterations", 12}}},
+           {"seeds", 3},
+           {"evaluation", evaluation}};
+  return mfal::test::write_file(dir, "faulty.json", doc.dump());
+}
+
+std::vector<json> journal(const fs::path &file) {
+  std::ifstream in(file);
+  std::vector<json> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(json::parse(line));
+  return lines;
+}
+
+struct Counts {
+  int failed = 0, negative = 0;
+  std::map<std::string, int> reasons;
+};
+
+Counts count(const fs::path &out, uint64_t seed) {
+  Counts c;
+  for (const auto &j : journal(out / "runs" / "random" / ("seed-" + std::to_string(seed)) / "journal.jsonl")) {
+    if (j.at("type") != "evaluation") continue;
+    if (j.at("status") == "failed") {
+      ++c.failed;
+      ++c.reasons[j.at("failure").at("reason").get<std::string>()];
+      EXPECT_TRUE(j.at("robustness").is_null());
+      EXPECT_FALSE(j.at("failure").at("message").get<std::string>().empty());
+    } else {
+      c.negative += j.at("robustness").get<double>() < 0;
+    }
+  }
+  return c;
+}
+
+TEST(CampaignWithFaults, WorkerProcessesTurnCrashesIntoFailedEvaluations) {
+  const auto dir = mfal::test::scratch_dir("faulty-workers");
+  const auto out = dir / "out";
+  const auto r = mfal_cli({"run", campaign_file(dir, 6.0, {{"timeout", 5}}), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json summary = json::parse(std::ifstream(out / "summary.json"));
+  std::map<std::string, int> reasons;
+  for (uint64_t seed = 0; seed < 3; ++seed) {
+    const Counts c = count(out, seed);
+    for (const auto &[k, v] : c.reasons) reasons[k] += v;
+    const json &run = summary.at("runs").at(seed);
+    EXPECT_EQ(run.at("evaluations").get<int>(), 16);  // every seed ran to the end
+    EXPECT_EQ(run.at("failed_evaluations").get<int>(), c.failed);
+    EXPECT_EQ(run.at("paper_count").get<int>(), c.negative);  // skip: failures are not counterexamples
+  }
+  // 48 evaluations over six modes: crash (segfault, abort, exit), non-finite and plugin-error all occur.
+  EXPECT_GT(reasons["crash"], 0);
+  EXPECT_GT(reasons["non-finite"], 0);
+  EXPECT_GT(reasons["plugin-error"], 0);
+  EXPECT_EQ(reasons["timeout"], 0);
+  EXPECT_NE(r.err.find("failed (level 0, x = {mode: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the run goes on"), std::string::npos);
+  // evaluations.csv has the status and the reason.
+  std::ifstream csv(out / "evaluations.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",status,failure"), std::string::npos) << header;
+}
+
+TEST(CampaignWithFaults, InProcessNanAndThrowAreFailedEvaluationsToo) {
+  const auto dir = mfal::test::scratch_dir("faulty-in-process");
+  const auto out = dir / "out";
+  const auto r = mfal_cli({"run", campaign_file(dir, 3.0, {{"isolation", "in-process"}}), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int failed = 0;
+  for (uint64_t seed = 0; seed < 3; ++seed) failed += count(out, seed).failed;
+  EXPECT_GT(failed, 0);
+}
+
+TEST(CampaignWithFaults, CounterexampleRuleCountsFailures) {
+  const auto dir = mfal::test::scratch_dir("faulty-counterexample");
+  const auto out = dir / "out";
+  const auto r = mfal_cli({"run", campaign_file(dir, 3.0, {{"isolation", "in-process"}, {"on_failure", "counterexample"}}),
+                           "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json summary = json::parse(std::ifstream(out / "summary.json"));
+  for (uint64_t seed = 0; seed < 3; ++seed) {
+    const Counts c = count(out, seed);
+    EXPECT_EQ(summary.at("runs").at(seed).at("paper_count").get<int>(), c.failed + c.negative);
+  }
+}
+
+TEST(CampaignWithFaults, TimeoutNeedsWorkerProcesses) {
+  const auto dir = mfal::test::scratch_dir("faulty-timeout-in-process");
+  const auto r = mfal_cli({"run", campaign_file(dir, 3.0, {{"isolation", "in-process"}, {"timeout", 1}}), "--out",
+                           (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir / "out" / "campaign.json"));  // no partial output
+  EXPECT_NE(r.err.find("/evaluation/timeout"), std::string::npos) << r.err;
+}
+
+TEST(ResultsFolderLock, SecondRunOnAFolderInUseIsRefusedNamingTheHolder) {
+  const auto dir = mfal::test::scratch_dir("faulty-lock");
+  const auto out = dir / "out";
+  // Every evaluation hangs until its 1 s timeout: the first run holds the folder for seconds.
+  json doc{{"name", "hang"},
+           {"system", {{"levels", {"fx-faulty"}}, {"specification", {{"formula", "always (y > 0)"}}}}},
+           {"space", {{"params", {{"y", json::object()}}}, {"fixed", {{"mode", 6.5}}}}},
+           {"method", {{"name", "random"}}},
+           {"initial", {{"points", {2}}}},
+           {"budget", {{"iterations", 1}}},
+           {"evaluation", {{"timeout", 1}}}};
+  const std::string file = mfal::test::write_file(dir, "hang.json", doc.dump());
+  std::thread first_run([&] {
+    const auto r = mfal_cli({"run", file, "--out", out.string(), "--quiet"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  });
+  // Wait until the first run holds the lock (its note names it).
+  std::string holder;
+  for (int i = 0; i < 200 && holder.find(" UTC") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::ifstream in(out / ".lock");
+    std::getline(in, holder);
+  }
+  ASSERT_NE(holder.find(" UTC"), std::string::npos) << holder;
+  for (const std::vector<std::string> &extra : {std::vector<std::string>{}, std::vector<std::string>{"--resume"}}) {
+    std::vector<std::string> args{"run", file, "--out", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto second = mfal_cli(args);
+    EXPECT_EQ(second.exit_code, 2) << second.err;
+    EXPECT_NE(second.err.find("in use by another mfal run (" + holder), std::string::npos) << second.err;
+  }
+  first_run.join();
+  // Once the first run is done the folder is free again: --resume completes (nothing left to run).
+  const auto again = mfal_cli({"run", file, "--out", out.string(), "--resume", "--quiet"});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+}
+
+}  // namespace
+}  // namespace mfal::evaluation::test
