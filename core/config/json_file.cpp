@@ -2,6 +2,10 @@
 
 #include "common/errors.hpp"
 
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -21,7 +25,55 @@ TextPosition text_position(const std::string &text, size_t offset) {
   return pos;
 }
 
+namespace {
+
+[[noreturn]] void fail_at(const std::string &text, const std::string &name, size_t offset, const std::string &what) {
+  const TextPosition pos = text_position(text, offset);
+  throw InputError(name + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column) + ": " + what);
+}
+
+// What the JSON parser itself lets through but the rest of the host cannot
+// take, found in one linear pass over the text (outside strings): nesting
+// deeper than kMaxJsonDepth (every later pass over a document — dumping it,
+// checking it — recurses, and a config is passed on to plugins), and
+// numbers beyond the range of a double (the parser's own message would not
+// say where). Malformed text is left to the parser, which says where.
+void check_limits(const std::string &text, const std::string &name) {
+  size_t depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        fail_at(text, name, i, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    } else if (c == ']' || c == '}') {
+      if (depth > 0) --depth;
+    } else if (c == '-' || (c >= '0' && c <= '9')) {
+      size_t j = i + 1;
+      while (j < text.size() && (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '.' || text[j] == 'e' ||
+                                 text[j] == 'E' || text[j] == '+' || text[j] == '-'))
+        ++j;
+      const std::string literal = text.substr(i, j - i);
+      errno = 0;
+      const double v = std::strtod(literal.c_str(), nullptr);
+      if (errno == ERANGE && std::isinf(v))
+        fail_at(text, name, i, "number " + literal + " is out of range (the largest is about 1.8e308)");
+      i = j - 1;
+    }
+  }
+}
+
+}  // namespace
+
 nlohmann::json parse_json(const std::string &text, const std::string &name) {
+  check_limits(text, name);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error &e) {

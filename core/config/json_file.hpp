@@ -9,8 +9,12 @@
 
 namespace mfal::config {
 
+// Deepest nesting of arrays and objects a document may have.
+inline constexpr size_t kMaxJsonDepth = 64;
+
 // Parses `text`; `name` is what messages call it (usually the file path).
-// Throws mfal::InputError "name:line:column: message".
+// Throws mfal::InputError "name:line:column: message", also for nesting
+// deeper than kMaxJsonDepth and numbers beyond a double's range.
 nlohmann::json parse_json(const std::string &text, const std::string &name);
 
 // Reads and parses a file. Throws mfal::InputError "file: cannot read …" or

@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace mfal::cli {
@@ -20,7 +22,7 @@ using Ordered = nlohmann::ordered_json;  // output keys in the order written
 
 struct SpecEvalOptions {
   std::string formula, spec, trace;
-  double time_step = -1;  // < 0: from the trace file, else 0
+  std::optional<double> time_step;  // none: from the trace file, else unknown (0)
 };
 
 Ordered tree_json(const std::vector<sdk::SpecNode> &nodes, uint32_t k = 0) {
@@ -47,8 +49,10 @@ Ordered tree_json(const std::vector<sdk::SpecNode> &nodes, uint32_t k = 0) {
 
 int eval(const SpecEvalOptions &o) {
   if (o.formula.empty() == o.spec.empty()) throw InputError("spec eval: give exactly one of --formula and --spec");
+  if (o.time_step && !(std::isfinite(*o.time_step) && *o.time_step > 0))
+    throw InputError("--time-step: must be a positive number of seconds, got " + std::to_string(*o.time_step));
   const TraceFile trace = read_trace_file(o.trace);
-  const double time_step = o.time_step >= 0 ? o.time_step : trace.time_step.value_or(0.0);
+  const double time_step = o.time_step ? *o.time_step : trace.time_step.value_or(0.0);
 
   const plugin::Registry registry(plugin::Registry::default_search_path());
   std::unique_ptr<plugin::SpecificationInstance> spec;

@@ -100,8 +100,16 @@ TraceFile from_csv(const std::string &text, const std::string &name) {
     const auto fields = csv_fields(line, columns);
     const std::string at = name + ":" + std::to_string(line_no);
     if (t.signals.empty()) {
-      for (size_t k = 0; k < fields.size(); ++k)
+      for (size_t k = 0; k < fields.size(); ++k) {
         if (fields[k].empty()) throw InputError(at + ":" + std::to_string(columns[k]) + ": empty signal name in the header");
+        for (unsigned char ch : fields[k])
+          if (ch < 0x20 || ch == 0x7F)
+            throw InputError(at + ":" + std::to_string(columns[k]) + ": a control character in a signal name");
+        for (size_t j = 0; j < k; ++j)
+          if (fields[j] == fields[k])
+            throw InputError(at + ":" + std::to_string(columns[k]) + ": signal '" + fields[k] +
+                             "' is named twice in the header (also column " + std::to_string(columns[j]) + ")");
+      }
       t.signals = fields;
       continue;
     }
@@ -109,10 +117,12 @@ TraceFile from_csv(const std::string &text, const std::string &name) {
       throw InputError(at + ": " + std::to_string(fields.size()) + " values, but the header names " +
                        std::to_string(t.signals.size()) + " signals");
     for (size_t k = 0; k < fields.size(); ++k) {
+      // Decimal numbers only: strtod alone would also take nan, inf and hex.
+      const bool decimal = !fields[k].empty() && fields[k].find_first_not_of("0123456789+-.eE") == std::string::npos;
       char *end = nullptr;
       errno = 0;
-      const double v = std::strtod(fields[k].c_str(), &end);
-      if (fields[k].empty() || *end != '\0' || errno == ERANGE)
+      const double v = decimal ? std::strtod(fields[k].c_str(), &end) : 0.0;
+      if (!decimal || *end != '\0' || (errno == ERANGE && !std::isfinite(v)))
         throw InputError(at + ":" + std::to_string(columns[k]) + ": expected a number for signal '" + t.signals[k] +
                          "', found '" + fields[k] + "'");
       t.values.push_back(v);

@@ -222,6 +222,8 @@ Policy load_policy(const std::string &path) {
     doc = json::parse(in);
   } catch (const json::parse_error &e) {
     throw PolicyError(path + ": not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
+  } catch (const json::exception &e) {  // e.g. a number beyond a double's range
+    throw PolicyError(path + ": not usable JSON: " + e.what());
   }
   return parse_policy(doc, path);
 }

@@ -27,16 +27,61 @@ bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) ||
 bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
 
+// Length of the well-formed UTF-8 sequence at text[i] (RFC 3629: no
+// overlong forms, no surrogates, nothing above U+10FFFF), 0 if there is none.
+size_t utf8_length(std::string_view text, size_t i) {
+  const auto byte = [&](size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u; };
+  const unsigned b = byte(i);
+  auto cont = [&](size_t k, unsigned lo = 0x80, unsigned hi = 0xBF) { return byte(k) >= lo && byte(k) <= hi; };
+  if (b < 0x80) return 1;
+  if (b >= 0xC2 && b <= 0xDF) return cont(i + 1) ? 2 : 0;
+  if (b == 0xE0) return cont(i + 1, 0xA0) && cont(i + 2) ? 3 : 0;
+  if (b == 0xED) return cont(i + 1, 0x80, 0x9F) && cont(i + 2) ? 3 : 0;
+  if (b >= 0xE1 && b <= 0xEF) return cont(i + 1) && cont(i + 2) ? 3 : 0;
+  if (b == 0xF0) return cont(i + 1, 0x90) && cont(i + 2) && cont(i + 3) ? 4 : 0;
+  if (b >= 0xF1 && b <= 0xF3) return cont(i + 1) && cont(i + 2) && cont(i + 3) ? 4 : 0;
+  if (b == 0xF4) return cont(i + 1, 0x80, 0x8F) && cont(i + 2) && cont(i + 3) ? 4 : 0;
+  return 0;
+}
+
+// Refuses a formula that is not UTF-8, naming the first bad byte (messages
+// quote the formula, and they must stay valid text).
+void require_utf8(std::string_view text) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < text.size();) {
+    const size_t n = utf8_length(text, i);
+    if (n == 0) {
+      static const char *hex = "0123456789ABCDEF";
+      const unsigned b = static_cast<unsigned char>(text[i]);
+      throw FormulaError(line, column, std::string("byte 0x") + hex[b >> 4] + hex[b & 15] +
+                                           " is not UTF-8 text (formulas are UTF-8)");
+    }
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += n;
+  }
+}
+
 }  // namespace
 
 std::vector<Token> tokenize(std::string_view text) {
+  require_utf8(text);
   std::vector<Token> out;
   size_t i = 0, line = 1, line_start = 0;
-  // Columns count characters (UTF-8 code points), not bytes.
+  // Columns count characters (UTF-8 code points), not bytes. Tokens come in
+  // order, so the count continues from the last one: linear in the length.
+  size_t counted_to = 0, counted = 1;
   auto col = [&](size_t pos) {
-    size_t c = 1;
-    for (size_t k = line_start; k < pos; ++k) c += (static_cast<unsigned char>(text[k]) & 0xC0) != 0x80;
-    return c;
+    if (counted_to < line_start) {
+      counted_to = line_start;
+      counted = 1;
+    }
+    for (; counted_to < pos; ++counted_to) counted += (static_cast<unsigned char>(text[counted_to]) & 0xC0) != 0x80;
+    return counted;
   };
   while (true) {
     while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) {

@@ -1,17 +1,21 @@
 // Recursive descent over the grammar in parser.hpp. Numeric expressions and
 // formulas share one descent (a parenthesis may hold either), and each level
-// checks the kind of what it received.
+// checks the kind of what it received. Nesting is bounded (kMaxDepth), so
+// neither the descent nor any later pass over the tree (evaluation,
+// printing, destruction) can run out of stack, whatever the input.
 #include "parser.hpp"
 
 #include "lexer.hpp"
 
 #include <cmath>
+#include <memory>
 #include <utility>
 
 namespace mfal::plugins::stl {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr size_t kMaxDepth = 256;
 
 // What a level of the descent produced: an expression or a formula.
 struct Node {
@@ -39,6 +43,19 @@ class Parser {
   bool accept_symbol(const char *s) { return is_symbol(s) ? (take(), true) : false; }
   bool accept_word(const char *w) { return is_word(w) ? (take(), true) : false; }
 
+  // One more level of nesting for as long as it lives.
+  struct Deeper {
+    Parser &parser;
+    Deeper(Parser &p, const Token &at) : parser(p) {
+      if (++parser.depth_ > kMaxDepth)
+        fail(at, "the formula nests deeper than " + std::to_string(kMaxDepth) +
+                     " levels (parentheses, unary and temporal operators, terms of a sum or product)");
+    }
+    ~Deeper() { --parser.depth_; }
+    Deeper(const Deeper &) = delete;
+    Deeper &operator=(const Deeper &) = delete;
+  };
+
   [[noreturn]] static void fail(const Token &at, const std::string &message) {
     throw FormulaError(at.line, at.column, message);
   }
@@ -59,6 +76,7 @@ class Parser {
   }
 
   Node implication() {
+    const Deeper guard(*this, peek());
     Node lhs = disjunction();
     if (!(is_word("implies") || is_symbol("->"))) return lhs;
     take();
@@ -80,6 +98,7 @@ class Parser {
   }
 
   Node until() {
+    const Deeper guard(*this, peek());
     Node lhs = unary();
     if (!(is_word("until") || is_word("U"))) return lhs;
     take();
@@ -90,6 +109,7 @@ class Parser {
   }
 
   Node unary() {
+    const Deeper guard(*this, peek());
     if (accept_word("not") || accept_symbol("!")) return {nullptr, make_formula(Formula::Op::Not, {need_formula(unary())})};
     Formula::Op op;
     if (is_word("always") || is_word("G"))
@@ -131,7 +151,9 @@ class Parser {
   Node sum() {
     const Token &start = peek();
     Node lhs = product();
+    std::vector<std::unique_ptr<Deeper>> levels;  // each operator nests the tree one level deeper
     while (is_symbol("+") || is_symbol("-")) {
+      levels.push_back(std::make_unique<Deeper>(*this, peek()));
       const Token &op = take();
       auto [a, b] = operands(lhs, start, op, &Parser::product);
       lhs.expr = fold(op.text == "+" ? Expr::Op::Add : Expr::Op::Sub, a, b, op);
@@ -142,7 +164,9 @@ class Parser {
   Node product() {
     const Token &start = peek();
     Node lhs = sign();
+    std::vector<std::unique_ptr<Deeper>> levels;
     while (is_symbol("*") || is_symbol("/")) {
+      levels.push_back(std::make_unique<Deeper>(*this, peek()));
       const Token &op = take();
       auto [a, b] = operands(lhs, start, op, &Parser::sign);
       const bool divide = op.text == "/";
@@ -158,6 +182,7 @@ class Parser {
   }
 
   Node sign() {
+    const Deeper guard(*this, peek());
     if (accept_symbol("+")) {
       const Token &at = peek();
       return {need_expr(sign(), at, "after '+'"), nullptr};
@@ -262,6 +287,7 @@ class Parser {
 
   std::vector<Token> tokens_;
   size_t pos_ = 0;
+  size_t depth_ = 0;
   const std::vector<std::string> &signals_;
   double time_step_;
 };
