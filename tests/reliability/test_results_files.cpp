@@ -5,6 +5,7 @@
 #include "campaign/journal.hpp"
 #include "campaign/results.hpp"
 #include "common/errors.hpp"
+#include "plugin/manifest.hpp"
 #include "scratch.hpp"
 
 #include <gtest/gtest.h>
@@ -105,6 +106,19 @@ TEST(Journal, FailedHeaderWriteLeavesNoJournalBehind) {
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0) << "10: the write was not refused; 11: a headerless journal was left behind";
+  fs::remove_all(dir);
+}
+
+TEST(Manifest, AbiVersionBeyondRangeIsRefusedNotWrapped) {
+  const auto dir = scratch("abi-range");
+  std::ofstream(dir / "x.plugin.json") << R"({"id": "x", "kind": "simulator", "library": "libx.so",
+    "abi": {"major": 1099511627776, "minor": 0}, "description": "d", "fidelity": 0, "cost": 1})";
+  try {
+    plugin::load_manifest(dir / "x.plugin.json");
+    FAIL() << "accepted abi.major 2^40";
+  } catch (const InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("/abi/major"), std::string::npos) << e.what();
+  }
   fs::remove_all(dir);
 }
 
