@@ -1,0 +1,18 @@
+# ctest's fuzz_build: configure and build fuzz/ with clang (cmake -P script;
+# SOURCE, BINARY, CXX, CC, LAUNCHER come from MfalFuzz.cmake).
+set(args -S ${SOURCE} -B ${BINARY} -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_C_COMPILER=${CC})
+if(LAUNCHER)
+  list(APPEND args -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER} -DCMAKE_C_COMPILER_LAUNCHER=${LAUNCHER})
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} ${args} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configuring the fuzz build failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${BINARY} -j2 RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "building the fuzz harnesses failed")
+endif()
+foreach(name campaign manifest stl policy trace)
+  file(MAKE_DIRECTORY ${BINARY}/corpus/${name})
+endforeach()
+file(MAKE_DIRECTORY ${BINARY}/artifacts)

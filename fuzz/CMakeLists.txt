@@ -1,0 +1,62 @@
+# The fuzzing and sanitizer build: its own project, configured and built by
+# ctest with clang (see cmake/MfalFuzz.cmake), because libFuzzer and the
+# sanitizers need clang's runtime while the main build uses any compiler.
+# It compiles only the parsers and loaders the harnesses reach, instrumented
+# with libFuzzer coverage, AddressSanitizer and UndefinedBehaviorSanitizer,
+# and the unit tests of those parsers under the same sanitizers.
+cmake_minimum_required(VERSION 3.20)
+project(mfal_fuzz LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+get_filename_component(src "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+
+set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_compile_options(${sanitize} -g -O1)
+add_link_options(${sanitize})
+
+# What the harnesses reach, with libFuzzer's coverage instrumentation.
+add_library(fuzz_parsers STATIC
+  ${src}/core/config/json_file.cpp
+  ${src}/core/config/paths.cpp
+  ${src}/core/config/schema.cpp
+  ${src}/core/config/schemas.cpp
+  ${src}/core/campaign/campaign.cpp
+  ${src}/core/plugin/manifest.cpp
+  ${src}/tools/mfal/trace_file.cpp
+  ${src}/plugins/controllers/mlp/policy.cpp
+  ${src}/plugins/specifications/stl/ast.cpp
+  ${src}/plugins/specifications/stl/lexer.cpp
+  ${src}/plugins/specifications/stl/parser.cpp
+  ${src}/plugins/specifications/stl/window.cpp
+  ${src}/plugins/specifications/stl/robustness.cpp
+  ${src}/plugins/specifications/stl/decompose.cpp
+  ${src}/plugins/specifications/stl/spec.cpp)
+target_compile_options(fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
+target_include_directories(fuzz_parsers PUBLIC
+  ${src}/core ${src}/sdk/include ${src}/tools/mfal ${src}/plugins/controllers/mlp ${src}/plugins/specifications/stl)
+target_link_libraries(fuzz_parsers PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+# Schemas from the source tree (no install layout here).
+target_compile_definitions(fuzz_parsers PRIVATE MFAL_SCHEMA_RELDIR="../no-installed-schemas"
+  MFAL_SCHEMA_SOURCE_DIR="${src}/schemas")
+
+foreach(name campaign manifest stl policy trace)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${name} PRIVATE fuzz_parsers)
+endforeach()
+
+# The parser and config unit tests under ASan/UBSan (the same sources the
+# main build runs; fixtures come from the source tree).
+add_executable(asan_parser_tests
+  ${src}/tests/spec/parser_test.cpp
+  ${src}/tests/foundation/test_json_file.cpp
+  ${src}/tests/foundation/test_schema.cpp
+  ${src}/tests/reliability/test_parser_limits.cpp)
+target_link_libraries(asan_parser_tests PRIVATE fuzz_parsers GTest::gtest GTest::gtest_main)
+target_include_directories(asan_parser_tests PRIVATE ${src}/tests/foundation)
+target_compile_definitions(asan_parser_tests PRIVATE MFAL_SOURCE_DIR="${src}" MFAL_TESTDATA_DIR="${src}/tests/data")
