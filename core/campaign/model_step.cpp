@@ -18,6 +18,24 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// The distinct confirmed counterexamples the acquisition sees (ABI 1.1):
+// top-level evaluations with robustness < 0 in journal order, a point
+// within the campaign's distinct_tolerance of an earlier one skipped (the
+// rule of counterexamples.json).
+model::ConfirmedSet confirmed_set(const Observations &data, uint32_t top, const EngineConfig &rule) {
+  model::ConfirmedSet set;
+  set.distinct_tolerance = rule.distinct_tolerance;
+  for (size_t i = 0; i < data.size(); ++i) {
+    if (data.level[i] != top || !(data.y[i] < 0.0)) continue;
+    bool fresh = true;
+    for (const auto &p : set.x) fresh = fresh && !same_point(p, data.x[i], rule);
+    if (!fresh) continue;
+    set.x.push_back(data.x[i]);
+    set.y.push_back(data.y[i]);
+  }
+  return set;
+}
+
 class BoProposer final : public Proposer {
  public:
   BoProposer(const Campaign &c, const MethodSpec &m, const System &system, plugin::AcquisitionInstance acquisition,
@@ -28,6 +46,9 @@ class BoProposer final : public Proposer {
         refit_every_(c.model.refit_every), restarts_(c.model.restarts), per_predicate_(c.model.type == "per-predicate"),
         tree_(system.specification().nodes), num_predicates_(system.num_predicates()),
         acquisition_(std::move(acquisition)), optimizer_(m.optimizer) {
+    distinct_rule_.lower = lower_;
+    distinct_rule_.upper = upper_;
+    distinct_rule_.distinct_tolerance = c.distinct_tolerance;
     const auto all = system.costs();
     costs_ = multi_ ? all : std::vector<double>{all.back()};
     width_.resize(static_cast<long>(lower_.size()));
@@ -100,7 +121,7 @@ class BoProposer final : public Proposer {
     p.fit_time = seconds_since(t_fit);
 
     const auto t_acq = Clock::now();
-    model::HostModel host(surrogate, costs_, lower_, upper_);
+    model::HostModel host(surrogate, costs_, lower_, upper_, confirmed_set(data, top_, distinct_rule_));
     acquisition::NextPointOptions o;
     o.seed = seed;
     o.num_candidates = static_cast<size_t>(optimizer_.candidates);
@@ -126,6 +147,7 @@ class BoProposer final : public Proposer {
   size_t num_predicates_;
   plugin::AcquisitionInstance acquisition_;
   OptimizerSpec optimizer_;
+  EngineConfig distinct_rule_;  // the box and distinct_tolerance, for same_point
   // Hyperparameters by (refit iteration, component): a cache of a pure
   // function of the data, so dropping it changes nothing.
   std::map<std::pair<int, size_t>, model::Ar1Hyperparameters> hypers_;

@@ -96,14 +96,30 @@ double api_noise_variance(const mfal_model *m, uint32_t level) {
 
 const char *api_last_error(const mfal_model *m) { return self(m).last_error(); }
 
+size_t api_num_confirmed(const mfal_model *m) { return self(m).confirmed().y.size(); }
+
+mfal_status api_confirmed(const mfal_model *m, size_t i, double *x, double *y) {
+  return self(m).guarded([&] {
+    require(x && y, "out_x or out_y");
+    const auto &c = self(m).confirmed();
+    if (i >= c.y.size())
+      throw mfal::sdk::InvalidArgument("confirmed counterexample " + std::to_string(i) + " of " +
+                                       std::to_string(c.y.size()));
+    std::copy(c.x[i].begin(), c.x[i].end(), x);
+    *y = c.y[i];
+  });
+}
+
+double api_distinct_tolerance(const mfal_model *m) { return self(m).confirmed().distinct_tolerance; }
+
 }  // namespace
 
 namespace mfal::model {
 
 HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<double> costs,
-                     std::vector<double> lower, std::vector<double> upper)
+                     std::vector<double> lower, std::vector<double> upper, ConfirmedSet confirmed)
     : surrogate_(std::move(surrogate)), costs_(std::move(costs)), lower_(std::move(lower)), upper_(std::move(upper)),
-      api_{} {
+      confirmed_(std::move(confirmed)), api_{} {
   if (!surrogate_) throw sdk::InvalidArgument("host model: no surrogate");
   if (costs_.size() != surrogate_->num_levels())
     throw sdk::InvalidArgument("host model: " + std::to_string(costs_.size()) + " costs for " +
@@ -114,8 +130,13 @@ HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<dou
     throw sdk::InvalidArgument("host model: bounds do not match the dimension");
   for (size_t k = 0; k < lower_.size(); ++k)
     if (!(lower_[k] < upper_[k])) throw sdk::InvalidArgument("host model: empty box in dimension " + std::to_string(k));
+  if (confirmed_.x.size() != confirmed_.y.size())
+    throw sdk::InvalidArgument("host model: confirmed counterexamples need one robustness each");
+  for (const auto &x : confirmed_.x)
+    if (x.size() != lower_.size()) throw sdk::InvalidArgument("host model: a confirmed counterexample has the wrong dimension");
+  if (!(confirmed_.distinct_tolerance >= 0.0)) throw sdk::InvalidArgument("host model: negative distinct tolerance");
 
-  api_.struct_size = MFAL_STRUCT_SIZE(mfal_model_api, last_error);
+  api_.struct_size = MFAL_STRUCT_SIZE(mfal_model_api, distinct_tolerance);
   api_.model = reinterpret_cast<mfal_model *>(this);
   api_.dim = api_dim;
   api_.num_levels = api_num_levels;
@@ -130,6 +151,9 @@ HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<dou
   api_.incumbent = api_incumbent;
   api_.noise_variance = api_noise_variance;
   api_.last_error = api_last_error;
+  api_.num_confirmed = api_num_confirmed;  // since 1.1
+  api_.confirmed = api_confirmed;
+  api_.distinct_tolerance = api_distinct_tolerance;
 }
 
 const char *HostModel::last_error() const {

@@ -16,12 +16,20 @@
 
 namespace mfal::model {
 
+// The campaign's distinct confirmed counterexamples (ABI 1.1): top-level
+// points with robustness < 0, one per point under the distinctness rule.
+struct ConfirmedSet {
+  std::vector<std::vector<double>> x;  // dim() values each
+  std::vector<double> y;               // their robustness (< 0)
+  double distinct_tolerance = 0.0;     // fraction of each box width; 0: no campaign
+};
+
 class HostModel {
  public:
   // costs: one per level; lower/upper: dim() values each. Throws
   // sdk::InvalidArgument on mismatched sizes, non-positive costs or an empty box.
   HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<double> costs, std::vector<double> lower,
-            std::vector<double> upper);
+            std::vector<double> upper, ConfirmedSet confirmed = {});
   HostModel(const HostModel &) = delete;
   HostModel &operator=(const HostModel &) = delete;
 
@@ -32,6 +40,7 @@ class HostModel {
   const std::vector<double> &costs() const { return costs_; }
   const std::vector<double> &lower() const { return lower_; }
   const std::vector<double> &upper() const { return upper_; }
+  const ConfirmedSet &confirmed() const { return confirmed_; }
 
   // Runs body, mapping exceptions to a status and keeping the message for
   // last_error (used by the trampolines).
@@ -50,6 +59,7 @@ class HostModel {
  private:
   std::shared_ptr<const Surrogate> surrogate_;
   std::vector<double> costs_, lower_, upper_;
+  ConfirmedSet confirmed_;
   mfal_model_api api_;
   mutable std::mutex error_mutex_;
   mutable std::string last_error_;

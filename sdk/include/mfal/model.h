@@ -26,7 +26,7 @@ extern "C" {
 typedef struct mfal_model mfal_model; /* opaque host object */
 
 typedef struct mfal_model_api {
-  size_t struct_size; /* MFAL_STRUCT_SIZE(mfal_model_api, last_error) */
+  size_t struct_size; /* MFAL_STRUCT_SIZE(mfal_model_api, distinct_tolerance) since 1.1 (last_error in 1.0) */
   mfal_model *model;  /* pass as the first argument of every function */
 
   size_t (*dim)(const mfal_model *m);           /* input dimension d */
@@ -78,6 +78,28 @@ typedef struct mfal_model_api {
 
   /* Message of the last failed call on this model; never NULL. */
   const char *(*last_error)(const mfal_model *m);
+
+  /* ---- since 1.1: the campaign's confirmed counterexamples ----
+     Present when struct_size >= MFAL_STRUCT_SIZE(mfal_model_api,
+     distinct_tolerance); a 1.0 host stops at last_error, so read these
+     only after checking (mfal::sdk::ModelView::has_confirmed does). They
+     let an acquisition seek distinct failures: a confirmed counterexample
+     is a top-level evaluation (search or confirmation) with robustness
+     < 0; the list keeps one per point under the campaign's distinctness
+     rule, in journal order (the rule of counterexamples.json). Coordinates
+     are those of the searched box, robustness in observation units. */
+
+  /* Number of distinct confirmed counterexamples (0 before the first). */
+  size_t (*num_confirmed)(const mfal_model *m);
+  /* Writes confirmed counterexample i: x (d values) and its top-level
+     robustness (< 0). Errors: MFAL_ERR_INVALID_ARGUMENT for i out of range
+     or a NULL output. */
+  mfal_status (*confirmed)(const mfal_model *m, size_t i, double *out_x, double *out_y);
+  /* The campaign's distinctness rule: two points are one counterexample
+     when every coordinate differs by at most this fraction of the box's
+     width along it. 0 when the host has no campaign (every point is
+     distinct). */
+  double (*distinct_tolerance)(const mfal_model *m);
 } mfal_model_api;
 
 #ifdef __cplusplus

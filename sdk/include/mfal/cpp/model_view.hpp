@@ -52,6 +52,18 @@ class ModelView {
               double *out) const {
     check(api_->sample(api_->model, xs, levels, n, num_samples, seed, out));
   }
+  // Since 1.1: whether the host serves the confirmed counterexamples.
+  bool has_confirmed() const { return api_->struct_size >= MFAL_STRUCT_SIZE(mfal_model_api, distinct_tolerance); }
+  // 0 on a 1.0 host (check has_confirmed to tell "none yet" from "not served").
+  size_t num_confirmed() const { return has_confirmed() ? api_->num_confirmed(api_->model) : 0; }
+  // x resized to dim().
+  void confirmed(size_t i, std::vector<double> &x, double &y) const {
+    if (!has_confirmed()) throw StateError("model: the host (ABI 1.0) serves no confirmed counterexamples");
+    x.resize(dim());
+    check(api_->confirmed(api_->model, i, x.data(), &y));
+  }
+  // 0 on a 1.0 host.
+  double distinct_tolerance() const { return has_confirmed() ? api_->distinct_tolerance(api_->model) : 0.0; }
   // Returns false when there is no top-level observation yet.
   bool incumbent(std::vector<double> &x, double &mean) const {
     x.resize(dim());
