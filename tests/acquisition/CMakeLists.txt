@@ -43,3 +43,10 @@ mfal_add_test(acquisition_mes_information_test
   SOURCES test_max_value_information.cpp
   LINK mfal_acquisition_common
   LABELS acquisition)
+mfal_add_test(acquisition_failure_search_test
+  SOURCES test_failure_search.cpp
+  LINK mfal_model mfal_plugin_host mfal_acquisition_common
+  DEPENDS mfal_plugin_failure-search
+  LABELS acquisition)
+target_include_directories(acquisition_failure_search_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/plugins/acquisitions/failure-search)

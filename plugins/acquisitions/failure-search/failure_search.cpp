@@ -1,0 +1,113 @@
+// Failure search: a falsification-aware multi-fidelity acquisition. Its
+// value at (x, level) is the expected number of NEW distinct confirmed
+// (top-level) counterexamples per unit of cost that evaluating there buys:
+//
+//   top level T:   phi(x) P_T(x) / c_T,       P_T = P(f_T(x) < 0)
+//   lower level l: phi(x) R_l(x) / (c_l + c_T G_l(x))
+//
+// where (R_l, G_l) is the one-step lookahead "probe level l at x, then
+// evaluate the top level at x iff the updated P_T is at least
+// confirm_threshold" (lookahead.hpp): a lower level earns value only through
+// what it tells about the TOP level's sign at x (its posterior correlation
+// with f_T under the AR1 model), so an uninformative or lying level is
+// worth less than going to the top directly, and a confirmation is just a
+// top-level candidate valued like any other. phi(x) = prod_j (1 -
+// exp(-|x - c_j|^2 / 2 r^2)) penalises the neighbourhood of every confirmed
+// counterexample c_j (distances in fractions of the box widths, r =
+// penalty_radius; local penalisation, Gonzalez et al. 2016), so later picks
+// go to other failure modes. Why this and not mfEGRA's two stages: see
+// README.md. Deterministic (no random draw), invariant under y -> a y.
+//
+// Config: confirm_threshold (0.5, in [0.5, 0.99]), penalty_radius (0.1),
+// quadrature_intervals (48, even).
+#include "config.hpp"
+#include "lookahead.hpp"
+
+#include <mfal/plugin.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace mfal::plugins::failure_search {
+
+class FailureSearch : public mfal::sdk::Acquisition {
+ public:
+  explicit FailureSearch(const mfal::sdk::CreateContext &ctx) {
+    const mfal::plugins::acquisition::Config c(ctx.config_json(),
+                                              {"confirm_threshold", "penalty_radius", "quadrature_intervals"});
+    threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
+    quantile_ = normal_quantile(threshold_);
+    radius_ = c.number("penalty_radius", 0.1, 0.0, 10.0);
+    intervals_ = static_cast<int>(c.count("quadrature_intervals", 48, 2, 100000));
+    if (intervals_ % 2) throw mfal::sdk::InvalidArgument("config: /quadrature_intervals must be even");
+  }
+  uint32_t flags() const override { return MFAL_ACQ_COST_AWARE; }
+
+  void prepare(const mfal::sdk::ModelView &model, uint64_t /*seed: nothing is drawn*/) override {
+    model_ = model;
+    top_ = model.top_level();
+    model.bounds(lower_, width_);
+    for (size_t k = 0; k < width_.size(); ++k) width_[k] -= lower_[k];
+    confirmed_.clear();
+    std::vector<double> x;
+    double y;
+    if (model.has_confirmed()) {
+      for (size_t i = 0; i < model.num_confirmed(); ++i) {
+        model.confirmed(i, x, y);
+        confirmed_.push_back(x);
+      }
+    } else {  // a 1.0 host: every failing top-level observation
+      uint32_t level;
+      for (size_t i = 0; i < model.num_observations(); ++i) {
+        model.observation(i, x, level, y);
+        if (level == top_ && y < 0.0) confirmed_.push_back(x);
+      }
+    }
+  }
+
+  double evaluate(const double *x, uint32_t level, double * /*no gradient*/) override {
+    const double penalty = neighbourhood_penalty(x);
+    if (penalty == 0.0) return 0.0;
+    double mean, var;
+    model_.predict(x, top_, mean, var);
+    const double sd = std::sqrt(std::max(var, 0.0));
+    const double top_cost = model_.cost(top_);
+    if (level == top_) return penalty * failure_probability(mean, sd) / top_cost;
+
+    double cov, level_mean, level_var;
+    model_.cross_covariance(x, top_, x, &level, 1, &cov);
+    model_.predict(x, level, level_mean, level_var);
+    const double observed_var = std::max(level_var, 0.0) + std::max(model_.noise_variance(level), 0.0);
+    const double beta = observed_var > 0.0 ? cov / std::sqrt(observed_var) : 0.0;
+    const ProbeOutcome probe = probe_then_confirm(mean, sd, beta, threshold_, quantile_, intervals_);
+    return penalty * probe.reward / (model_.cost(level) + top_cost * probe.go);
+  }
+
+ private:
+  double neighbourhood_penalty(const double *x) const {
+    if (!(radius_ > 0.0)) return 1.0;
+    double penalty = 1.0;
+    for (const auto &c : confirmed_) {
+      double d2 = 0.0;
+      for (size_t k = 0; k < c.size(); ++k) {
+        const double u = (x[k] - c[k]) / (radius_ * width_[k]);
+        d2 += u * u;
+      }
+      penalty *= 1.0 - std::exp(-0.5 * d2);
+    }
+    return penalty;
+  }
+
+  double threshold_ = 0.5, quantile_ = 0.0, radius_ = 0.1;
+  int intervals_ = 48;
+  mfal::sdk::ModelView model_;
+  uint32_t top_ = 0;
+  std::vector<double> lower_, width_;
+  std::vector<std::vector<double>> confirmed_;
+};
+
+}  // namespace mfal::plugins::failure_search
+
+MFAL_PLUGIN(mfal::plugins::failure_search::FailureSearch, "failure-search", "1.0.0",
+            "Expected new distinct confirmed counterexamples per unit cost: top-level failure probability, "
+            "lower levels through a probe-then-confirm lookahead, confirmed neighbourhoods penalised")

@@ -1,0 +1,241 @@
+// The failure-search acquisition (plugins/acquisitions/failure-search): its
+// lookahead against Monte Carlo, its value on hand-made models (the sign of
+// rho at the threshold, confirmed neighbourhoods, a lower level that does
+// not tell the top level's sign), scale invariance, determinism, and the
+// confirmed set the host serves it (ABI 1.1).
+#include "fixture.hpp"
+#include "hand_made_model.hpp"
+#include "lookahead.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace mfal::acquisition::test;
+using mfal::plugin::AcquisitionInstance;
+namespace fs = mfal::plugins::failure_search;
+
+namespace {
+
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+double value(HandMadeModel &model, double x, uint32_t level, const nlohmann::json &config = {}) {
+  AcquisitionInstance acq = bundled().create_acquisition("failure-search", config);
+  acq.prepare(*model.api(), 1);
+  return acq.evaluate(&x, 1, level, nullptr);
+}
+
+// Top level only, the same belief everywhere.
+HandMadeModel single_level(Belief b, double cost = 5.0) {
+  HandMadeModel m;
+  m.belief = {[b](double) { return b; }};
+  m.cov_with_top = {[b](double) { return b.var; }};
+  m.costs = {cost};
+  m.noise = {0.0};
+  return m;
+}
+
+// Two levels, a lower level of variance 1 and covariance `cov` with a top
+// level N(mean, 1); costs 1 and 5.
+HandMadeModel two_levels(double mean, double cov) {
+  HandMadeModel m;
+  m.belief = {[](double) { return Belief{0.0, 1.0}; }, [mean](double) { return Belief{mean, 1.0}; }};
+  m.cov_with_top = {[cov](double) { return cov; }, [](double) { return 1.0; }};
+  m.costs = {1.0, 5.0};
+  m.noise = {0.0, 0.0};
+  return m;
+}
+
+}  // namespace
+
+// The lookahead's (reward, go) are expectations over the probe's outcome
+// z ~ N(0, 1): brute force by Monte Carlo (1e6 draws, standard error below
+// 5e-4) over sharp and vague probes and both thresholds.
+TEST(FailureSearchLookahead, MatchesMonteCarlo) {
+  struct Case {
+    double mean, sd, beta, threshold;
+  };
+  std::mt19937_64 gen(5);
+  std::normal_distribution<double> normal;
+  for (const Case c : {Case{0.0, 1.0, 0.9, 0.5}, Case{0.8, 1.0, 0.99, 0.5}, Case{-0.3, 2.0, 0.5, 0.5},
+                       Case{0.4, 1.0, 0.999, 0.8}, Case{1.5, 0.7, 0.3, 0.5}, Case{-1.0, 1.0, 0.95, 0.9}}) {
+    const double sd_post = std::sqrt(c.sd * c.sd - c.beta * c.beta);
+    double reward = 0.0, go = 0.0;
+    const int n = 1000000;
+    for (int i = 0; i < n; ++i) {
+      const double p = normal_cdf(-(c.mean + c.beta * normal(gen)) / sd_post);
+      if (p >= c.threshold) {
+        reward += p / n;
+        go += 1.0 / n;
+      }
+    }
+    const fs::ProbeOutcome o =
+        fs::probe_then_confirm(c.mean, c.sd, c.beta, c.threshold, fs::normal_quantile(c.threshold), 48);
+    EXPECT_NEAR(o.reward, reward, 2e-3) << c.mean << " " << c.beta << " " << c.threshold;
+    EXPECT_NEAR(o.go, go, 2e-3) << c.mean << " " << c.beta << " " << c.threshold;
+  }
+}
+
+TEST(FailureSearchLookahead, LimitsOfThePerfectAndTheUselessProbe) {
+  // A probe that decides the sign: every confirmation it sends is a failure.
+  const fs::ProbeOutcome perfect = fs::probe_then_confirm(0.3, 1.0, 1.0, 0.5, 0.0, 48);
+  EXPECT_NEAR(perfect.reward, normal_cdf(-0.3), 1e-15);
+  EXPECT_NEAR(perfect.go, normal_cdf(-0.3), 1e-15);
+  // A probe uncorrelated with the top level: confirm iff already likely.
+  const fs::ProbeOutcome likely = fs::probe_then_confirm(-0.3, 1.0, 0.0, 0.5, 0.0, 48);
+  EXPECT_EQ(likely.go, 1.0);
+  EXPECT_NEAR(likely.reward, normal_cdf(0.3), 1e-15);
+  const fs::ProbeOutcome unlikely = fs::probe_then_confirm(0.3, 1.0, 0.0, 0.5, 0.0, 48);
+  EXPECT_EQ(unlikely.go, 0.0);
+  EXPECT_EQ(unlikely.reward, 0.0);
+}
+
+TEST(FailureSearch, LoadsWithItsFlagsAndRejectsBadConfig) {
+  EXPECT_EQ(bundled().create_acquisition("failure-search").flags(), static_cast<uint32_t>(MFAL_ACQ_COST_AWARE));
+  for (const auto &bad : {nlohmann::json{{"confirm_threshold", 0.2}}, nlohmann::json{{"penalty_radius", -1}},
+                          nlohmann::json{{"quadrature_intervals", 7}}, nlohmann::json{{"radius", 0.1}}})
+    EXPECT_THROW(bundled().create_acquisition("failure-search", bad), std::exception) << bad.dump();
+}
+
+// A point at rho = 0 with a large variance is worth more than a point far
+// on the safe side with a small one; the top-level value is P(rho < 0) / cost.
+TEST(FailureSearch, UncertainThresholdBeatsConfidentSafety) {
+  HandMadeModel m;
+  m.belief = {[](double x) { return x < 0.5 ? Belief{0.0, 4.0} : Belief{3.0, 0.01}; }};
+  m.cov_with_top = {[](double) { return 1.0; }};
+  m.costs = {5.0};
+  m.noise = {0.0};
+  const double uncertain = value(m, 0.2, 0), confident = value(m, 0.8, 0);
+  EXPECT_NEAR(uncertain, 0.5 / 5.0, 1e-15);
+  EXPECT_NEAR(confident, normal_cdf(-30.0) / 5.0, 1e-200);
+  EXPECT_GT(uncertain, 1e6 * confident);
+}
+
+// Near a confirmed counterexample a failure is no new failure mode: the
+// value there drops by the penalty 1 - exp(-d^2 / 2 r^2).
+TEST(FailureSearch, ConfirmedNeighbourhoodIsPenalised) {
+  HandMadeModel m = single_level({-1.0, 1.0});
+  const double free_value = value(m, 0.52, 0);
+  EXPECT_NEAR(free_value, normal_cdf(1.0) / 5.0, 1e-15);
+  EXPECT_NEAR(value(m, 0.9, 0), free_value, 1e-15);
+  m.confirmed = {0.5};
+  auto penalty = [](double d, double r) { return 1.0 - std::exp(-0.5 * d * d / (r * r)); };
+  EXPECT_EQ(value(m, 0.5, 0), 0.0);
+  EXPECT_NEAR(value(m, 0.52, 0), free_value * penalty(0.02, 0.1), 1e-15);
+  EXPECT_NEAR(value(m, 0.9, 0), free_value * penalty(0.4, 0.1), 1e-15);
+  EXPECT_LT(value(m, 0.52, 0), 0.05 * value(m, 0.9, 0));
+  EXPECT_NEAR(value(m, 0.52, 0, {{"penalty_radius", 0.01}}), free_value * penalty(0.02, 0.01), 1e-15);
+  // A 1.0 host serves no confirmed set: the failing top-level observations stand in.
+  HandMadeModel old = single_level({-1.0, 1.0});
+  old.serves_confirmed = false;
+  old.confirmed = {0.1};  // not served, so not seen
+  old.observations = {{0.5, 0, -0.2}, {0.3, 0, 0.4}};
+  EXPECT_NEAR(value(old, 0.52, 0), free_value * penalty(0.02, 0.1), 1e-15);
+  EXPECT_NEAR(value(old, 0.1, 0), free_value * penalty(0.4, 0.1), 1e-15);  // 0.3 is safe
+}
+
+// A lower level that tells the top level's sign is worth more than going to
+// the top directly (it costs 1, the top 5); one that does not (covariance
+// 0.1 of 1) is worth less than the top level.
+TEST(FailureSearch, LowerLevelThatDisagreesWithTheTopIsWorthLess) {
+  HandMadeModel agrees = two_levels(0.5, 0.95), disagrees = two_levels(0.5, 0.1);
+  const double top = value(agrees, 0.3, 1);
+  EXPECT_NEAR(top, normal_cdf(-0.5) / 5.0, 1e-15);
+  EXPECT_EQ(value(disagrees, 0.3, 1), top);
+  EXPECT_GT(value(agrees, 0.3, 0), 1.5 * top);
+  EXPECT_LT(value(disagrees, 0.3, 0), 1e-3 * top);
+  // A likely counterexample (P = 0.93) is worth confirming on the top level
+  // directly rather than probing first, even through the agreeing level.
+  HandMadeModel likely = two_levels(-1.5, 0.95);
+  EXPECT_GT(value(likely, 0.3, 1), value(likely, 0.3, 0));
+}
+
+// The same on the AR1 GP: a lower level with eta = 0 (independent of the
+// top) is worth less than the top level; with eta = 1 and a small gap, more.
+TEST(FailureSearch, IndependentLowerLevelOfTheGpIsWorthLess) {
+  const std::vector<Observation> data = {{{0.1}, 0, 1.0}, {{0.5}, 0, 0.4}, {{0.9}, 0, 1.2},
+                                         {{0.1}, 1, 1.1}, {{0.9}, 1, 1.3}};
+  Prior coupled, independent;
+  independent.eta = 0.0;
+  independent.gap_variance = 1.0;
+  const FixedModel a(1, 2, data, coupled, {1.0, 5.0}, {0.0}, {1.0}), b(1, 2, data, independent, {1.0, 5.0}, {0.0}, {1.0});
+  AcquisitionInstance acq = bundled().create_acquisition("failure-search");
+  const double x = 0.7;
+  acq.prepare(a.api(), 0);
+  const double coupled_low = acq.evaluate(&x, 1, 0, nullptr), coupled_top = acq.evaluate(&x, 1, 1, nullptr);
+  acq.prepare(b.api(), 0);
+  const double independent_low = acq.evaluate(&x, 1, 0, nullptr), independent_top = acq.evaluate(&x, 1, 1, nullptr);
+  EXPECT_GT(coupled_low, coupled_top);
+  EXPECT_LT(independent_low, independent_top);
+  EXPECT_GT(coupled_low, independent_low);
+}
+
+// Values depend on rho only through mean / sd: the same at every output scale.
+TEST(FailureSearch, InvariantUnderTheScaleOfRobustness) {
+  HandMadeModel m;
+  m.belief = {[](double x) { return Belief{0.2 - x, 0.8}; }, [](double x) { return Belief{0.5 - x, 0.5 + x}; }};
+  m.cov_with_top = {[](double x) { return 0.4 + 0.3 * x; }, [](double x) { return 0.5 + x; }};
+  m.costs = {1.0, 5.0};
+  m.noise = {0.01, 0.0};
+  m.confirmed = {0.95};
+  std::vector<double> reference;
+  for (double x : {0.05, 0.3, 0.6, 0.9})
+    for (uint32_t level : {0u, 1u}) reference.push_back(value(m, x, level));
+  for (double scale : {1e-6, 1e-3, 1e3, 1e6}) {
+    m.scale = scale;
+    size_t k = 0;
+    for (double x : {0.05, 0.3, 0.6, 0.9})
+      for (uint32_t level : {0u, 1u}) {
+        EXPECT_NEAR(value(m, x, level), reference[k], 1e-12 * reference[k]) << scale << " " << x << " " << level;
+        ++k;
+      }
+  }
+  for (double r : reference) EXPECT_GT(r, 0.0);
+}
+
+TEST(FailureSearch, DeterministicAndIndependentOfTheSeed) {
+  HandMadeModel m = two_levels(0.2, 0.8);
+  AcquisitionInstance a = bundled().create_acquisition("failure-search"),
+                      b = bundled().create_acquisition("failure-search");
+  a.prepare(*m.api(), 3);
+  b.prepare(*m.api(), 4);
+  for (double x : {0.1, 0.4, 0.8})
+    for (uint32_t level : {0u, 1u}) EXPECT_EQ(a.evaluate(&x, 1, level, nullptr), b.evaluate(&x, 1, level, nullptr));
+}
+
+// ABI 1.1: the host serves the confirmed set; a 1.0-sized table does not.
+TEST(FailureSearch, HostServesTheConfirmedSet) {
+  auto gp = std::make_shared<mfal::model::MultiFidelityGp>(2, 1);
+  mfal::model::ConfirmedSet set;
+  set.x = {{0.1, 0.2}, {0.7, 0.4}};
+  set.y = {-0.5, -0.01};
+  set.distinct_tolerance = 0.02;
+  const mfal::model::HostModel host(gp, {5.0}, {0.0, 0.0}, {1.0, 1.0}, set);
+  const mfal::sdk::ModelView view(host.api());
+  ASSERT_TRUE(view.has_confirmed());
+  ASSERT_EQ(view.num_confirmed(), 2u);
+  std::vector<double> x;
+  double y;
+  view.confirmed(1, x, y);
+  EXPECT_EQ(x, (std::vector<double>{0.7, 0.4}));
+  EXPECT_EQ(y, -0.01);
+  EXPECT_EQ(view.distinct_tolerance(), 0.02);
+  EXPECT_THROW(view.confirmed(2, x, y), mfal::sdk::Error);
+  EXPECT_NE(std::string(host.api()->last_error(host.api()->model)).find("confirmed counterexample 2 of 2"),
+            std::string::npos);
+
+  mfal_model_api old = *host.api();
+  old.struct_size = MFAL_STRUCT_SIZE(mfal_model_api, last_error);
+  const mfal::sdk::ModelView old_view(&old);
+  EXPECT_FALSE(old_view.has_confirmed());
+  EXPECT_EQ(old_view.num_confirmed(), 0u);
+  EXPECT_THROW(old_view.confirmed(0, x, y), mfal::sdk::StateError);
+
+  // Without a campaign: an empty set, every point distinct.
+  const mfal::model::HostModel bare(gp, {5.0}, {0.0, 0.0}, {1.0, 1.0});
+  EXPECT_EQ(mfal::sdk::ModelView(bare.api()).num_confirmed(), 0u);
+  EXPECT_EQ(mfal::sdk::ModelView(bare.api()).distinct_tolerance(), 0.0);
+  set.x.pop_back();  // one point for two values
+  EXPECT_THROW(mfal::model::HostModel(gp, {5.0}, {0.0, 0.0}, {1.0, 1.0}, set), mfal::sdk::InvalidArgument);
+}
