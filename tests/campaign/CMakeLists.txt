@@ -19,3 +19,7 @@ mfal_add_test(test_campaign_default CLI
   LINK mfal_campaign
   DEPENDS mfal_plugin_cartpole mfal_plugin_mlp mfal_plugin_stl mfal_plugin_entropy-search
   LABELS slow)
+mfal_add_test(test_failure_search_campaign
+  SOURCES test_failure_search_campaign.cpp helpers.cpp
+  LINK mfal_campaign
+  DEPENDS mfal_plugin_benchmarks mfal_plugin_stl mfal_plugin_failure-search)
