@@ -122,8 +122,8 @@ TEST(FailureSearch, ConfirmedNeighbourhoodIsPenalised) {
   m.confirmed = {0.5};
   auto penalty = [](double d, double r) { return 1.0 - std::exp(-0.5 * d * d / (r * r)); };
   EXPECT_EQ(value(m, 0.5, 0), 0.0);
-  EXPECT_NEAR(value(m, 0.52, 0), free_value * penalty(0.02, 0.1), 1e-15);
-  EXPECT_NEAR(value(m, 0.9, 0), free_value * penalty(0.4, 0.1), 1e-15);
+  EXPECT_NEAR(value(m, 0.52, 0), free_value * penalty(0.02, 0.2), 1e-15);  // the default radius
+  EXPECT_NEAR(value(m, 0.9, 0), free_value * penalty(0.4, 0.2), 1e-15);
   EXPECT_LT(value(m, 0.52, 0), 0.05 * value(m, 0.9, 0));
   EXPECT_NEAR(value(m, 0.52, 0, {{"penalty_radius", 0.01}}), free_value * penalty(0.02, 0.01), 1e-15);
   // A 1.0 host serves no confirmed set: the failing top-level observations stand in.
@@ -131,8 +131,8 @@ TEST(FailureSearch, ConfirmedNeighbourhoodIsPenalised) {
   old.serves_confirmed = false;
   old.confirmed = {0.1};  // not served, so not seen
   old.observations = {{0.5, 0, -0.2}, {0.3, 0, 0.4}};
-  EXPECT_NEAR(value(old, 0.52, 0), free_value * penalty(0.02, 0.1), 1e-15);
-  EXPECT_NEAR(value(old, 0.1, 0), free_value * penalty(0.4, 0.1), 1e-15);  // 0.3 is safe
+  EXPECT_NEAR(value(old, 0.52, 0), free_value * penalty(0.02, 0.2), 1e-15);
+  EXPECT_NEAR(value(old, 0.1, 0), free_value * penalty(0.4, 0.2), 1e-15);  // 0.3 is safe
 }
 
 // A lower level that tells the top level's sign is worth more than going to

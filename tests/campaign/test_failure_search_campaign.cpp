@@ -1,11 +1,16 @@
-// The failure-search acquisition end to end: a small MF campaign on the
-// Forrester pair (two failure intervals on the top level, a cheap level
-// that never fails) confirms counterexamples in both intervals inside its
-// total-cost budget, with no separate confirmation phase.
+// The failure-search acquisition end to end: small MF campaigns confirm
+// counterexamples in several failure regions inside their total-cost
+// budget, with no separate confirmation phase: the Forrester pair (two
+// failure intervals on the top level, a cheap level that never fails) and
+// the four-branch series system (four regions, a biased cheap level).
 #include "campaign/runner.hpp"
 #include "helpers.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
 
 namespace mfal::campaign {
 namespace {
@@ -33,6 +38,33 @@ TEST(FailureSearchCampaign, ConfirmsCounterexamplesInBothFailureIntervals) {
     EXPECT_GE(in_first, 1) << "seed " << run.seed;
     EXPECT_GE(in_second, 1) << "seed " << run.seed;
     EXPECT_GE(in_first + in_second, 4) << "seed " << run.seed;
+  }
+}
+
+// Four-branch limit state and its branches, written out independently of
+// the simulator plugin (Echard et al. 2011, p = 7).
+std::vector<double> four_branches(double x1, double x2) {
+  const double s = std::sqrt(2.0), d = x1 - x2;
+  return {3 + d * d / 10 - (x1 + x2) / s, 3 + d * d / 10 + (x1 + x2) / s, d + 7 / s, -d + 7 / s};
+}
+
+TEST(FailureSearchCampaign, FindsSeveralFourBranchRegions) {
+  const auto dir = test::scratch_dir("failure-search") / "four-branch";
+  const Campaign c = load_campaign(test::campaign_file("test/four-branch-failure-search.json"));
+  const CampaignRecord record = run_campaign(c, test::registry(), dir, RunOptions{false, 2, true});
+  ASSERT_EQ(record.runs.size(), 2u);
+  for (const RunRecord &run : record.runs) {
+    std::set<long> regions;
+    double cost = 0.0;
+    for (const Evaluation &e : run.evaluations) {
+      cost += e.result.cost;
+      if (e.request.level != 1 || !(e.result.robustness < 0.0)) continue;
+      const auto g = four_branches(e.request.x[0], e.request.x[1]);
+      EXPECT_LT(*std::min_element(g.begin(), g.end()), 0.0);
+      regions.insert(std::min_element(g.begin(), g.end()) - g.begin());
+    }
+    EXPECT_LE(cost, 100.0 + 1e-9);
+    EXPECT_GE(regions.size(), 3u) << "seed " << run.seed;
   }
 }
 

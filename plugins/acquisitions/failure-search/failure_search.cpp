@@ -18,7 +18,7 @@
 // go to other failure modes. Why this and not mfEGRA's two stages: see
 // README.md. Deterministic (no random draw), invariant under y -> a y.
 //
-// Config: confirm_threshold (0.5, in [0.5, 0.99]), penalty_radius (0.1),
+// Config: confirm_threshold (0.5, in [0.5, 0.99]), penalty_radius (0.2),
 // quadrature_intervals (48, even).
 #include "config.hpp"
 #include "lookahead.hpp"
@@ -37,7 +37,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
                                               {"confirm_threshold", "penalty_radius", "quadrature_intervals"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
-    radius_ = c.number("penalty_radius", 0.1, 0.0, 10.0);
+    radius_ = c.number("penalty_radius", 0.2, 0.0, 10.0);
     intervals_ = static_cast<int>(c.count("quadrature_intervals", 48, 2, 100000));
     if (intervals_ % 2) throw mfal::sdk::InvalidArgument("config: /quadrature_intervals must be even");
   }
@@ -98,7 +98,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     return penalty;
   }
 
-  double threshold_ = 0.5, quantile_ = 0.0, radius_ = 0.1;
+  double threshold_ = 0.5, quantile_ = 0.0, radius_ = 0.2;
   int intervals_ = 48;
   mfal::sdk::ModelView model_;
   uint32_t top_ = 0;
