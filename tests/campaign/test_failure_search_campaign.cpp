@@ -15,11 +15,17 @@
 namespace mfal::campaign {
 namespace {
 
+// campaigns/test/<name>.json run into a scratch folder (2 seeds).
+CampaignRecord run_test_campaign(const std::string &name) {
+  const auto dir = test::scratch_dir("failure-search-" + name);  // one per test: ctest runs them in parallel
+  const Campaign c = load_campaign(test::campaign_file("test/" + name + ".json"));
+  CampaignRecord record = run_campaign(c, test::registry(), dir, RunOptions{false, 2, true});
+  EXPECT_EQ(record.runs.size(), 2u);
+  return record;
+}
+
 TEST(FailureSearchCampaign, ConfirmsCounterexamplesInBothFailureIntervals) {
-  const auto dir = test::scratch_dir("failure-search") / "forrester";
-  const Campaign c = load_campaign(test::campaign_file("test/forrester-failure-search.json"));
-  const CampaignRecord record = run_campaign(c, test::registry(), dir, RunOptions{false, 2, true});
-  ASSERT_EQ(record.runs.size(), 2u);
+  const CampaignRecord record = run_test_campaign("forrester-failure-search");
   for (const RunRecord &run : record.runs) {
     double cost = 0.0;
     int in_first = 0, in_second = 0, low = 0;
@@ -49,10 +55,7 @@ std::vector<double> four_branches(double x1, double x2) {
 }
 
 TEST(FailureSearchCampaign, FindsSeveralFourBranchRegions) {
-  const auto dir = test::scratch_dir("failure-search") / "four-branch";
-  const Campaign c = load_campaign(test::campaign_file("test/four-branch-failure-search.json"));
-  const CampaignRecord record = run_campaign(c, test::registry(), dir, RunOptions{false, 2, true});
-  ASSERT_EQ(record.runs.size(), 2u);
+  const CampaignRecord record = run_test_campaign("four-branch-failure-search");
   for (const RunRecord &run : record.runs) {
     std::set<long> regions;
     double cost = 0.0;
