@@ -15,10 +15,10 @@
 namespace mfal::campaign {
 namespace {
 
-// campaigns/test/<name>.json run into a scratch folder (2 seeds).
+// campaigns/failure-search/test/<name>.json run into a scratch folder (2 seeds).
 CampaignRecord run_test_campaign(const std::string &name) {
   const auto dir = test::scratch_dir("failure-search-" + name);  // one per test: ctest runs them in parallel
-  const Campaign c = load_campaign(test::campaign_file("test/" + name + ".json"));
+  const Campaign c = load_campaign(test::campaign_file("failure-search/test/" + name + ".json"));
   CampaignRecord record = run_campaign(c, test::registry(), dir, RunOptions{false, 2, true});
   EXPECT_EQ(record.runs.size(), 2u);
   return record;
