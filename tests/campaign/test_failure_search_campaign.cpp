@@ -1,0 +1,75 @@
+// The failure-search acquisition end to end: small MF campaigns confirm
+// counterexamples in several failure regions inside their total-cost
+// budget, with no separate confirmation phase: the Forrester pair (two
+// failure intervals on the top level, a cheap level that never fails) and
+// the four-branch series system (four regions, a biased cheap level).
+#include "campaign/runner.hpp"
+#include "helpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace mfal::campaign {
+namespace {
+
+// campaigns/failure-search/test/<name>.json run into a scratch folder (2 seeds).
+CampaignRecord run_test_campaign(const std::string &name) {
+  const auto dir = test::scratch_dir("failure-search-" + name);  // one per test: ctest runs them in parallel
+  const Campaign c = load_campaign(test::campaign_file("failure-search/test/" + name + ".json"));
+  CampaignRecord record = run_campaign(c, test::registry(), dir, RunOptions{false, 2, true});
+  EXPECT_EQ(record.runs.size(), 2u);
+  return record;
+}
+
+TEST(FailureSearchCampaign, ConfirmsCounterexamplesInBothFailureIntervals) {
+  const CampaignRecord record = run_test_campaign("forrester-failure-search");
+  for (const RunRecord &run : record.runs) {
+    double cost = 0.0;
+    int in_first = 0, in_second = 0, low = 0;
+    for (const Evaluation &e : run.evaluations) {
+      cost += e.result.cost;
+      EXPECT_NE(e.request.phase, "confirm");
+      if (e.request.level == 0) ++low;
+      if (e.request.level != 1 || !(e.result.robustness < 0.0)) continue;
+      const double x = e.request.x[0];
+      // Independent of the plugin: where (6x-2)^2 sin(12x-4) < 0.
+      EXPECT_TRUE((x > 0.0715 && x < 0.3335) || (x > 0.595 && x < 0.8575)) << x;
+      in_first += x < 0.5;
+      in_second += x > 0.5;
+    }
+    EXPECT_LE(cost, 60.0 + 1e-9) << "seed " << run.seed;
+    EXPECT_GE(in_first, 1) << "seed " << run.seed;
+    EXPECT_GE(in_second, 1) << "seed " << run.seed;
+    EXPECT_GE(in_first + in_second, 4) << "seed " << run.seed;
+  }
+}
+
+// Four-branch limit state and its branches, written out independently of
+// the simulator plugin (Echard et al. 2011, p = 7).
+std::vector<double> four_branches(double x1, double x2) {
+  const double s = std::sqrt(2.0), d = x1 - x2;
+  return {3 + d * d / 10 - (x1 + x2) / s, 3 + d * d / 10 + (x1 + x2) / s, d + 7 / s, -d + 7 / s};
+}
+
+TEST(FailureSearchCampaign, FindsSeveralFourBranchRegions) {
+  const CampaignRecord record = run_test_campaign("four-branch-failure-search");
+  for (const RunRecord &run : record.runs) {
+    std::set<long> regions;
+    double cost = 0.0;
+    for (const Evaluation &e : run.evaluations) {
+      cost += e.result.cost;
+      if (e.request.level != 1 || !(e.result.robustness < 0.0)) continue;
+      const auto g = four_branches(e.request.x[0], e.request.x[1]);
+      EXPECT_LT(*std::min_element(g.begin(), g.end()), 0.0);
+      regions.insert(std::min_element(g.begin(), g.end()) - g.begin());
+    }
+    EXPECT_LE(cost, 100.0 + 1e-9);
+    EXPECT_GE(regions.size(), 3u) << "seed " << run.seed;
+  }
+}
+
+}  // namespace
+}  // namespace mfal::campaign
