@@ -26,9 +26,12 @@ struct Point {
 
 struct Box {
   std::vector<double> lower, width;
+  void to_x(const double *u, double *x) const {
+    for (size_t j = 0; j < lower.size(); ++j) x[j] = std::clamp(lower[j] + u[j] * width[j], lower[j], lower[j] + width[j]);
+  }
   std::vector<double> to_x(const std::vector<double> &u) const {
     std::vector<double> x(u.size());
-    for (size_t j = 0; j < u.size(); ++j) x[j] = std::clamp(lower[j] + u[j] * width[j], lower[j], lower[j] + width[j]);
+    to_x(u.data(), x.data());
     return x;
   }
   std::vector<double> to_u(const std::vector<double> &x) const {
@@ -74,18 +77,24 @@ std::vector<uint32_t> allowed_levels(const mfal::sdk::ModelView &model, const pl
   return levels;
 }
 
+// The objective at `count` unit-cube points (row-major) in one call, or
+// empty when the plugin has no batched evaluate (then f runs per point).
+using UnitBatch = std::function<void(const std::vector<double> &us, size_t count, double *values)>;
+
 // One level: the objective on a seeded Latin hypercube of num_candidates
-// points, then local maximisations from the best num_starts of them and
-// from the best observed points; returns the local results, then the
-// candidates.
-std::vector<Point> search_level(const UnitObjective &f, bool gradient, uint32_t level, size_t dim,
-                                const std::vector<Observed> &data, const std::vector<size_t> &observed_starts,
-                                const NextPointOptions &options) {
+// points (one batched call when offered), then local maximisations from the
+// best num_starts of them and from the best observed points; returns the
+// local results, then the candidates.
+std::vector<Point> search_level(const UnitObjective &f, const UnitBatch &batch, bool gradient, uint32_t level,
+                                size_t dim, const std::vector<Observed> &data,
+                                const std::vector<size_t> &observed_starts, const NextPointOptions &options) {
   const std::vector<double> lhs = latin_hypercube(options.num_candidates, dim, derive_seed(options.seed, 1 + level));
+  std::vector<double> values(options.num_candidates);
+  if (batch) batch(lhs, options.num_candidates, values.data());
   std::vector<Point> candidates;
   for (size_t i = 0; i < options.num_candidates; ++i) {
     std::vector<double> u(lhs.begin() + i * dim, lhs.begin() + (i + 1) * dim);
-    const double v = f(u, nullptr);
+    const double v = batch ? values[i] : f(u, nullptr);
     candidates.push_back({std::move(u), level, v, false});
   }
   std::vector<size_t> order(candidates.size());
@@ -174,9 +183,19 @@ Proposal next_point(const mfal_model_api &model_api, plugin::AcquisitionInstance
       return v;
     };
   };
+  auto acquisition_batch_at = [&](uint32_t level) -> UnitBatch {
+    if (!acquisition.has_batch() || !options.batched_candidates) return {};
+    return [&, level](const std::vector<double> &us, size_t count, double *values) {
+      std::vector<double> xs(count * d);
+      for (size_t i = 0; i < count; ++i) box.to_x(us.data() + i * d, xs.data() + i * d);
+      const std::vector<uint32_t> at(count, level);
+      acquisition.evaluate_batch(xs.data(), count, d, at.data(), values, nullptr);
+    };
+  };
   std::vector<Point> points;
   for (uint32_t level : levels) {
-    std::vector<Point> p = search_level(acquisition_at(level), acquisition.has_gradient(), level, d, data, by_y, options);
+    std::vector<Point> p = search_level(acquisition_at(level), acquisition_batch_at(level), acquisition.has_gradient(),
+                                        level, d, data, by_y, options);
     points.insert(points.end(), p.begin(), p.end());
   }
 
@@ -197,7 +216,7 @@ Proposal next_point(const mfal_model_api &model_api, plugin::AcquisitionInstance
       model.predict(x.data(), level, mean, var);
       return -(mean - options.fallback_kappa * std::sqrt(std::max(var, 0.0)));
     };
-    std::vector<Point> fallback = search_level(lcb, false, level, d, data, by_y, options);
+    std::vector<Point> fallback = search_level(lcb, {}, false, level, d, data, by_y, options);
     std::stable_sort(fallback.begin(), fallback.end(), [](const Point &a, const Point &b) { return a.value > b.value; });
     const Point p = first_new_point(
         std::move(fallback), [&](const std::vector<double> &u, uint32_t) { return lcb(u, nullptr); }, data, options);

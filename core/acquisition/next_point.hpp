@@ -12,8 +12,11 @@
 // MFAL_ACQ_TOP_LEVEL_ONLY):
 //   1. acquisition.prepare(model, derive_seed(seed, 0)) once for all levels;
 //   2. evaluates the acquisition on a seeded Latin hypercube of
-//      `num_candidates` points plus the `num_observed_starts` best observed
-//      points (lowest y, any level);
+//      `num_candidates` points (in one evaluate_batch call when the plugin
+//      serves it, ABI 1.2, and `batched_candidates` is on; the values equal
+//      the single-point ones up to rounding, and the proposals are the same)
+//      plus the
+//      `num_observed_starts` best observed points (lowest y, any level);
 //   3. runs a bounded local maximisation with NLopt from the best
 //      `num_starts` candidates and from those observed points: LD_LBFGS when
 //      the plugin has gradients, LN_BOBYQA otherwise (in coordinates scaled
@@ -60,6 +63,7 @@ struct NextPointOptions {
   double flat_tolerance = 1e-6;        // |value| (× cost if cost-aware) at most this everywhere: flat
   double level_tie_tolerance = 1e-9;   // relative: levels this close to the best tie, the highest wins
   double fallback_kappa = 2.0;         // LCB width of the flat-acquisition fallback
+  bool batched_candidates = true;      // step 2 in one evaluate_batch call when the plugin has it (ABI 1.2)
 };
 
 struct Proposal {

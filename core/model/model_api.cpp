@@ -96,6 +96,24 @@ double api_noise_variance(const mfal_model *m, uint32_t level) {
 
 const char *api_last_error(const mfal_model *m) { return self(m).last_error(); }
 
+mfal_status api_predict_batch(const mfal_model *m, const double *xs, const uint32_t *levels, size_t n, double *mean,
+                              double *var) {
+  return self(m).guarded([&] {
+    if (n == 0) return;
+    require(xs && levels && mean && var, "xs, levels, out_mean or out_var");
+    self(m).surrogate().predict_batch(xs, levels, n, mean, var);
+  });
+}
+
+mfal_status api_cross_covariance_batch(const mfal_model *m, const double *xs, const uint32_t *levels, size_t n,
+                                       const double *rs, const uint32_t *rs_levels, size_t r, double *cov) {
+  return self(m).guarded([&] {
+    if (n == 0 || r == 0) return;
+    require(xs && levels && rs && rs_levels && cov, "xs, levels, rs, rs_levels or out_cov");
+    self(m).surrogate().cross_covariance_batch(xs, levels, n, rs, rs_levels, r, cov);
+  });
+}
+
 }  // namespace
 
 namespace mfal::model {
@@ -115,7 +133,7 @@ HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<dou
   for (size_t k = 0; k < lower_.size(); ++k)
     if (!(lower_[k] < upper_[k])) throw sdk::InvalidArgument("host model: empty box in dimension " + std::to_string(k));
 
-  api_.struct_size = MFAL_STRUCT_SIZE(mfal_model_api, last_error);
+  api_.struct_size = MFAL_STRUCT_SIZE(mfal_model_api, cross_covariance_batch);
   api_.model = reinterpret_cast<mfal_model *>(this);
   api_.dim = api_dim;
   api_.num_levels = api_num_levels;
@@ -130,6 +148,8 @@ HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<dou
   api_.incumbent = api_incumbent;
   api_.noise_variance = api_noise_variance;
   api_.last_error = api_last_error;
+  api_.predict_batch = api_predict_batch;  // since 1.2
+  api_.cross_covariance_batch = api_cross_covariance_batch;
 }
 
 const char *HostModel::last_error() const {

@@ -267,4 +267,44 @@ void MultiFidelityGp::cross_covariance(const double *x, uint32_t level, const do
   g *= s2;
 }
 
+Eigen::MatrixXd MultiFidelityGp::cross_prior_matrix(const double *xs, const uint32_t *levels, size_t m) const {
+  for (size_t a = 0; a < m; ++a) check_point(xs + a * dim_, levels[a]);
+  Eigen::MatrixXd ks(y_.size(), static_cast<Eigen::Index>(m));
+  for (Eigen::Index a = 0; a < ks.cols(); ++a) cross_prior(xs + a * dim_, levels[a], ks.col(a).data());
+  return ks;
+}
+
+// As predict per point, with K* (n × m) solved against L in one blocked
+// triangular solve: mean = K*ᵀ alpha, var = k** - |L⁻¹ k*|² column by column.
+void MultiFidelityGp::predict_batch(const double *xs, const uint32_t *levels, size_t m, double *mean,
+                                    double *var) const {
+  if (m == 0) return;
+  const double s2 = y_std_ * y_std_;
+  const Ar1Covariance &prior = *covariance_;
+  Eigen::MatrixXd ks = cross_prior_matrix(xs, levels, m);  // no data: 0 rows, mean y_mean_, prior var
+  Eigen::Map<Eigen::VectorXd>(mean, ks.cols()) = (ks.transpose() * alpha_).array() * y_std_ + y_mean_;
+  chol_.triangularView<Eigen::Lower>().solveInPlace(ks);
+  for (Eigen::Index a = 0; a < ks.cols(); ++a) {
+    const double *x = xs + a * dim_;
+    var[a] = std::max(0.0, prior(x, levels[a], x, levels[a]) - ks.col(a).squaredNorm()) * s2;
+  }
+}
+
+// cov(x_a, r_b) = k(x_a, r_b) - (L⁻¹ k_a)ᵀ (L⁻¹ k_b): one solve per side for
+// the whole batch instead of one per point.
+void MultiFidelityGp::cross_covariance_batch(const double *xs, const uint32_t *levels, size_t m, const double *rs,
+                                             const uint32_t *rs_levels, size_t r, double *cov) const {
+  if (m == 0 || r == 0) return;
+  Eigen::MatrixXd vx = cross_prior_matrix(xs, levels, m), vr = cross_prior_matrix(rs, rs_levels, r);
+  chol_.triangularView<Eigen::Lower>().solveInPlace(vx);
+  chol_.triangularView<Eigen::Lower>().solveInPlace(vr);
+  Eigen::Map<RowMatrix> out(cov, static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(r));
+  out.noalias() = -(vx.transpose() * vr);
+  const Ar1Covariance &prior = *covariance_;
+  const double s2 = y_std_ * y_std_;
+  for (Eigen::Index a = 0; a < out.rows(); ++a)
+    for (Eigen::Index b = 0; b < out.cols(); ++b)
+      out(a, b) = (out(a, b) + prior(xs + a * dim_, levels[a], rs + b * dim_, rs_levels[b])) * s2;
+}
+
 }  // namespace mfal::model

@@ -33,6 +33,9 @@ class MultiFidelityGp final : public Surrogate {
   void joint(const double *xs, const uint32_t *levels, size_t n, double *mean, double *cov) const override;
   void cross_covariance(const double *x, uint32_t level, const double *xs, const uint32_t *levels, size_t n,
                         double *cov, double *grad) const override;
+  void predict_batch(const double *xs, const uint32_t *levels, size_t n, double *mean, double *var) const override;
+  void cross_covariance_batch(const double *xs, const uint32_t *levels, size_t n, const double *rs,
+                              const uint32_t *rs_levels, size_t r, double *cov) const override;
 
   KernelType kernel_type() const { return kernel_type_; }
 
@@ -77,6 +80,8 @@ class MultiFidelityGp final : public Surrogate {
   void update_alpha();
   // k(x, level) against every observation, normalised units.
   void cross_prior(const double *x, uint32_t level, double *out) const;
+  // Column a: k(x_a, level_a) against every observation (n × m), points checked.
+  Eigen::MatrixXd cross_prior_matrix(const double *xs, const uint32_t *levels, size_t m) const;
 
   size_t dim_;
   uint32_t num_levels_;

@@ -26,6 +26,17 @@ void Surrogate::sample(const double *xs, const uint32_t *levels, size_t n, size_
   }
 }
 
+void Surrogate::predict_batch(const double *xs, const uint32_t *levels, size_t n, double *mean, double *var) const {
+  const size_t d = dim();
+  for (size_t i = 0; i < n; ++i) predict(xs + i * d, levels[i], mean[i], var[i], nullptr, nullptr);
+}
+
+void Surrogate::cross_covariance_batch(const double *xs, const uint32_t *levels, size_t n, const double *rs,
+                                       const uint32_t *rs_levels, size_t r, double *cov) const {
+  const size_t d = dim();
+  for (size_t i = 0; i < n; ++i) cross_covariance(xs + i * d, levels[i], rs, rs_levels, r, cov + i * r, nullptr);
+}
+
 bool find_incumbent(const Surrogate &model, double *x, double &mean) {
   const uint32_t top = model.num_levels() - 1;
   const size_t d = model.dim();

@@ -41,6 +41,14 @@ class Surrogate {
   // row-major), deterministic for a seed. The default factorises joint().
   virtual void sample(const double *xs, const uint32_t *levels, size_t n, size_t num_samples, uint64_t seed,
                       double *out) const;
+
+  // Batched forms (the host model API's predict_batch and
+  // cross_covariance_batch): mean and var (n each) at n points; cov (n × r
+  // row-major) of n points with r points. The defaults call predict /
+  // cross_covariance per point; a GP overrides them with matrix products.
+  virtual void predict_batch(const double *xs, const uint32_t *levels, size_t n, double *mean, double *var) const;
+  virtual void cross_covariance_batch(const double *xs, const uint32_t *levels, size_t n, const double *rs,
+                                      const uint32_t *rs_levels, size_t r, double *cov) const;
 };
 
 // The observed top-level point with the lowest posterior mean: x (dim()

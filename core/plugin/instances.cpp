@@ -304,6 +304,7 @@ AcquisitionInstance::AcquisitionInstance(std::shared_ptr<Library> library, nlohm
   info.struct_size = MFAL_STRUCT_SIZE(mfal_acquisition_info, flags);
   invoke(manifest(), handle_, "describe", [&](auto *a, auto *q) { return a->describe(q, &info); });
   flags_ = info.flags;
+  has_batch_ = api->struct_size >= MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate_batch) && api->evaluate_batch;
 }
 
 AcquisitionInstance::~AcquisitionInstance() = default;
@@ -321,6 +322,17 @@ double AcquisitionInstance::evaluate(const double *x, size_t dim, uint32_t level
   require_finite(manifest(), "evaluate", "value", &value, 1);
   if (g) require_finite(manifest(), "evaluate", "gradient", g, dim);
   return value;
+}
+
+void AcquisitionInstance::evaluate_batch(const double *xs, size_t n, size_t dim, const uint32_t *levels,
+                                         double *values, double *gradients) {
+  if (!has_batch_) throw RuntimeError(prefix(manifest()) + ": evaluate_batch: the plugin does not serve it");
+  if (n == 0) return;
+  double *g = has_gradient() ? gradients : nullptr;
+  invoke(manifest(), handle_, "evaluate_batch",
+         [&](auto *a, auto *q) { return a->evaluate_batch(q, xs, n, dim, levels, values, g); });
+  require_finite(manifest(), "evaluate_batch", "value", values, n);
+  if (g) require_finite(manifest(), "evaluate_batch", "gradient", g, n * dim);
 }
 
 }  // namespace mfal::plugin

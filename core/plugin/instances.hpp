@@ -180,11 +180,19 @@ class AcquisitionInstance {
   // gradient: NULL or dim slots (filled only when has_gradient()).
   // Non-finite values are errors.
   double evaluate(const double *x, size_t dim, uint32_t level, double *gradient);
+  // Since ABI 1.2: whether the plugin serves evaluate_batch (its table is
+  // long enough and the entry is set).
+  bool has_batch() const { return has_batch_; }
+  // n points (xs: n x dim row-major) into values (n); gradients NULL or
+  // n x dim (filled only when has_gradient()). Requires has_batch().
+  void evaluate_batch(const double *xs, size_t n, size_t dim, const uint32_t *levels, double *values,
+                      double *gradients);
 
  private:
   InstanceOrigin origin_;
   detail::OwnedHandle<mfal_acquisition_v1, mfal_acquisition> handle_;
   uint32_t flags_ = 0;
+  bool has_batch_ = false;
 };
 
 }  // namespace mfal::plugin

@@ -280,3 +280,55 @@ TEST(NextPoint, ForresterMultiFidelityBeatsRandomSearch) {
   EXPECT_GT(a.low, 0);  // the cheap level was used
   EXPECT_GE(a.high, 4);  // and not only the cheap level: 2 initial + at least 2 searched
 }
+
+// ABI 1.2: every bundled acquisition serves evaluate_batch, with the values
+// evaluate gives point by point (up to rounding in the batched GP algebra),
+// at both levels. The points sit between the observations: at an observed
+// input the variance is a difference of nearly equal numbers, and its
+// rounding (either way equally valid) is magnified by the square root.
+TEST(NextPoint, BatchedEvaluateGivesTheSinglePointValues) {
+  const FixedModel model(1, 2, two_level_data(), Prior{}, {1.0, 5.0}, {0.0}, {1.0});
+  for (const char *id : {"entropy-search", "mes", "ei", "lcb", "random"}) {
+    auto a = bundled().create_acquisition(id);
+    ASSERT_TRUE(a.has_batch()) << id;
+    a.prepare(model.api(), 5);
+    const uint32_t low = a.top_level_only() ? 1u : 0u;
+    std::vector<double> xs;
+    std::vector<uint32_t> levels;
+    for (int i = 0; i < 40; ++i) {
+      xs.push_back((i + 0.5) / 40.0);
+      levels.push_back(i % 2 == 0 ? 1u : low);
+    }
+    std::vector<double> values(xs.size(), NAN);
+    a.evaluate_batch(xs.data(), xs.size(), 1, levels.data(), values.data(), nullptr);
+    double largest = 0.0;
+    for (double v : values) largest = std::max(largest, std::abs(v));
+    EXPECT_GT(largest, 0.0) << id;  // not a batch of zeros
+    for (size_t i = 0; i < xs.size(); ++i)
+      EXPECT_NEAR(values[i], a.evaluate(&xs[i], 1, levels[i], nullptr), 1e-12 * largest) << id << " at " << xs[i];
+  }
+}
+
+// Candidates scored in one batch or one call at a time: the same proposal,
+// bit for bit, for every bundled acquisition, several seeds, and a
+// three-dimensional two-level model.
+TEST(NextPoint, BatchedCandidatesLeaveTheProposalUnchanged) {
+  std::vector<Observation> data;
+  for (int i = 0; i < 12; ++i) {
+    const std::vector<double> x = {std::fmod(0.37 * i, 1.0), std::fmod(0.61 * i + 0.2, 1.0), std::fmod(0.13 * i, 1.0)};
+    const double f = forrester(x[0]) + 2 * x[1] - x[2];
+    data.push_back({x, i % 3 == 0 ? 1u : 0u, i % 3 == 0 ? f : 0.8 * f + 1});
+  }
+  const FixedModel model(3, 2, data, Prior{}, {1.0, 5.0}, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
+  for (const char *id : {"entropy-search", "mes", "ei", "lcb", "random"}) {
+    for (uint64_t seed : {1u, 2u, 3u}) {
+      auto a = bundled().create_acquisition(id);
+      NextPointOptions batched, single;
+      batched.seed = single.seed = seed;
+      single.batched_candidates = false;
+      const Proposal p = next_point(model.api(), a, batched);
+      const Proposal q = next_point(model.api(), a, single);
+      EXPECT_TRUE(same_bits(p, q)) << id << " seed " << seed << ": level " << p.level << " vs " << q.level;
+    }
+  }
+}

@@ -36,7 +36,7 @@ class ModelApiTest : public ::testing::Test {
 };
 
 TEST_F(ModelApiTest, DescribesTheModel) {
-  EXPECT_EQ(api->struct_size, MFAL_STRUCT_SIZE(mfal_model_api, last_error));
+  EXPECT_GE(api->struct_size, MFAL_STRUCT_SIZE(mfal_model_api, cross_covariance_batch));
   EXPECT_EQ(api->dim(m), 2u);
   EXPECT_EQ(api->num_levels(m), 2u);
   EXPECT_EQ(api->cost(m, 0), 1.0);

@@ -1,5 +1,6 @@
 // Posterior mean and standard deviation at one point, with their gradients
-// from the model's predict gradients (dsd = dvar / (2 sd)). Header-only.
+// from the model's predict gradients (dsd = dvar / (2 sd)), or at a batch
+// of points without gradients. Header-only.
 #pragma once
 
 #include <mfal/cpp/model_view.hpp>
@@ -23,6 +24,19 @@ struct Predictive {
     sd = std::sqrt(std::max(var, 0.0));
     if (with_gradient)
       for (double &g : grad_sd) g = sd > 0.0 ? g / (2.0 * sd) : 0.0;
+  }
+};
+
+// Mean and standard deviation at n points through the model's batched
+// predictions (one call; matrix products on a 1.2 host).
+struct BatchPredictive {
+  std::vector<double> mean, sd;
+
+  void compute(const mfal::sdk::ModelView &model, const double *xs, const uint32_t *levels, size_t n) {
+    mean.resize(n);
+    sd.resize(n);
+    model.predict_batch(xs, levels, n, mean.data(), sd.data());
+    for (double &s : sd) s = std::sqrt(std::max(s, 0.0));
   }
 };
 

@@ -42,11 +42,19 @@ class ExpectedImprovement : public mfal::sdk::Acquisition {
     return value;
   }
 
+  void evaluate_batch(const double *xs, size_t n, const uint32_t *levels, double *values, double *gradients,
+                      size_t dim) override {
+    if (gradients) return Acquisition::evaluate_batch(xs, n, levels, values, gradients, dim);
+    batch_.compute(model_, xs, levels, n);
+    for (size_t i = 0; i < n; ++i) values[i] = expected_improvement(batch_.mean[i], batch_.sd[i], best_, nullptr, nullptr);
+  }
+
  private:
   double xi_ = 0.0, best_ = 0.0;
   size_t candidates_ = 256;
   mfal::sdk::ModelView model_;
   Predictive p_;
+  BatchPredictive batch_;
 };
 
 }  // namespace mfal::plugins::ei

@@ -32,10 +32,18 @@ class LowerConfidenceBound : public mfal::sdk::Acquisition {
     return kappa_ * p_.sd - p_.mean;
   }
 
+  void evaluate_batch(const double *xs, size_t n, const uint32_t *levels, double *values, double *gradients,
+                      size_t dim) override {
+    if (gradients) return Acquisition::evaluate_batch(xs, n, levels, values, gradients, dim);
+    batch_.compute(model_, xs, levels, n);
+    for (size_t i = 0; i < n; ++i) values[i] = kappa_ * batch_.sd[i] - batch_.mean[i];
+  }
+
  private:
   double kappa_ = 2.0;
   mfal::sdk::ModelView model_;
   mfal::plugins::acquisition::Predictive p_;
+  mfal::plugins::acquisition::BatchPredictive batch_;
 };
 
 }  // namespace mfal::plugins::lcb

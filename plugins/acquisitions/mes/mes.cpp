@@ -92,9 +92,25 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
   }
 
   double evaluate(const double *x, uint32_t level, double * /*gradient*/) override {
-    const uint32_t top = model_.top_level();
     double mean_top, var_top;
-    model_.predict(x, top, mean_top, var_top);
+    model_.predict(x, model_.top_level(), mean_top, var_top);
+    return value_at(x, level, mean_top, var_top);
+  }
+
+  // The top-level predictions of the whole batch in one model call.
+  void evaluate_batch(const double *xs, size_t n, const uint32_t *levels, double *values, double * /*gradients*/,
+                      size_t dim) override {
+    top_.assign(n, model_.top_level());
+    mean_top_.resize(n);
+    var_top_.resize(n);
+    model_.predict_batch(xs, top_.data(), n, mean_top_.data(), var_top_.data());
+    for (size_t i = 0; i < n; ++i) values[i] = value_at(xs + i * dim, levels[i], mean_top_[i], var_top_[i]);
+  }
+
+ private:
+  // The information gain per unit cost at (x, level), given f_top(x)'s posterior.
+  double value_at(const double *x, uint32_t level, double mean_top, double var_top) const {
+    const uint32_t top = model_.top_level();
     if (!(var_top > 0.0)) return 0.0;
     double rho2;
     if (level == top) {
@@ -113,11 +129,12 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
     return cost_aware_ ? gain / model_.cost(level) : gain;
   }
 
- private:
   size_t num_samples_ = 10, num_candidates_ = 1000, points_ = 32;
   bool cost_aware_ = true;
   mfal::sdk::ModelView model_;
   std::vector<double> samples_;
+  std::vector<uint32_t> top_;
+  std::vector<double> mean_top_, var_top_;
 };
 
 }  // namespace mfal::plugins::mes

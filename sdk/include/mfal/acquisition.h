@@ -38,7 +38,7 @@ typedef struct mfal_acquisition_info {
 } mfal_acquisition_info;
 
 typedef struct mfal_acquisition_v1 {
-  size_t struct_size; /* MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate) */
+  size_t struct_size; /* MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate) for 1.0, .. evaluate_batch) since 1.2 */
 
   /* Creates an instance from info->config_json. On failure *out stays NULL
      and the reason goes to info->error_buffer. [thread-safe] */
@@ -69,6 +69,21 @@ typedef struct mfal_acquisition_v1 {
      [instance-thread] */
   mfal_status (*evaluate)(mfal_acquisition *acq, const double *x, size_t dim, uint32_t level,
                           double *out_value, double *out_gradient);
+
+  /* --- since 1.2 (present when struct_size >= MFAL_STRUCT_SIZE(
+     mfal_acquisition_v1, evaluate_batch); may be NULL) --- */
+
+  /* Values at n points in one call: point i is xs[i*dim .. i*dim+dim) at
+     levels[i]; out_values (n) receives what evaluate would return there,
+     out_gradients (n x dim, row-major; may be NULL, and is only filled by
+     an acquisition with MFAL_ACQ_HAS_GRADIENT) the gradients. Lets the
+     host's candidate phase be a few matrix products (with the model's
+     batched predictions) instead of n calls. Buffers are caller-owned and
+     only read / written during the call. Errors: as evaluate; a failure at
+     any point fails the whole call (outputs undefined). n == 0 is a no-op.
+     [instance-thread] */
+  mfal_status (*evaluate_batch)(mfal_acquisition *acq, const double *xs, size_t n, size_t dim,
+                                const uint32_t *levels, double *out_values, double *out_gradients);
 } mfal_acquisition_v1;
 
 #ifdef __cplusplus

@@ -26,7 +26,7 @@ extern "C" {
 typedef struct mfal_model mfal_model; /* opaque host object */
 
 typedef struct mfal_model_api {
-  size_t struct_size; /* MFAL_STRUCT_SIZE(mfal_model_api, last_error) */
+  size_t struct_size; /* MFAL_STRUCT_SIZE(mfal_model_api, last_error) for 1.0; larger since 1.2 */
   mfal_model *model;  /* pass as the first argument of every function */
 
   size_t (*dim)(const mfal_model *m);           /* input dimension d */
@@ -78,6 +78,21 @@ typedef struct mfal_model_api {
 
   /* Message of the last failed call on this model; never NULL. */
   const char *(*last_error)(const mfal_model *m);
+
+  /* --- since 1.2 (present when struct_size >= MFAL_STRUCT_SIZE(
+     mfal_model_api, cross_covariance_batch)) --- */
+
+  /* predict at n points at once (xs: n x d row-major, levels[n]): out_mean
+     and out_var (n each). Same values as n predict calls (up to rounding),
+     computed as matrix products. Errors: as predict. */
+  mfal_status (*predict_batch)(const mfal_model *m, const double *xs, const uint32_t *levels, size_t n,
+                               double *out_mean, double *out_var);
+
+  /* Posterior covariance of each of n points (xs, levels) with each of r
+     points (rs, rs_levels): out_cov (n x r, row-major), row i being what
+     cross_covariance(xs[i], levels[i], rs, rs_levels, r) returns. */
+  mfal_status (*cross_covariance_batch)(const mfal_model *m, const double *xs, const uint32_t *levels, size_t n,
+                                        const double *rs, const uint32_t *rs_levels, size_t r, double *out_cov);
 } mfal_model_api;
 
 #ifdef __cplusplus

@@ -31,6 +31,15 @@ class Acquisition {
   // x has model.dim() values; gradient is NULL or has dim() slots (only
   // asked for when flags() has MFAL_ACQ_HAS_GRADIENT).
   virtual double evaluate(const double *x, uint32_t level, double *gradient) = 0;
+  // Since 1.2: n points (xs: n x dim row-major, levels[n]) into values[n]
+  // and, when not NULL, gradients (n x dim). Must give what evaluate gives
+  // point by point; override it to share work across the batch (batched
+  // model predictions). The default calls evaluate per point.
+  virtual void evaluate_batch(const double *xs, size_t n, const uint32_t *levels, double *values,
+                              double *gradients, size_t dim) {
+    for (size_t i = 0; i < n; ++i)
+      values[i] = evaluate(xs + i * dim, levels[i], gradients ? gradients + i * dim : nullptr);
+  }
 };
 
 namespace detail {
@@ -84,9 +93,33 @@ struct AcquisitionAdapter {
     });
   }
 
+  static mfal_status evaluate_batch(mfal_acquisition *a, const double *xs, size_t n, size_t dim,
+                                    const uint32_t *levels, double *values, double *gradients) {
+    if (!a || (n > 0 && (!xs || !levels || !values))) return MFAL_ERR_INVALID_ARGUMENT;
+    auto *ad = from(a);
+    return guard(ad->last_error, [&] {
+      if (!ad->model.valid()) throw StateError("evaluate_batch: call prepare first");
+      if (dim != ad->model.dim())
+        throw InvalidArgument("evaluate_batch: expected dimension " + std::to_string(ad->model.dim()));
+      for (size_t i = 0; i < n; ++i)
+        if (levels[i] >= ad->model.num_levels()) throw InvalidArgument("evaluate_batch: level out of range");
+      if (n == 0) return;
+      double *g = (ad->impl->flags() & MFAL_ACQ_HAS_GRADIENT) ? gradients : nullptr;
+      ad->impl->evaluate_batch(xs, n, levels, values, g, dim);
+      for (size_t i = 0; i < n; ++i)
+        if (std::isnan(values[i])) throw NumericalError("evaluate_batch: value is NaN");
+    });
+  }
+
   static const void *table() {
-    static const mfal_acquisition_v1 t = {MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate), &create, &destroy,
-                                          &last_error_of, &describe, &prepare, &evaluate};
+    static const mfal_acquisition_v1 t = {MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate_batch),
+                                          &create,
+                                          &destroy,
+                                          &last_error_of,
+                                          &describe,
+                                          &prepare,
+                                          &evaluate,
+                                          &evaluate_batch};
     return &t;
   }
   static constexpr const char *interface_id = MFAL_ACQUISITION_INTERFACE_V1;

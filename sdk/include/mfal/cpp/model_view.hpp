@@ -52,6 +52,23 @@ class ModelView {
               double *out) const {
     check(api_->sample(api_->model, xs, levels, n, num_samples, seed, out));
   }
+  // Since 1.2: batched forms. On an older host (no batch entries in the
+  // table) they fall back to one predict / cross_covariance per point.
+  bool has_batch() const {
+    return api_->struct_size >= MFAL_STRUCT_SIZE(mfal_model_api, cross_covariance_batch) && api_->predict_batch &&
+           api_->cross_covariance_batch;
+  }
+  // xs: n x dim row-major; mean, var: n each.
+  void predict_batch(const double *xs, const uint32_t *levels, size_t n, double *mean, double *var) const {
+    if (has_batch()) return check(api_->predict_batch(api_->model, xs, levels, n, mean, var));
+    for (size_t i = 0; i < n; ++i) predict(xs + i * dim(), levels[i], mean[i], var[i]);
+  }
+  // cov: n x r row-major, row i = cross_covariance(xs[i], levels[i], rs, rs_levels, r).
+  void cross_covariance_batch(const double *xs, const uint32_t *levels, size_t n, const double *rs,
+                              const uint32_t *rs_levels, size_t r, double *cov) const {
+    if (has_batch()) return check(api_->cross_covariance_batch(api_->model, xs, levels, n, rs, rs_levels, r, cov));
+    for (size_t i = 0; i < n; ++i) cross_covariance(xs + i * dim(), levels[i], rs, rs_levels, r, cov + i * r);
+  }
   // Returns false when there is no top-level observation yet.
   bool incumbent(std::vector<double> &x, double &mean) const {
     x.resize(dim());
