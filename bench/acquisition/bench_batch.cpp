@@ -1,6 +1,6 @@
 // ABI 1.2 batched calls, each against the single-point path it replaces,
 // measured in the same run (the "ratio" counter = single time / batched
-// time, so > 1 is a speed-up):
+// CPU time, so > 1 is a speed-up):
 //   candidates/<id>/n   next_point's candidate phase alone: 256 candidates
 //                       at both levels of a fitted 7-D two-level GP with n
 //                       observations, through evaluate_batch vs evaluate
@@ -14,10 +14,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
+#include <time.h>
 
 namespace {
 
@@ -61,14 +61,21 @@ const mfal::plugin::Registry &registry() {
   return r;
 }
 
-// Seconds of one call of f, best of `repeats` (the least disturbed by load).
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// CPU seconds of one call of f, best of `repeats` (CPU time, so that the
+// ratio holds on a loaded machine too).
 template <class F>
-double seconds(F &&f, int repeats = 5) {
+double seconds(F &&f, int repeats = 7) {
   double best = INFINITY;
   for (int r = 0; r < repeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_cpu_seconds();
     f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    best = std::min(best, thread_cpu_seconds() - t0);
   }
   return best;
 }

@@ -49,6 +49,34 @@ double Ar1Covariance::operator()(const double *a, uint32_t la, const double *b, 
   return s;
 }
 
+Eigen::MatrixXd Ar1Covariance::block(const double *a, const uint32_t *la, size_t na, const double *b,
+                                     const uint32_t *lb, size_t nb) const {
+  const auto rows = static_cast<Eigen::Index>(na), cols = static_cast<Eigen::Index>(nb);
+  const size_t d = params_.dim();
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(rows, cols);
+  Eigen::ArrayXXd r2(rows, cols);
+  Eigen::VectorXd ca(rows), cb(cols);
+  for (uint32_t l = 0; l < params_.num_levels(); ++l) {
+    // rho(l, level) is 0 below level l, so those pairs get no term.
+    for (Eigen::Index i = 0; i < rows; ++i) ca[i] = rho_(l, la[i]);
+    for (Eigen::Index j = 0; j < cols; ++j) cb[j] = rho_(l, lb[j]);
+    if (ca.isZero() || cb.isZero()) continue;
+    const Kernel &k = params_.kernels[l];
+    // r² accumulated over the dimensions in Kernel::r2's order.
+    r2.setZero();
+    for (size_t c = 0; c < d; ++c)
+      for (Eigen::Index j = 0; j < cols; ++j) {
+        const double bj = b[static_cast<size_t>(j) * d + c], w = k.inv_lengthscales2()[static_cast<Eigen::Index>(c)];
+        for (Eigen::Index i = 0; i < rows; ++i) {
+          const double diff = a[static_cast<size_t>(i) * d + c] - bj;
+          r2(i, j) += diff * diff * w;
+        }
+      }
+    out.array() += (ca * cb.transpose()).array() * (k.variance() * k.profile(r2));
+  }
+  return out;
+}
+
 void Ar1Covariance::add_grad_a(const double *a, uint32_t la, const double *b, uint32_t lb, double scale,
                                double *out) const {
   const uint32_t top = std::min(la, lb);

@@ -50,6 +50,11 @@ class Ar1Covariance {
 
   // cov(f_la(a), f_lb(b)), latent (noise-free).
   double operator()(const double *a, uint32_t la, const double *b, uint32_t lb) const;
+  // The block out(i, j) = cov(f_la[i](a_i), f_lb[j](b_j)) for na points a
+  // (row-major, na × dim) against nb points b, level by level as whole
+  // arrays: the same sums as operator() with a vectorised exp.
+  Eigen::MatrixXd block(const double *a, const uint32_t *la, size_t na, const double *b, const uint32_t *lb,
+                        size_t nb) const;
   // Adds scale · ∂cov(f_la(a), f_lb(b))/∂a to out (dim values).
   void add_grad_a(const double *a, uint32_t la, const double *b, uint32_t lb, double scale, double *out) const;
 

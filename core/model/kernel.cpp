@@ -58,6 +58,12 @@ double Kernel::profile(double r2) const {
   return (1.0 + kSqrt5 * r + (5.0 / 3.0) * r2) * std::exp(-kSqrt5 * r);
 }
 
+Eigen::ArrayXXd Kernel::profile(const Eigen::ArrayXXd &r2) const {
+  if (type_ == KernelType::Rbf) return (-0.5 * r2).exp();
+  const Eigen::ArrayXXd r = r2.sqrt();
+  return (1.0 + kSqrt5 * r + (5.0 / 3.0) * r2) * (-kSqrt5 * r).exp();
+}
+
 double Kernel::dprofile(double r2) const {
   if (type_ == KernelType::Rbf) return -0.5 * std::exp(-0.5 * r2);
   const double r = std::sqrt(r2);

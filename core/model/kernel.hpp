@@ -36,6 +36,9 @@ class Kernel {
   // Profile p(r²) = k / variance and its derivative dp/d(r²).
   double profile(double r2) const;
   double dprofile(double r2) const;
+  // The profile of a whole block of r² values at once (vectorised exp, so
+  // within an ulp or two of the scalar one).
+  Eigen::ArrayXXd profile(const Eigen::ArrayXXd &r2) const;
 
   double r2(const double *a, const double *b) const;
   double value(const double *a, const double *b) const;

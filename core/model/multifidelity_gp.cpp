@@ -267,26 +267,33 @@ void MultiFidelityGp::cross_covariance(const double *x, uint32_t level, const do
   g *= s2;
 }
 
+namespace {
+constexpr size_t kBatchChunk = 64;  // points per block in the batched predictions
+}  // namespace
+
 Eigen::MatrixXd MultiFidelityGp::cross_prior_matrix(const double *xs, const uint32_t *levels, size_t m) const {
   for (size_t a = 0; a < m; ++a) check_point(xs + a * dim_, levels[a]);
-  Eigen::MatrixXd ks(y_.size(), static_cast<Eigen::Index>(m));
-  for (Eigen::Index a = 0; a < ks.cols(); ++a) cross_prior(xs + a * dim_, levels[a], ks.col(a).data());
-  return ks;
+  return covariance_->block(x_.data(), levels_.data(), levels_.size(), xs, levels, m);
 }
 
-// As predict per point, with K* (n × m) solved against L in one blocked
-// triangular solve: mean = K*ᵀ alpha, var = k** - |L⁻¹ k*|² column by column.
+// As predict per point, with K* (n × m) built as whole arrays and solved
+// against L in one blocked triangular solve: mean = K*ᵀ alpha,
+// var = k** - |L⁻¹ k*|² column by column.
 void MultiFidelityGp::predict_batch(const double *xs, const uint32_t *levels, size_t m, double *mean,
                                     double *var) const {
-  if (m == 0) return;
   const double s2 = y_std_ * y_std_;
   const Ar1Covariance &prior = *covariance_;
-  Eigen::MatrixXd ks = cross_prior_matrix(xs, levels, m);  // no data: 0 rows, mean y_mean_, prior var
-  Eigen::Map<Eigen::VectorXd>(mean, ks.cols()) = (ks.transpose() * alpha_).array() * y_std_ + y_mean_;
-  chol_.triangularView<Eigen::Lower>().solveInPlace(ks);
-  for (Eigen::Index a = 0; a < ks.cols(); ++a) {
-    const double *x = xs + a * dim_;
-    var[a] = std::max(0.0, prior(x, levels[a], x, levels[a]) - ks.col(a).squaredNorm()) * s2;
+  // Chunks of points keep the n × chunk blocks in cache.
+  for (size_t start = 0; start < m; start += kBatchChunk) {
+    const size_t count = std::min(kBatchChunk, m - start);
+    const double *xc = xs + start * dim_;
+    Eigen::MatrixXd ks = cross_prior_matrix(xc, levels + start, count);  // no data: 0 rows
+    Eigen::Map<Eigen::VectorXd>(mean + start, ks.cols()) = (ks.transpose() * alpha_).array() * y_std_ + y_mean_;
+    chol_.triangularView<Eigen::Lower>().solveInPlace(ks);
+    for (Eigen::Index a = 0; a < ks.cols(); ++a) {
+      const double *x = xc + a * dim_;
+      var[start + a] = std::max(0.0, prior(x, levels[start + a], x, levels[start + a]) - ks.col(a).squaredNorm()) * s2;
+    }
   }
 }
 
@@ -295,16 +302,17 @@ void MultiFidelityGp::predict_batch(const double *xs, const uint32_t *levels, si
 void MultiFidelityGp::cross_covariance_batch(const double *xs, const uint32_t *levels, size_t m, const double *rs,
                                              const uint32_t *rs_levels, size_t r, double *cov) const {
   if (m == 0 || r == 0) return;
-  Eigen::MatrixXd vx = cross_prior_matrix(xs, levels, m), vr = cross_prior_matrix(rs, rs_levels, r);
-  chol_.triangularView<Eigen::Lower>().solveInPlace(vx);
+  Eigen::MatrixXd vr = cross_prior_matrix(rs, rs_levels, r);
   chol_.triangularView<Eigen::Lower>().solveInPlace(vr);
   Eigen::Map<RowMatrix> out(cov, static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(r));
-  out.noalias() = -(vx.transpose() * vr);
-  const Ar1Covariance &prior = *covariance_;
-  const double s2 = y_std_ * y_std_;
-  for (Eigen::Index a = 0; a < out.rows(); ++a)
-    for (Eigen::Index b = 0; b < out.cols(); ++b)
-      out(a, b) = (out(a, b) + prior(xs + a * dim_, levels[a], rs + b * dim_, rs_levels[b])) * s2;
+  for (size_t start = 0; start < m; start += kBatchChunk) {
+    const size_t count = std::min(kBatchChunk, m - start);
+    Eigen::MatrixXd vx = cross_prior_matrix(xs + start * dim_, levels + start, count);
+    chol_.triangularView<Eigen::Lower>().solveInPlace(vx);
+    out.middleRows(static_cast<Eigen::Index>(start), vx.cols()) =
+        (covariance_->block(xs + start * dim_, levels + start, count, rs, rs_levels, r) - vx.transpose() * vr) *
+        (y_std_ * y_std_);
+  }
 }
 
 }  // namespace mfal::model

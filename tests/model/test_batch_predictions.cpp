@@ -1,7 +1,8 @@
 // The batched predictions of ABI 1.2 (predict_batch, cross_covariance_batch)
 // through the host model table, against the single-point calls they
-// replace, on a two-level GP whose data are scaled from 1e-6 to 1e6 (the
-// GP normalises, so every scale must agree to the same relative accuracy).
+// replace, on a two-level GP (RBF and Matérn 5/2) whose data are scaled
+// from 1e-6 to 1e6 (the GP normalises, so every scale must agree to the
+// same relative accuracy).
 #include "model/model_api.hpp"
 #include "model/multifidelity_gp.hpp"
 
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 #include <vector>
 
 namespace mfal::model {
@@ -18,9 +20,9 @@ namespace {
 
 constexpr size_t kDim = 3;
 
-std::shared_ptr<MultiFidelityGp> scaled_gp(double scale) {
-  auto gp = std::make_shared<MultiFidelityGp>(kDim, 2);
-  Ar1Hyperparameters h(KernelType::Rbf, kDim, 2);
+std::shared_ptr<MultiFidelityGp> scaled_gp(double scale, KernelType kernel = KernelType::Rbf) {
+  auto gp = std::make_shared<MultiFidelityGp>(kDim, 2, kernel);
+  Ar1Hyperparameters h(kernel, kDim, 2);
   h.eta[1] = 0.8;
   h.noise = {1e-4, 1e-6};
   h.kernels[0].set_lengthscales(Eigen::VectorXd::Constant(kDim, 0.4));
@@ -57,11 +59,11 @@ std::vector<double> query_points(const MultiFidelityGp &gp, std::vector<uint32_t
   return xs;
 }
 
-class BatchPredictions : public ::testing::TestWithParam<double> {};
+class BatchPredictions : public ::testing::TestWithParam<std::tuple<double, KernelType>> {};
 
 TEST_P(BatchPredictions, EqualTheSinglePointCallsAtEveryScale) {
-  const double scale = GetParam();
-  const auto gp = scaled_gp(scale);
+  const double scale = std::get<0>(GetParam());
+  const auto gp = scaled_gp(scale, std::get<1>(GetParam()));
   const HostModel host(gp, {1.0, 4.0}, std::vector<double>(kDim, 0.0), std::vector<double>(kDim, 1.0));
   const mfal_model_api *api = host.api();
   ASSERT_GE(api->struct_size, MFAL_STRUCT_SIZE(mfal_model_api, cross_covariance_batch));
@@ -96,7 +98,9 @@ TEST_P(BatchPredictions, EqualTheSinglePointCallsAtEveryScale) {
   for (size_t b = 0; b < r; ++b) EXPECT_NEAR(cov[b * r + b], var[b], 1e-12 * var_scale) << b;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scales, BatchPredictions, ::testing::Values(1e-6, 1.0, 1e6));
+INSTANTIATE_TEST_SUITE_P(ScalesAndKernels, BatchPredictions,
+                         ::testing::Combine(::testing::Values(1e-6, 1.0, 1e6),
+                                            ::testing::Values(KernelType::Rbf, KernelType::Matern52)));
 
 TEST(BatchPredictionsApi, RejectsBadArgumentsAndAcceptsAnEmptyBatch) {
   const auto gp = scaled_gp(1.0);
