@@ -4,6 +4,8 @@
 
 #include <mfal/cpp/errors.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -28,6 +30,21 @@ PredictScratch &scratch(size_t n, size_t d) {
 
 using VecMap = Eigen::Map<Eigen::VectorXd>;
 
+// Every change of a factor gets a number never used before, so a cache
+// keyed by it cannot mistake another (or a changed) model for this one.
+std::atomic<uint64_t> g_factor_versions{0};
+
+// Per thread: L⁻¹ K(X, S) of the last point set S that cross_covariance
+// was asked about. Entropy search asks with the same representers for every
+// candidate of an iteration; the cached block is the one the call computed,
+// so the values are bit for bit those of a fresh computation.
+struct WhitenedSet {
+  uint64_t version = 0;
+  std::vector<double> xs;
+  std::vector<uint32_t> levels;
+  Eigen::MatrixXd v;
+};
+
 }  // namespace
 
 MultiFidelityGp::MultiFidelityGp(size_t dim, uint32_t num_levels, KernelType kernel)
@@ -36,6 +53,7 @@ MultiFidelityGp::MultiFidelityGp(size_t dim, uint32_t num_levels, KernelType ker
       x_(0, static_cast<Eigen::Index>(dim)) {
   if (dim == 0) throw sdk::InvalidArgument("model: dimension must be positive");
   if (num_levels == 0) throw sdk::InvalidArgument("model: at least one level is needed");
+  version_ = ++g_factor_versions;
 }
 
 void MultiFidelityGp::check_point(const double *x, uint32_t level) const {
@@ -104,6 +122,7 @@ void MultiFidelityGp::set_hyperparameters(const Ar1Hyperparameters &params) {
   if (params.num_levels() != num_levels_ || params.dim() != dim_ || params.kernels.front().type() != kernel_type_)
     throw sdk::InvalidArgument("model: hyperparameters do not match the model's dimension, levels or kernel");
   auto old = std::move(covariance_);
+  version_ = ++g_factor_versions;
   covariance_ = std::make_shared<Ar1Covariance>(params);
   try {
     factorise();
@@ -116,6 +135,7 @@ void MultiFidelityGp::set_hyperparameters(const Ar1Hyperparameters &params) {
 Eigen::VectorXd MultiFidelityGp::normalised_targets() const { return (y_.array() - y_mean_) / y_std_; }
 
 void MultiFidelityGp::factorise() {
+  version_ = ++g_factor_versions;
   const Eigen::Index n = y_.size();
   Eigen::MatrixXd k(n, n);
   const Ar1Covariance &cov = *covariance_;
@@ -138,6 +158,7 @@ void MultiFidelityGp::update_alpha() {
 void MultiFidelityGp::add_observation(const double *x, uint32_t level, double y) {
   check_point(x, level);
   if (!std::isfinite(y)) throw sdk::InvalidArgument("model: target is not finite");
+  version_ = ++g_factor_versions;
   const Eigen::Index n = y_.size();
   Eigen::VectorXd l(n);
   cross_prior(x, level, l.data());
@@ -248,23 +269,39 @@ void MultiFidelityGp::cross_covariance(const double *x, uint32_t level, const do
   const Ar1Covariance &prior = *covariance_;
   Eigen::VectorXd kx(n);
   cross_prior(x, level, kx.data());
-  Eigen::MatrixXd ks(n, mm);
-  for (Eigen::Index a = 0; a < mm; ++a) cross_prior(xs + a * dim_, levels[a], ks.col(a).data());
   // cov_a = k(x, x_a) - k_xᵀ K⁻¹ k_a
-  chol_.triangularView<Eigen::Lower>().solveInPlace(ks);
+  const Eigen::MatrixXd &ks = whitened_cross_prior(xs, levels, m);
   chol_.triangularView<Eigen::Lower>().solveInPlace(kx);
   Eigen::Map<Eigen::VectorXd> out(cov, mm);
   out = -(ks.transpose() * kx);
   for (Eigen::Index a = 0; a < mm; ++a) out[a] = (out[a] + prior(x, level, xs + a * dim_, levels[a])) * s2;
   if (!grad) return;
   // ∂cov_a/∂x = ∂k(x, x_a)/∂x - Σ_i (K⁻¹ k_a)_i ∂k(x, X_i)/∂x
-  chol_.triangularView<Eigen::Lower>().transpose().solveInPlace(ks);  // B = K⁻¹ K*
+  Eigen::MatrixXd kinv_ks = ks;
+  chol_.triangularView<Eigen::Lower>().transpose().solveInPlace(kinv_ks);  // B = K⁻¹ K*
   RowMatrix gk = RowMatrix::Zero(n, static_cast<Eigen::Index>(dim_));  // row i: ∂k(x, X_i)/∂x
   for (Eigen::Index i = 0; i < n; ++i) prior.add_grad_a(x, level, x_.row(i).data(), levels_[static_cast<size_t>(i)], 1.0, gk.row(i).data());
   Eigen::Map<RowMatrix> g(grad, mm, static_cast<Eigen::Index>(dim_));
-  g.noalias() = -(ks.transpose() * gk);
+  g.noalias() = -(kinv_ks.transpose() * gk);
   for (Eigen::Index a = 0; a < mm; ++a) prior.add_grad_a(x, level, xs + a * dim_, levels[a], 1.0, g.row(a).data());
   g *= s2;
+}
+
+const Eigen::MatrixXd &MultiFidelityGp::whitened_cross_prior(const double *xs, const uint32_t *levels,
+                                                             size_t m) const {
+  thread_local WhitenedSet cache;
+  const size_t len = m * dim_;
+  if (cache.version == version_ && cache.levels.size() == m && std::equal(levels, levels + m, cache.levels.begin()) &&
+      std::equal(xs, xs + len, cache.xs.begin()))
+    return cache.v;
+  Eigen::MatrixXd ks(y_.size(), static_cast<Eigen::Index>(m));
+  for (Eigen::Index a = 0; a < ks.cols(); ++a) cross_prior(xs + a * dim_, levels[a], ks.col(a).data());
+  chol_.triangularView<Eigen::Lower>().solveInPlace(ks);
+  cache.version = version_;
+  cache.xs.assign(xs, xs + len);
+  cache.levels.assign(levels, levels + m);
+  cache.v = std::move(ks);
+  return cache.v;
 }
 
 namespace {

@@ -82,6 +82,10 @@ class MultiFidelityGp final : public Surrogate {
   void cross_prior(const double *x, uint32_t level, double *out) const;
   // Column a: k(x_a, level_a) against every observation (n × m), points checked.
   Eigen::MatrixXd cross_prior_matrix(const double *xs, const uint32_t *levels, size_t m) const;
+  // L⁻¹ [k(x_a) against every observation] (n × m) as cross_covariance
+  // computes it, kept per thread for the last point set (valid until the
+  // next call on this thread).
+  const Eigen::MatrixXd &whitened_cross_prior(const double *xs, const uint32_t *levels, size_t m) const;
 
   size_t dim_;
   uint32_t num_levels_;
@@ -97,6 +101,7 @@ class MultiFidelityGp final : public Surrogate {
   Eigen::MatrixXd chol_;  // lower Cholesky factor of K (+ jitter)
   Eigen::VectorXd alpha_;  // K⁻¹ y_normalised
   double jitter_ = 0.0;
+  uint64_t version_ = 0;  // of the factor and hyperparameters, unique across models
 };
 
 }  // namespace mfal::model

@@ -142,5 +142,44 @@ TEST(BatchPredictionsApi, ViewFallsBackOnAnOlderHost) {
   for (size_t i = 0; i < c_old.size(); ++i) EXPECT_NEAR(c_old[i], c_new[i], 1e-12);
 }
 
+// cross_covariance keeps L⁻¹ K(X, S) of the last point set S per thread
+// (entropy search's representers): a repeated call, another model and a
+// changed model must each give what a fresh model computes, bit for bit.
+TEST(CrossCovarianceCache, NeverServesAnotherOrAStaleFactor) {
+  std::vector<uint32_t> levels;
+  const auto a = scaled_gp(1.0);
+  const std::vector<double> set = query_points(*a, levels);
+  const size_t r = levels.size();
+  const double x[kDim] = {0.3, 0.6, 0.2};
+  auto cov_of = [&](const MultiFidelityGp &gp) {
+    std::vector<double> c(r);
+    gp.cross_covariance(x, 1, set.data(), levels.data(), r, c.data(), nullptr);
+    return c;
+  };
+  auto fresh = [&](const MultiFidelityGp &like) {  // same data and hyperparameters, never asked before
+    MultiFidelityGp gp(kDim, 2);
+    gp.set_hyperparameters(like.hyperparameters());
+    gp.set_data(like.inputs(), like.levels(), like.targets());
+    return cov_of(gp);
+  };
+  const std::vector<double> first = cov_of(*a);
+  EXPECT_EQ(cov_of(*a), first);      // served from the cache
+  EXPECT_EQ(fresh(*a), first);       // and equal to a computation from scratch
+  const auto b = scaled_gp(2.0);     // other targets, same inputs: another alpha, same L
+  Ar1Hyperparameters h = b->hyperparameters();
+  h.kernels[0].set_variance(2.0);    // another L
+  b->set_hyperparameters(h);
+  const std::vector<double> other = cov_of(*b);
+  EXPECT_NE(other, first);
+  EXPECT_EQ(other, fresh(*b));
+  const RowMatrix fewer = a->inputs().topRows(30);  // a changed factor
+  const std::vector<uint32_t> fewer_levels(a->levels().begin(), a->levels().begin() + 30);
+  const Eigen::VectorXd fewer_y = a->targets().head(30);
+  a->set_data(fewer, fewer_levels, fewer_y);
+  const std::vector<double> changed = cov_of(*a);
+  EXPECT_NE(changed, first);
+  EXPECT_EQ(changed, fresh(*a));
+}
+
 }  // namespace
 }  // namespace mfal::model
