@@ -2,6 +2,20 @@
 // a 2x64 MLP choosing every action. An episode that ends is reset in place
 // (the reset is part of the timed loop, as in a campaign).
 // Targets (issue 5): cart-pole and mountain car > 1e7 steps/s, lander > 1e5.
+//
+// Where a lander step goes (issue 18, callgrind on Debian's libbox2d 2.4.1,
+// heuristic-policy episodes: 104k instructions per step): 64 % in
+// b2RevoluteJoint::SolveVelocityConstraints (2 legs x 180 velocity
+// iterations, 185 instructions a call), 19 % in the contact solver, 5 % in
+// the island's integration, the rest (broad phase, TOI, the plugin) under
+// 2 % each. The 180 sweeps are one serial Gauss-Seidel chain, so they are
+// latency-bound. What was tried, exact results required: a static -O3 build
+// of Box2D 2.4.1 (bit-identical trajectories, 1.5 % fewer instructions);
+// stopping the sweeps once a sweep leaves every velocity and impulse bit for
+// bit unchanged (exact, but only 0.02 % of sweeps ever reach such a fixed
+// point: the limit impulses keep drifting by ~5e-4 per sweep). Fewer
+// iterations change the trajectories, so 100k steps/s is not reachable at
+// the exact level on this machine (69-88k unloaded).
 #include "cartpole_dynamics.hpp"
 #include "heuristics.hpp"
 #include "lunarlander_dynamics.hpp"
