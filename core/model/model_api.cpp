@@ -112,6 +112,24 @@ mfal_status api_confirmed(const mfal_model *m, size_t i, double *x, double *y) {
 
 double api_distinct_tolerance(const mfal_model *m) { return self(m).confirmed().distinct_tolerance; }
 
+mfal_status api_predict_batch(const mfal_model *m, const double *xs, const uint32_t *levels, size_t n, double *mean,
+                              double *var) {
+  return self(m).guarded([&] {
+    if (n == 0) return;
+    require(xs && levels && mean && var, "xs, levels, out_mean or out_var");
+    self(m).surrogate().predict_batch(xs, levels, n, mean, var);
+  });
+}
+
+mfal_status api_cross_covariance_batch(const mfal_model *m, const double *xs, const uint32_t *levels, size_t n,
+                                       const double *rs, const uint32_t *rs_levels, size_t r, double *cov) {
+  return self(m).guarded([&] {
+    if (n == 0 || r == 0) return;
+    require(xs && levels && rs && rs_levels && cov, "xs, levels, rs, rs_levels or out_cov");
+    self(m).surrogate().cross_covariance_batch(xs, levels, n, rs, rs_levels, r, cov);
+  });
+}
+
 }  // namespace
 
 namespace mfal::model {
@@ -136,7 +154,7 @@ HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<dou
     if (x.size() != lower_.size()) throw sdk::InvalidArgument("host model: a confirmed counterexample has the wrong dimension");
   if (!(confirmed_.distinct_tolerance >= 0.0)) throw sdk::InvalidArgument("host model: negative distinct tolerance");
 
-  api_.struct_size = MFAL_STRUCT_SIZE(mfal_model_api, distinct_tolerance);
+  api_.struct_size = MFAL_STRUCT_SIZE(mfal_model_api, cross_covariance_batch);
   api_.model = reinterpret_cast<mfal_model *>(this);
   api_.dim = api_dim;
   api_.num_levels = api_num_levels;
@@ -154,6 +172,8 @@ HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<dou
   api_.num_confirmed = api_num_confirmed;  // since 1.1
   api_.confirmed = api_confirmed;
   api_.distinct_tolerance = api_distinct_tolerance;
+  api_.predict_batch = api_predict_batch;  // since 1.2
+  api_.cross_covariance_batch = api_cross_covariance_batch;
 }
 
 const char *HostModel::last_error() const {
