@@ -180,16 +180,23 @@ Proposal next_point(const mfal_model_api &model_api, plugin::AcquisitionInstance
     points.insert(points.end(), p.begin(), p.end());
   }
 
-  // A flat acquisition (every value within flat_tolerance of zero, e.g.
-  // entropy search once the model is confident) says nothing about where or
-  // on which level to look; then take the highest allowed level's point of
-  // lowest LCB mean - kappa sd (Srinivas et al. 2010), which still explores.
-  // A cost-aware value is compared before its division by the level's cost,
-  // so the test does not depend on the costs' unit.
+  // A flat acquisition (one that does not tell the points apart: entropy
+  // search reports a confident model's negligible information as 0) says
+  // nothing about where or on which level to look; then take the highest
+  // allowed level's point of lowest LCB mean - kappa sd (Srinivas et al.
+  // 2010), which still explores. Flatness is the spread of the values
+  // relative to their magnitude, so it does not depend on the unit of y (EI
+  // and LCB are in y's unit) or of the costs (a cost-aware value is compared
+  // before its division by the level's cost).
   const bool per_cost = acquisition.flags() & MFAL_ACQ_COST_AWARE;
-  double largest = 0.0;
-  for (const auto &p : points) largest = std::max(largest, std::abs(p.value) * (per_cost ? model.cost(p.level) : 1.0));
-  if (!(largest > options.flat_tolerance)) {
+  double highest = -HUGE_VAL, lowest = HUGE_VAL;
+  for (const auto &p : points) {
+    const double v = p.value * (per_cost ? model.cost(p.level) : 1.0);
+    highest = std::max(highest, v);
+    lowest = std::min(lowest, v);
+  }
+  const double magnitude = std::max(std::abs(highest), std::abs(lowest));
+  if (options.flat_tolerance >= 0.0 && highest - lowest <= options.flat_tolerance * magnitude) {
     const uint32_t level = levels.back();
     const UnitObjective lcb = [&, level](const std::vector<double> &u, double *) {
       const std::vector<double> x = box.to_x(u);

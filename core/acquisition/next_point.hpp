@@ -22,12 +22,13 @@
 // plugin returns them: a cost-aware plugin has already divided by the
 // level's cost, MFAL_ACQ_COST_AWARE); levels whose best values are within
 // `level_tie_tolerance` (relative) of it tie, and the highest of them wins.
-// A flat acquisition — every value, times the level's cost when the plugin
-// is cost-aware, at most `flat_tolerance` in magnitude (entropy search once
-// the model is confident: 1e-6 nats is under a millionth of the entropy of
-// p_min over 40 representers, log 40 ≈ 3.7 nats) — does not say where to
-// look; then the proposal is the highest allowed level's point of lowest
-// LCB mean - fallback_kappa · sd, searched the same way (step 2 and 3), and
+// A flat acquisition — the largest and smallest value found (times the
+// level's cost when the plugin is cost-aware) within `flat_tolerance` of
+// each other relative to their magnitude, e.g. all 0 (entropy search once
+// the model is confident: it reports information under 1e-6 nats as 0) —
+// does not say where to look; then the proposal is the highest allowed
+// level's point of lowest LCB mean - fallback_kappa · sd, searched the same
+// way (step 2 and 3), and
 // its value is the acquisition's there. A point within
 // `duplicate_tolerance` (max-norm, relative to the box widths) of an
 // observation at the same level is never proposed: it is replaced by a
@@ -57,7 +58,7 @@ struct NextPointOptions {
   size_t num_observed_starts = 2;      // local searches from the best observed points
   size_t max_evaluations = 100;        // per local search
   double duplicate_tolerance = 1e-6;   // relative to the box width, per axis
-  double flat_tolerance = 1e-6;        // |value| (× cost if cost-aware) at most this everywhere: flat
+  double flat_tolerance = 1e-9;        // (max - min) / max |value| (× cost if cost-aware) at most this: flat; < 0: never
   double level_tie_tolerance = 1e-9;   // relative: levels this close to the best tie, the highest wins
   double fallback_kappa = 2.0;         // LCB width of the flat-acquisition fallback
 };

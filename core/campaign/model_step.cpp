@@ -18,6 +18,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// The flat-acquisition fallback explores as widely as the campaign asked:
+// the acquisition's own kappa when it has one (lcb, entropy search's LCB
+// proposal), else next_point's default.
+double configured_kappa(const MethodSpec &m) {
+  const auto kappa = m.acquisition_config.find("kappa");
+  return kappa != m.acquisition_config.end() && kappa->is_number() ? kappa->get<double>()
+                                                                   : acquisition::NextPointOptions{}.fallback_kappa;
+}
+
 class BoProposer final : public Proposer {
  public:
   BoProposer(const Campaign &c, const MethodSpec &m, const System &system, plugin::AcquisitionInstance acquisition,
@@ -27,7 +36,7 @@ class BoProposer final : public Proposer {
                                                                            : model::KernelType::Rbf),
         refit_every_(c.model.refit_every), restarts_(c.model.restarts), per_predicate_(c.model.type == "per-predicate"),
         tree_(system.specification().nodes), num_predicates_(system.num_predicates()),
-        acquisition_(std::move(acquisition)), optimizer_(m.optimizer) {
+        acquisition_(std::move(acquisition)), optimizer_(m.optimizer), fallback_kappa_(configured_kappa(m)) {
     const auto all = system.costs();
     costs_ = multi_ ? all : std::vector<double>{all.back()};
     width_.resize(static_cast<long>(lower_.size()));
@@ -106,6 +115,7 @@ class BoProposer final : public Proposer {
     o.num_candidates = static_cast<size_t>(optimizer_.candidates);
     o.num_starts = static_cast<size_t>(optimizer_.starts);
     o.max_evaluations = static_cast<size_t>(optimizer_.max_evals);
+    o.fallback_kappa = fallback_kappa_;
     const auto next = acquisition::next_point(*host.api(), acquisition_, o);
     p.acq_time = seconds_since(t_acq);
     p.x = next.x;
@@ -126,6 +136,7 @@ class BoProposer final : public Proposer {
   size_t num_predicates_;
   plugin::AcquisitionInstance acquisition_;
   OptimizerSpec optimizer_;
+  double fallback_kappa_;
   // Hyperparameters by (refit iteration, component): a cache of a pure
   // function of the data, so dropping it changes nothing.
   std::map<std::pair<int, size_t>, model::Ar1Hyperparameters> hypers_;

@@ -23,6 +23,7 @@
 #include "config.hpp"
 #include "ep_pmin.hpp"
 #include "frozen_update.hpp"
+#include "negligible_information.hpp"
 #include "quadrature.hpp"
 
 #include <mfal/plugin.hpp>
@@ -79,7 +80,7 @@ class EntropySearch : public mfal::sdk::Acquisition {
     model_.cross_covariance(x, level, representers_.data(), top_levels_.data(), n, c_.data());
     c_ /= std::sqrt(total);
     frozen_.update(c_, update_);
-    const double gain = information_gain();
+    const double gain = information_or_zero(information_gain());
     return cost_aware_ ? gain / model_.cost(level) : gain;
   }
 

@@ -19,6 +19,7 @@
 #include "config.hpp"
 #include "gaussian.hpp"
 #include "max_value_information.hpp"
+#include "negligible_information.hpp"
 
 #include <mfal/plugin.hpp>
 
@@ -109,7 +110,7 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
     const double sd_top = std::sqrt(var_top);
     double total = 0.0;
     for (double f_star : samples_) total += max_value_information((mean_top - f_star) / sd_top, rho2, points_);
-    const double gain = std::max(total / static_cast<double>(samples_.size()), 0.0);
+    const double gain = information_or_zero(total / static_cast<double>(samples_.size()));
     return cost_aware_ ? gain / model_.cost(level) : gain;
   }
 
