@@ -191,7 +191,8 @@ TEST(Mes, LowLevelInformationFollowsCorrelation) {
     const FixedModel m(1, 2, data, independent, {1.0, 5.0}, {0.0}, {1.0});
     mes.prepare(m.api(), 1);
     EXPECT_LT(mes.evaluate(&x, 1, 0, nullptr), 1e-6);
-    EXPECT_GT(mes.evaluate(&x, 1, 1, nullptr), 0.01);
+    // The top level itself still informs (0.009 nats here, with unbiased f* samples).
+    EXPECT_GT(mes.evaluate(&x, 1, 1, nullptr), 1e-3);
   }
 }
 

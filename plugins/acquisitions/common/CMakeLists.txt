@@ -6,6 +6,7 @@ add_library(mfal_acquisition_common STATIC
   frozen_update.cpp
   quadrature.cpp
   max_value_information.cpp
+  min_value_gumbel.cpp
   candidates.cpp)
 target_include_directories(mfal_acquisition_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mfal_acquisition_common PUBLIC mfal::sdk Eigen3::Eigen nlohmann_json::nlohmann_json)

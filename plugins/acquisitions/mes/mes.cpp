@@ -6,7 +6,8 @@
 //
 // prepare: K samples f*_k of the top level's minimum from the Gumbel
 // approximation of P[f* > y] = Π_j Φ((mu_j - y)/sd_j) over a seeded
-// candidate set (Wang & Jegelka sec. 3.1: fit by the quartiles).
+// candidate set (Wang & Jegelka sec. 3.1: fit by the quartiles;
+// min_value_gumbel.hpp).
 // evaluate(x, i): the information an observation y_i = f_i(x) + noise gives
 // about f*, I = H[y_i] - E_{f*} H[y_i | f_top(x) >= f*], averaged over the
 // samples (max_value_information.hpp), with rho the correlation of y_i and
@@ -19,6 +20,7 @@
 #include "config.hpp"
 #include "gaussian.hpp"
 #include "max_value_information.hpp"
+#include "min_value_gumbel.hpp"
 #include "negligible_information.hpp"
 
 #include <mfal/plugin.hpp>
@@ -58,38 +60,9 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
       sd[i] = std::sqrt(std::max(v, 0.0));
       scale = std::max(scale, sd[i]);
     }
-    scale = std::max(scale, 1e-12);
+    scale = std::max(scale, 1e-300);
     for (double &s : sd) s = std::max(s, 1e-9 * scale);
-    // log P[f* > y], decreasing in y.
-    auto log_survival = [&](double y) {
-      double s = 0.0;
-      for (size_t i = 0; i < m; ++i) s += normal_log_cdf((mean[i] - y) / sd[i]);
-      return s;
-    };
-    double lo = std::numeric_limits<double>::infinity(), cap = lo;
-    for (size_t i = 0; i < m; ++i) {
-      lo = std::min(lo, mean[i] - 10.0 * sd[i]);
-      cap = std::min(cap, mean[i]);
-    }
-    auto quantile = [&](double q) {  // y with P[f* <= y] = q, by bisection
-      double a = lo, b = cap, target = std::log1p(-q);
-      for (int it = 0; it < 60 && b - a > 1e-12 * scale; ++it) {
-        const double mid = 0.5 * (a + b);
-        (log_survival(mid) > target ? a : b) = mid;
-      }
-      return 0.5 * (a + b);
-    };
-    const double y25 = quantile(0.25), y50 = quantile(0.5), y75 = quantile(0.75);
-    // Minimum-Gumbel P[f* > y] = exp(-exp((y - a)/b)).
-    const double b = std::max((y75 - y25) / (std::log(std::log(4.0)) - std::log(std::log(4.0 / 3.0))), 1e-12 * scale);
-    const double a = y50 - b * std::log(std::log(2.0));
-    std::mt19937_64 rng(seed ^ 0x6a09e667f3bcc909ull);
-    samples_.resize(num_samples_);
-    for (double &f : samples_) {
-      const double u = (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
-      // Every sample lies below the smallest mean the candidates show.
-      f = std::min(a + b * std::log(-std::log(u)), cap - 1e-6 * scale);
-    }
+    samples_ = sample_min_values(fit_min_gumbel(mean, sd), num_samples_, seed);
   }
 
   double evaluate(const double *x, uint32_t level, double * /*gradient*/) override {
