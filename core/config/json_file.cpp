@@ -34,6 +34,15 @@ nlohmann::json parse_json(const std::string &text, const std::string &name) {
     const size_t colon = at == std::string::npos ? std::string::npos : reason.find(": ", at);
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
     throw InputError(name + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column) + ": " + reason);
+  } catch (const nlohmann::json::out_of_range &e) {
+    // A number beyond a double (1e999): what() names the literal, not where.
+    const std::string reason = e.what();
+    const size_t open = reason.find('\''), close = reason.rfind('\'');
+    const std::string literal = open < close ? reason.substr(open + 1, close - open - 1) : "";
+    const size_t offset = literal.empty() ? std::string::npos : text.find(literal);
+    const TextPosition pos = text_position(text, offset == std::string::npos ? 0 : offset);
+    throw InputError(name + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column) + ": number " +
+                     (literal.empty() ? "" : "'" + literal + "' ") + "out of the range of a double");
   }
 }
 

@@ -97,6 +97,9 @@ void MultiFidelityGp::renormalise() {
   double sd = n > 1 ? std::sqrt((y_.array() - y_mean_).square().sum() / static_cast<double>(n)) : 0.0;
   // A constant (or single) target has no spread; keep unit scale then.
   y_std_ = sd > 1e-12 * std::max(1.0, std::abs(y_mean_)) ? sd : 1.0;
+  // Variances in observation units are y_std² times normalised ones.
+  if (!std::isfinite(y_mean_) || !std::isfinite(y_std_ * y_std_))
+    throw sdk::InvalidArgument("model: the observations' spread overflows a double (|y| up to about 1e150 works)");
   factorise();
 }
 

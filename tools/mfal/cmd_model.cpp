@@ -37,6 +37,8 @@ struct Rows {
   Eigen::VectorXd y;
 };
 
+constexpr double kLargestY = 1e150;
+
 [[noreturn]] void bad(const std::string &file, const std::string &pointer, const std::string &what) {
   throw InputError(file + ": " + pointer + ": " + what);
 }
@@ -74,6 +76,9 @@ Rows read_rows(const std::string &file, bool with_y, size_t dim, uint32_t defaul
     if (with_y) {
       if (!row.contains("y")) bad(file, at, "missing \"y\"");
       if (!row["y"].is_number() || !std::isfinite(row["y"].get<double>())) bad(file, at + "/y", "not a number");
+      // Variances are reported in observation units (y's spread squared).
+      if (std::abs(row["y"].get<double>()) > kLargestY)
+        bad(file, at + "/y", "magnitude above 1e150, where the model's variances overflow a double; rescale y");
       if (rows.y.size() == 0) rows.y.resize(static_cast<Eigen::Index>(doc.size()));
       rows.y[static_cast<Eigen::Index>(i)] = row["y"].get<double>();
     }
