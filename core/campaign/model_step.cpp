@@ -109,14 +109,18 @@ class BoProposer final : public Proposer {
     p.fit_time = seconds_since(t_fit);
 
     const auto t_acq = Clock::now();
-    model::HostModel host(surrogate, costs_, lower_, upper_);
+    // The acquisition may keep the table until its next prepare (model.h),
+    // so the table outlives this call: the previous one is released only
+    // after the acquisition has been prepared on the new one.
+    auto host = std::make_unique<model::HostModel>(surrogate, costs_, lower_, upper_);
     acquisition::NextPointOptions o;
     o.seed = seed;
     o.num_candidates = static_cast<size_t>(optimizer_.candidates);
     o.num_starts = static_cast<size_t>(optimizer_.starts);
     o.max_evaluations = static_cast<size_t>(optimizer_.max_evals);
     o.fallback_kappa = fallback_kappa_;
-    const auto next = acquisition::next_point(*host.api(), acquisition_, o);
+    const auto next = acquisition::next_point(*host->api(), acquisition_, o);
+    host_ = std::move(host);
     p.acq_time = seconds_since(t_acq);
     p.x = next.x;
     p.level = multi_ ? next.level : top_;
@@ -134,6 +138,8 @@ class BoProposer final : public Proposer {
   bool per_predicate_;
   std::vector<sdk::SpecNode> tree_;
   size_t num_predicates_;
+  // Declared before the acquisition, so it is destroyed after it.
+  std::unique_ptr<model::HostModel> host_;  // the table the acquisition was last prepared with
   plugin::AcquisitionInstance acquisition_;
   OptimizerSpec optimizer_;
   double fallback_kappa_;

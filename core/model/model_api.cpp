@@ -132,9 +132,14 @@ HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<dou
   api_.last_error = api_last_error;
 }
 
+// A copy per thread: the shared message may be rewritten by another thread
+// the moment the lock is released, so its c_str() must not escape. The text
+// stays valid until this thread's next last_error call.
 const char *HostModel::last_error() const {
+  thread_local std::string copy;
   std::lock_guard<std::mutex> lock(error_mutex_);
-  return last_error_.c_str();
+  copy = last_error_;
+  return copy.c_str();
 }
 
 }  // namespace mfal::model

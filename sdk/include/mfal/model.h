@@ -76,7 +76,8 @@ typedef struct mfal_model_api {
   /* Noise variance of an observation at `level` (in observation units). */
   double (*noise_variance)(const mfal_model *m, uint32_t level);
 
-  /* Message of the last failed call on this model; never NULL. */
+  /* Message of the last failed call on this model; never NULL. Owned by
+     the host; valid until the calling thread's next last_error call. */
   const char *(*last_error)(const mfal_model *m);
 } mfal_model_api;
 
