@@ -1,7 +1,10 @@
-// The random-search baseline as an acquisition: a deterministic pseudo-
-// random value in [0, 1) hashed from (the bits of x, the level, the prepare
-// seed). Maximising it over a seeded space-filling set picks a uniformly
-// random candidate; the same seed gives the same choice. Top level only.
+// A deterministic pseudo-random value in [0, 1) hashed from (the bits of x,
+// the level, the prepare seed); the same seed gives the same values. Top
+// level only. Its argmax over a seeded space-filling set is a uniformly
+// random candidate, but next_point also polishes the best candidates with
+// local searches on this noise, so a proposal is a seeded point near them,
+// not a uniform draw over the box: it is a plumbing and determinism check,
+// not the random-search baseline (the campaign's `random` method is).
 #include <mfal/plugin.hpp>
 
 #include <cstdint>
