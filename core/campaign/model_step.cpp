@@ -36,6 +36,15 @@ model::ConfirmedSet confirmed_set(const Observations &data, uint32_t top, const 
   return set;
 }
 
+// The flat-acquisition fallback explores as widely as the campaign asked:
+// the acquisition's own kappa when it has one (lcb, entropy search's LCB
+// proposal), else next_point's default.
+double configured_kappa(const MethodSpec &m) {
+  const auto kappa = m.acquisition_config.find("kappa");
+  return kappa != m.acquisition_config.end() && kappa->is_number() ? kappa->get<double>()
+                                                                   : acquisition::NextPointOptions{}.fallback_kappa;
+}
+
 class BoProposer final : public Proposer {
  public:
   BoProposer(const Campaign &c, const MethodSpec &m, const ProposerSpace &space,
@@ -45,7 +54,7 @@ class BoProposer final : public Proposer {
         kernel_(c.model.kernel == "matern52" ? model::KernelType::Matern52 : model::KernelType::Rbf),
         refit_every_(c.model.refit_every), restarts_(c.model.restarts), per_predicate_(c.model.type == "per-predicate"),
         tree_(space.tree), num_predicates_(space.num_predicates), acquisition_(std::move(acquisition)),
-        optimizer_(m.optimizer) {
+        optimizer_(m.optimizer), fallback_kappa_(configured_kappa(m)) {
     distinct_rule_.lower = lower_;
     distinct_rule_.upper = upper_;
     distinct_rule_.distinct_tolerance = c.distinct_tolerance;
@@ -121,19 +130,25 @@ class BoProposer final : public Proposer {
     p.fit_time = seconds_since(t_fit);
 
     const auto t_acq = Clock::now();
-    model::HostModel host(surrogate, costs_, lower_, upper_, confirmed_set(data, top_, distinct_rule_));
+    // The acquisition may keep the table until its next prepare (model.h),
+    // so the table outlives this call: the previous one is released only
+    // after the acquisition has been prepared on the new one.
+    auto host = std::make_unique<model::HostModel>(surrogate, costs_, lower_, upper_,
+                                                   confirmed_set(data, top_, distinct_rule_));
     acquisition::NextPointOptions o;
     o.seed = seed;
     o.num_candidates = static_cast<size_t>(optimizer_.candidates);
     o.num_starts = static_cast<size_t>(optimizer_.starts);
     o.max_evaluations = static_cast<size_t>(optimizer_.max_evals);
+    o.fallback_kappa = fallback_kappa_;
     const auto next = [&] {
       try {
-        return acquisition::next_point(*host.api(), acquisition_, o);
+        return acquisition::next_point(*host->api(), acquisition_, o);
       } catch (const plugin::PluginError &e) {
         throw plugin::PluginError("iteration " + std::to_string(iteration) + ": " + e.what(), e.status);
       }
     }();
+    host_ = std::move(host);
     p.acq_time = seconds_since(t_acq);
     p.x = next.x;
     p.level = multi_ ? next.level : top_;
@@ -151,9 +166,12 @@ class BoProposer final : public Proposer {
   bool per_predicate_;
   std::vector<sdk::SpecNode> tree_;
   size_t num_predicates_;
+  // Declared before the acquisition, so it is destroyed after it.
+  std::unique_ptr<model::HostModel> host_;  // the table the acquisition was last prepared with
   plugin::AcquisitionInstance acquisition_;
   OptimizerSpec optimizer_;
   EngineConfig distinct_rule_;  // the box and distinct_tolerance, for same_point
+  double fallback_kappa_;
   // Hyperparameters by (refit iteration, component): a cache of a pure
   // function of the data, so dropping it changes nothing.
   std::map<std::pair<int, size_t>, model::Ar1Hyperparameters> hypers_;
