@@ -215,6 +215,12 @@ void finish(Prepared &p, const plugin::Registry &registry) {
 
 std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, const std::vector<std::filesystem::path> &outs,
                                     const plugin::Registry &registry, const RunOptions &options) {
+  // Every check a run makes comes before anything is written: a bad
+  // campaign leaves no results folder (taking the lock creates it).
+  for (const auto &c : campaigns) {
+    std::lock_guard<std::mutex> lock(registry_mutex);
+    check_campaign(c, registry);
+  }
   // One run per results folder at a time, held until the results are written.
   std::vector<std::unique_ptr<FolderLock>> locks;
   for (const auto &out : outs) locks.push_back(std::make_unique<FolderLock>(out));
