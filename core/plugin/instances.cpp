@@ -352,10 +352,18 @@ void AcquisitionInstance::evaluate_batch(const double *xs, size_t n, size_t dim,
   if (!has_batch_) throw RuntimeError(prefix(manifest()) + ": evaluate_batch: the plugin does not serve it");
   if (n == 0) return;
   double *g = has_gradient() ? gradients : nullptr;
-  invoke(manifest(), handle_, "evaluate_batch",
-         [&](auto *a, auto *q) { return a->evaluate_batch(q, xs, n, dim, levels, values, g); });
-  require_finite(manifest(), "evaluate_batch", "value", values, n);
-  if (g) require_finite(manifest(), "evaluate_batch", "gradient", g, n * dim);
+  try {
+    invoke(manifest(), handle_, "evaluate_batch",
+           [&](auto *a, auto *q) { return a->evaluate_batch(q, xs, n, dim, levels, values, g); });
+    require_finite(manifest(), "evaluate_batch", "value", values, n);
+    if (g) require_finite(manifest(), "evaluate_batch", "gradient", g, n * dim);
+  } catch (const PluginError &) {
+    // A batch names no point: find the one that fails alone, so the error
+    // says where (evaluate throws with the level and x); else the batch's.
+    for (size_t i = 0; i < n; ++i)
+      values[i] = evaluate(xs + i * dim, dim, levels[i], g ? g + i * dim : nullptr);
+    throw;
+  }
 }
 
 }  // namespace mfal::plugin
