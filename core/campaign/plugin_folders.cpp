@@ -31,7 +31,8 @@ nlohmann::json with_campaign_paths(const Campaign &c, const plugin::Registry &re
                                    const nlohmann::json &overrides) {
   if (!overrides.is_object()) return overrides;
   nlohmann::json out = overrides;
-  const auto base = std::filesystem::absolute(c.file).parent_path();
+  // A campaign given as data (no file) resolves relative paths from the working directory.
+  const auto base = c.file.empty() ? std::filesystem::current_path() : std::filesystem::absolute(c.file).parent_path();
   for (const auto &key : registry.find(id).config_paths) {
     const auto it = out.find(key);
     if (it == out.end() || !it->is_string()) continue;  // the plugin reports a wrong type
