@@ -95,7 +95,7 @@ TEST_F(ModelFitCli, RejectsBadInputNamingFileAndPointer) {
   expect_rejected({"--data", write("huge.json", R"([{"x": [1], "y": 1}, {"x": [2], "y": -1e200}])")},
                   {"huge.json: /1/y: magnitude above 1e150"});
   expect_rejected({"--data", write("inf.json", "[{\"x\": [1], \"y\": 1},\n {\"x\": [2], \"y\": 1e999}]")},
-                  {"inf.json:2:", "1e999", "out of the range"});
+                  {"inf.json:2:", "1e999", "is out of range"});
   expect_rejected({"--data", write("xnan.json", R"([{"x": [1, "a"], "y": 1}])")}, {"xnan.json: /0/x/1: not a number"});
   expect_rejected({"--data", write("dims.json", R"([{"x": [1], "y": 1}, {"x": [1, 2], "y": 2}])")},
                   {"dims.json: /1/x: has 2 values, expected 1"});

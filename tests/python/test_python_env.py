@@ -123,7 +123,7 @@ class PythonExceptionTest(ScratchTest):
             failed = system.evaluate([0.2, 1.0], seed=1)
             self.assertEqual(failed["failure"]["reason"], "plugin-error")
             message = failed["failure"]["message"]
-            self.assertIn("step: Python raised an exception", message)
+            self.assertIn("step: internal error: Python raised an exception", message)
             self.assertIn("Traceback (most recent call last)", message)
             self.assertIn("FlakyError: the env broke at position 0.30", message)
             with self.assertRaisesRegex(mfal.RunError, "FlakyError"):

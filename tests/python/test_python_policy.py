@@ -70,7 +70,7 @@ class PythonPolicyTest(ScratchTest):
         bad = mfal_cli("simulate", "--simulator", "cartpole", "--controller", "python-policy", "--controller-config",
                        json.dumps({"policy": "math:sqrt"}), check=False)
         self.assertEqual(bad.returncode, 1)
-        self.assertIn("act: Python raised an exception", bad.stderr)
+        self.assertIn("act: internal error: Python raised an exception", bad.stderr)
         self.assertIn("TypeError", bad.stderr)
         missing = mfal_cli("simulate", "--simulator", "cartpole", "--controller", "python-policy",
                            "--controller-config", json.dumps({"policy": "no_such_module:f"}), check=False)
