@@ -117,6 +117,10 @@ std::string encode(const Outcome &o) {
   const std::string message = r.failure ? r.failure->message : std::string();
   put(out, static_cast<uint32_t>(message.size()));
   out += message;
+  // The known failure region (analytic benchmarks): the efficacy metrics'
+  // exact "regions found" needs it from worker processes too.
+  put(out, static_cast<uint8_t>(r.region.has_value()));
+  put(out, static_cast<int32_t>(r.region.value_or(0)));
   return out;
 }
 
@@ -142,6 +146,9 @@ std::optional<Outcome> decode_outcome(const std::string &payload) {
   o.result.wall_time = in.get<double>();
   o.result.predicates = in.doubles();
   const std::string message = in.text();
+  const bool has_region = in.get<uint8_t>() != 0;
+  const int32_t region = in.get<int32_t>();
+  if (has_region) o.result.region = region;
   if (!in.done() || reason > static_cast<uint8_t>(FailureReason::plugin_error)) return std::nullopt;
   if (!ok) o.result.failure = Failure{static_cast<FailureReason>(reason), message};
   return o;
