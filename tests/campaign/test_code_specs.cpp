@@ -86,6 +86,18 @@ TEST(FailureRates, CartpoleCodeSpecFailsOnAboutFivePercent) {
   expect_documented(s, 0.053, 400, 7);
 }
 
+// The rare-failure specifications (campaigns/efficacy/README.md: 5.95 % of
+// mountain car's box, 10.6 % of the lander's, 2,000 samples of seed 0).
+TEST(FailureRates, MountaincarRareSpecFailsOnAboutSixPercent) {
+  System s = system_for("mountaincar", "policy-mountaincar", "spec-mountaincar-rare");
+  expect_documented(s, 0.0595, 400, 7);
+}
+
+TEST(FailureRates, LunarlanderRareSpecFailsOnAboutTenPercent) {
+  System s = system_for("lunarlander", "policy-lunarlander", "spec-lunarlander-rare");
+  expect_documented(s, 0.106, 300, 7);
+}
+
 // The analytic benchmarks' Monte Carlo figures against a dense reference:
 // the failure fraction of a 800 x 800 grid of cell centres (0.4971 and
 // 0.2710) lies in the interval of the 2,000 documented samples, and those

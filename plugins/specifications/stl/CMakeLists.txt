@@ -22,4 +22,6 @@ mfal_add_plugin(stl
     spec-cartpole-code.plugin.json
     spec-mountaincar-code.plugin.json
     spec-lunarlander-code.plugin.json
+    spec-mountaincar-rare.plugin.json
+    spec-lunarlander-rare.plugin.json
   LINK mfal_stl nlohmann_json::nlohmann_json)
