@@ -94,7 +94,7 @@ TEST(FailureSearchLookahead, LimitsOfThePerfectAndTheUselessProbe) {
 TEST(FailureSearch, LoadsWithItsFlagsAndRejectsBadConfig) {
   EXPECT_EQ(bundled().create_acquisition("failure-search").flags(), static_cast<uint32_t>(MFAL_ACQ_COST_AWARE));
   for (const auto &bad : {nlohmann::json{{"confirm_threshold", 0.2}}, nlohmann::json{{"penalty_radius", -1}},
-                          nlohmann::json{{"quadrature_intervals", 7}}, nlohmann::json{{"radius", 0.1}}})
+                          nlohmann::json{{"penalty_depth", 1.5}}, nlohmann::json{{"quadrature_intervals", 7}}, nlohmann::json{{"radius", 0.1}}})
     EXPECT_THROW(bundled().create_acquisition("failure-search", bad), std::exception) << bad.dump();
 }
 
@@ -133,6 +133,22 @@ TEST(FailureSearch, ConfirmedNeighbourhoodIsPenalised) {
   old.observations = {{0.5, 0, -0.2}, {0.3, 0, 0.4}};
   EXPECT_NEAR(value(old, 0.52, 0), free_value * penalty(0.02, 0.2), 1e-15);
   EXPECT_NEAR(value(old, 0.1, 0), free_value * penalty(0.4, 0.2), 1e-15);  // 0.3 is safe
+}
+
+// penalty_depth w < 1 leaves a fraction 1 - w of the value at a confirmed
+// point, and each further confirmed neighbour multiplies it again.
+TEST(FailureSearch, PartialPenaltyDepth) {
+  HandMadeModel m = single_level({-1.0, 1.0});
+  const double free_value = value(m, 0.52, 0);
+  m.confirmed = {0.5};
+  const nlohmann::json half = {{"penalty_depth", 0.5}};
+  auto penalty = [](double d, double w) { return 1.0 - w * std::exp(-0.5 * d * d / (0.2 * 0.2)); };
+  EXPECT_NEAR(value(m, 0.5, 0, half), 0.5 * free_value, 1e-15);  // the same belief everywhere
+  EXPECT_NEAR(value(m, 0.52, 0, half), free_value * penalty(0.02, 0.5), 1e-15);
+  EXPECT_NEAR(value(m, 0.52, 0, {{"penalty_depth", 1.0}}), value(m, 0.52, 0), 0.0);  // the default
+  EXPECT_EQ(value(m, 0.52, 0, {{"penalty_depth", 0.0}}), free_value);
+  m.confirmed = {0.5, 0.54};
+  EXPECT_NEAR(value(m, 0.52, 0, half), free_value * penalty(0.02, 0.5) * penalty(0.02, 0.5), 1e-15);
 }
 
 // A lower level that tells the top level's sign is worth more than going to

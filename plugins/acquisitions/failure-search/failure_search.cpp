@@ -12,13 +12,15 @@
 // with f_T under the AR1 model), so an uninformative or lying level is
 // worth less than going to the top directly, and a confirmation is just a
 // top-level candidate valued like any other. phi(x) = prod_j (1 -
-// exp(-|x - c_j|^2 / 2 r^2)) penalises the neighbourhood of every confirmed
+// w exp(-|x - c_j|^2 / 2 r^2)) penalises the neighbourhood of every confirmed
 // counterexample c_j (distances in fractions of the box widths, r =
 // penalty_radius; local penalisation, Gonzalez et al. 2016), so later picks
 // go to other failure modes. Why this and not mfEGRA's two stages: see
 // README.md. Deterministic (no random draw), invariant under y -> a y.
 //
 // Config: confirm_threshold (0.5, in [0.5, 0.99]), penalty_radius (0.2),
+// penalty_depth w (1: nothing left at a confirmed point; below 1 a share of
+// the value stays, trading regions for counterexamples per cost),
 // quadrature_intervals (48, even).
 #include "config.hpp"
 #include "lookahead.hpp"
@@ -34,10 +36,11 @@ class FailureSearch : public mfal::sdk::Acquisition {
  public:
   explicit FailureSearch(const mfal::sdk::CreateContext &ctx) {
     const mfal::plugins::acquisition::Config c(ctx.config_json(),
-                                              {"confirm_threshold", "penalty_radius", "quadrature_intervals"});
+                                              {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
     radius_ = c.number("penalty_radius", 0.2, 0.0, 10.0);
+    depth_ = c.number("penalty_depth", 1.0, 0.0, 1.0);
     intervals_ = static_cast<int>(c.count("quadrature_intervals", 48, 2, 100000));
     if (intervals_ % 2) throw mfal::sdk::InvalidArgument("config: /quadrature_intervals must be even");
   }
@@ -93,12 +96,12 @@ class FailureSearch : public mfal::sdk::Acquisition {
         const double u = (x[k] - c[k]) / (radius_ * width_[k]);
         d2 += u * u;
       }
-      penalty *= 1.0 - std::exp(-0.5 * d2);
+      penalty *= 1.0 - depth_ * std::exp(-0.5 * d2);
     }
     return penalty;
   }
 
-  double threshold_ = 0.5, quantile_ = 0.0, radius_ = 0.2;
+  double threshold_ = 0.5, quantile_ = 0.0, radius_ = 0.2, depth_ = 1.0;
   int intervals_ = 48;
   mfal::sdk::ModelView model_;
   uint32_t top_ = 0;
