@@ -1,5 +1,6 @@
 #include "plugin/instances.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <iostream>
@@ -330,6 +331,26 @@ void AcquisitionInstance::prepare(const mfal_model_api &model, uint64_t seed) {
   invoke(manifest(), handle_, "prepare", [&](auto *a, auto *q) { return a->prepare(q, &model, seed); });
 }
 
+namespace {
+
+// " (at model level L, x = [..])": where an acquisition failed, so the
+// failure can be reproduced.
+std::string at_point(const double *x, size_t dim, uint32_t level) {
+  std::string point;
+  for (size_t i = 0; i < dim; ++i) point += (i ? ", " : "") + json(x[i]).dump();
+  return " (at model level " + std::to_string(level) + ", x = [" + point + "])";
+}
+
+// The first of n values (stride apart, count each) that is not finite, or n.
+size_t first_non_finite(const double *v, size_t n, size_t count) {
+  for (size_t i = 0; i < n; ++i)
+    for (size_t c = 0; c < count; ++c)
+      if (!std::isfinite(v[i * count + c])) return i;
+  return n;
+}
+
+}  // namespace
+
 double AcquisitionInstance::evaluate(const double *x, size_t dim, uint32_t level, double *gradient) {
   double value = 0.0;
   double *g = has_gradient() ? gradient : nullptr;
@@ -338,11 +359,7 @@ double AcquisitionInstance::evaluate(const double *x, size_t dim, uint32_t level
     require_finite(manifest(), "evaluate", "value", &value, 1);
     if (g) require_finite(manifest(), "evaluate", "gradient", g, dim);
   } catch (const PluginError &e) {
-    // Where it failed, so the failure can be reproduced.
-    std::string point;
-    for (size_t i = 0; i < dim; ++i) point += (i ? ", " : "") + json(x[i]).dump();
-    throw PluginError(std::string(e.what()) + " (at model level " + std::to_string(level) + ", x = [" + point + "])",
-                      e.status);
+    throw PluginError(std::string(e.what()) + at_point(x, dim, level), e.status);
   }
   return value;
 }
@@ -355,14 +372,24 @@ void AcquisitionInstance::evaluate_batch(const double *xs, size_t n, size_t dim,
   try {
     invoke(manifest(), handle_, "evaluate_batch",
            [&](auto *a, auto *q) { return a->evaluate_batch(q, xs, n, dim, levels, values, g); });
-    require_finite(manifest(), "evaluate_batch", "value", values, n);
-    if (g) require_finite(manifest(), "evaluate_batch", "gradient", g, n * dim);
   } catch (const PluginError &) {
-    // A batch names no point: find the one that fails alone, so the error
-    // says where (evaluate throws with the level and x); else the batch's.
-    for (size_t i = 0; i < n; ++i)
-      values[i] = evaluate(xs + i * dim, dim, levels[i], g ? g + i * dim : nullptr);
+    // A failing batch names no point: evaluate point by point up to the
+    // first that fails alone (evaluate throws with its level and x); if
+    // none does, the batch's own error.
+    for (size_t i = 0; i < n; ++i) evaluate(xs + i * dim, dim, levels[i], g ? g + i * dim : nullptr);
     throw;
+  }
+  // A non-finite output names its point directly (the first one, value or
+  // gradient): nothing is re-evaluated.
+  const size_t bad_value = first_non_finite(values, n, 1);
+  const size_t bad = std::min(bad_value, g ? first_non_finite(g, n, dim) : n);
+  if (bad == n) return;
+  const bool value = bad == bad_value;
+  try {
+    require_finite(manifest(), "evaluate_batch", value ? "value" : "gradient", value ? values + bad : g + bad * dim,
+                   value ? 1 : dim);
+  } catch (const PluginError &e) {
+    throw PluginError(std::string(e.what()) + at_point(xs + bad * dim, dim, levels[bad]), e.status);
   }
 }
 

@@ -189,7 +189,9 @@ class AcquisitionInstance {
   // long enough and the entry is set).
   bool has_batch() const { return has_batch_; }
   // n points (xs: n x dim row-major) into values (n); gradients NULL or
-  // n x dim (filled only when has_gradient()). Requires has_batch().
+  // n x dim (filled only when has_gradient()). Requires has_batch(). An
+  // error names the first failing point: a non-finite output by its index,
+  // a failed call by re-evaluating point by point up to the first failure.
   void evaluate_batch(const double *xs, size_t n, size_t dim, const uint32_t *levels, double *values,
                       double *gradients);
 

@@ -160,6 +160,29 @@ TEST_F(Instances, AcquisitionSeesTheModelThroughTheHostApi) {
                   "evaluate: invalid argument: expected dimension 2 (at model level 0, x = [0.5, -0.25, -1.0])");
 }
 
+// A failed batch names its first failing point: a plugin error by
+// re-evaluating up to it, a non-finite output straight from the batch
+// (the fixture's single evaluate stays finite there, so re-evaluating
+// could not find it).
+TEST_F(Instances, FailingBatchNamesItsFirstFailingPoint) {
+  const mfal_model_api model = FakeModel::api();
+  const std::vector<double> xs = {0.1, 0.0, 0.7, 0.25, 0.9, 0.5};
+  const std::vector<uint32_t> levels = {0, 1, 1};
+  std::vector<double> values(3);
+  for (const char *id : {"fx-acq-fail-above", "fx-acq-inf-in-batch"}) {
+    auto acq = registry_.create_acquisition(id, {{"at", 0.6}});
+    ASSERT_TRUE(acq.has_batch());
+    acq.prepare(model, 1);
+    const std::string m = error_of<PluginError>([&] { acq.evaluate_batch(xs.data(), 3, 2, levels.data(), values.data(), nullptr); });
+    EXPECT_CONTAINS(m, "(at model level 1, x = [0.7, 0.25])");
+    EXPECT_EQ(m.find("0.9"), std::string::npos) << m;
+  }
+  auto inf = registry_.create_acquisition("fx-acq-inf-in-batch", {{"at", 0.6}});
+  inf.prepare(model, 1);
+  EXPECT_CONTAINS(error_of<PluginError>([&] { inf.evaluate_batch(xs.data(), 3, 2, levels.data(), values.data(), nullptr); }),
+                  "evaluate_batch: the plugin returned a non-finite value (inf) (at model level 1, x = [0.7, 0.25])");
+}
+
 TEST_F(Instances, PlainCPluginRunsAndReportsItsOwnErrors) {
   auto sim = registry_.create_simulator("fx-c-counter");
   double obs = 0, action = 0;

@@ -34,7 +34,8 @@ mfal_add_plugin(fx_nan SOURCES broken/fx_nan.cpp OUTPUT_DIR "${broken}" MANIFEST
 mfal_add_plugin(fx_drift SOURCES broken/fx_drift.cpp OUTPUT_DIR "${broken}" MANIFESTS broken/fx-drift.plugin.json)
 mfal_add_plugin(fx_bad_acquisition SOURCES broken/fx_bad_acquisition.cpp LINK nlohmann_json::nlohmann_json
   OUTPUT_DIR "${broken}"
-  MANIFESTS broken/fx-acq-fail-above.plugin.json broken/fx-acq-drift.plugin.json broken/fx-acq-wrong-gradient.plugin.json)
+  MANIFESTS broken/fx-acq-fail-above.plugin.json broken/fx-acq-drift.plugin.json broken/fx-acq-wrong-gradient.plugin.json
+  broken/fx-acq-inf-in-batch.plugin.json)
 list(APPEND MFAL_FIXTURE_TARGETS mfal_plugin_fx_throws mfal_plugin_fx_throws_raw mfal_plugin_fx_nan mfal_plugin_fx_drift
   mfal_plugin_fx_bad_acquisition)
 

@@ -2,11 +2,14 @@
 // as its config says: {"mode": "fail-above", "at": A} fails with a
 // numerical error where x[0] > A; "drift": prepare's results depend on how
 // many instances were created before (not a function of the seed);
-// "wrong-gradient": declares a gradient and returns twice the true one.
+// "wrong-gradient": declares a gradient and returns twice the true one;
+// "inf-in-batch": evaluate_batch returns +inf where x[0] > A (evaluate
+// stays finite, so only the batch's own output can name the point).
 #include <mfal/plugin.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <vector>
 
 namespace {
@@ -30,6 +33,13 @@ class BadAcquisition : public mfal::sdk::Acquisition {
     if (gradient)
       for (size_t i = 0; i < grad_.size(); ++i) gradient[i] = -2.0 * grad_[i];
     return -mean + (mode_ == "drift" ? offset_ : 0.0);
+  }
+  void evaluate_batch(const double *xs, size_t n, const uint32_t *levels, double *values, double *gradients,
+                      size_t dim) override {
+    for (size_t i = 0; i < n; ++i) {
+      values[i] = evaluate(xs + i * dim, levels[i], gradients ? gradients + i * dim : nullptr);
+      if (mode_ == "inf-in-batch" && xs[i * dim] > at_) values[i] = HUGE_VAL;
+    }
   }
 
  private:
