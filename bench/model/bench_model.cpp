@@ -7,7 +7,6 @@
 //   Likelihood/n     one log marginal likelihood + gradient evaluation
 //   Predict/n        one point, mean and variance; PredictGrad/n with gradients
 //   Predict1000/n    1,000 points, one predict call each
-//   AddObservation/n rank-1 extension of the factor by one point
 // Targets (issue 3): Fit/100 well under 50 ms; a single predict in microseconds.
 #include "model/fit.hpp"
 #include "model/likelihood.hpp"
@@ -80,7 +79,7 @@ void Refit(benchmark::State &state) {
   unsigned evaluations = 0;
   for (auto _ : state) {
     MultiFidelityGp gp = base;
-    gp.add_observation(d.x.row(n - 1).data(), d.levels.back(), d.y[n - 1]);
+    gp.set_data(d.x, d.levels, d.y);
     evaluations = fit_hyperparameters(gp, kWidth).evaluations;
   }
   state.counters["evaluations"] = evaluations;
@@ -137,17 +136,6 @@ void Predict1000(benchmark::State &state) {
     }
 }
 
-void AddObservation(benchmark::State &state) {
-  const MultiFidelityGp base = fitted_gp(static_cast<size_t>(state.range(0)));
-  const double x[kDim] = {0.3, 0.2, 0.7, 0.5, 0.1, 0.9, 0.4};
-  for (auto _ : state) {
-    state.PauseTiming();
-    MultiFidelityGp gp = base;
-    state.ResumeTiming();
-    gp.add_observation(x, 1, high(x));
-  }
-}
-
 #define MFAL_SIZES ->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)
 BENCHMARK(Fit) MFAL_SIZES;
 BENCHMARK(Refit) MFAL_SIZES;
@@ -156,7 +144,6 @@ BENCHMARK(Likelihood) MFAL_SIZES;
 BENCHMARK(Predict)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMicrosecond);
 BENCHMARK(PredictGrad)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMicrosecond);
 BENCHMARK(Predict1000) MFAL_SIZES;
-BENCHMARK(AddObservation)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

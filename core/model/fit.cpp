@@ -218,23 +218,4 @@ FitResult fit_hyperparameters(MultiFidelityGp &gp, const Eigen::VectorXd &box_wi
   return result;
 }
 
-GpUpdater::GpUpdater(MultiFidelityGp &gp, Eigen::VectorXd box_width, FitOptions options, unsigned refit_every)
-    : gp_(gp), box_width_(std::move(box_width)), options_(options), refit_every_(std::max(1u, refit_every)) {}
-
-bool GpUpdater::add(const double *x, uint32_t level, double y) {
-  gp_.add_observation(x, level, y);
-  if (++since_refit_ < refit_every_) return false;
-  refit();
-  return true;
-}
-
-FitResult GpUpdater::refit() {
-  FitOptions o = options_;
-  o.seed = options_.seed + refits_;
-  const FitResult r = fit_hyperparameters(gp_, box_width_, o);
-  ++refits_;
-  since_refit_ = 0;
-  return r;
-}
-
 }  // namespace mfal::model

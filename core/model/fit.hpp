@@ -52,28 +52,4 @@ FitResult fit_hyperparameters(MultiFidelityGp &gp, const Eigen::VectorXd &box_wi
 void hyperparameter_bounds(const Eigen::VectorXd &box_width, uint32_t num_levels, const FitOptions &options,
                            Eigen::VectorXd &lower, Eigen::VectorXd &upper);
 
-// Keeps a GP up to date as observations arrive one at a time: each add
-// extends the Cholesky factor under the current hyperparameters, and every
-// `refit_every` additions (or on demand) the hyperparameters are refitted,
-// starting from the previous optimum. Refit r uses seed options.seed + r.
-class GpUpdater {
- public:
-  GpUpdater(MultiFidelityGp &gp, Eigen::VectorXd box_width, FitOptions options, unsigned refit_every);
-
-  // Returns true when this addition triggered a refit.
-  bool add(const double *x, uint32_t level, double y);
-  FitResult refit();
-
-  unsigned refits() const { return refits_; }
-  unsigned added_since_refit() const { return since_refit_; }
-
- private:
-  MultiFidelityGp &gp_;
-  Eigen::VectorXd box_width_;
-  FitOptions options_;
-  unsigned refit_every_;
-  unsigned refits_ = 0;
-  unsigned since_refit_ = 0;
-};
-
 }  // namespace mfal::model

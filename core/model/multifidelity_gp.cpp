@@ -158,41 +158,6 @@ void MultiFidelityGp::update_alpha() {
   chol_.triangularView<Eigen::Lower>().transpose().solveInPlace(alpha_);
 }
 
-void MultiFidelityGp::add_observation(const double *x, uint32_t level, double y) {
-  check_point(x, level);
-  if (!std::isfinite(y)) throw sdk::InvalidArgument("model: target is not finite");
-  version_ = ++g_factor_versions;
-  const Eigen::Index n = y_.size();
-  Eigen::VectorXd l(n);
-  cross_prior(x, level, l.data());
-  chol_.triangularView<Eigen::Lower>().solveInPlace(l);
-  const double kss = (*covariance_)(x, level, x, level) + hyperparameters().noise[level] + jitter_;
-  const double pivot2 = kss - l.squaredNorm();
-
-  x_.conservativeResize(n + 1, Eigen::NoChange);
-  x_.row(n) = Eigen::Map<const Eigen::RowVectorXd>(x, static_cast<Eigen::Index>(dim_));
-  levels_.push_back(level);
-  y_.conservativeResize(n + 1);
-  y_[n] = y;
-
-  if (!(pivot2 > 1e-10 * kss)) {  // near-duplicate: redo with jitter escalation
-    try {
-      factorise();
-    } catch (...) {
-      x_.conservativeResize(n, Eigen::NoChange);
-      levels_.pop_back();
-      y_.conservativeResize(n);
-      throw;
-    }
-    return;
-  }
-  chol_.conservativeResize(n + 1, n + 1);
-  chol_.col(n).setZero();
-  chol_.row(n).head(n) = l.transpose();
-  chol_(n, n) = std::sqrt(pivot2);
-  update_alpha();
-}
-
 void MultiFidelityGp::cross_prior(const double *x, uint32_t level, double *out) const {
   const Ar1Covariance &cov = *covariance_;
   for (Eigen::Index j = 0; j < y_.size(); ++j) out[j] = cov(x, level, x_.row(j).data(), levels_[static_cast<size_t>(j)]);

@@ -43,18 +43,12 @@ class MultiFidelityGp final : public Surrogate {
   // factorisation. Throws sdk::InvalidArgument on non-finite values, a
   // level out of range or mismatched sizes.
   void set_data(const RowMatrix &x, const std::vector<uint32_t> &levels, const Eigen::VectorXd &y);
-  // Appends one observation keeping hyperparameters and normalisation: the
-  // Cholesky factor grows by one row, L' = [[L, 0], [lᵀ, sqrt(k - lᵀl)]] with
-  // l = L⁻¹ k_new, in O(n²); falls back to a full factorisation when the new
-  // pivot is not safely positive.
-  void add_observation(const double *x, uint32_t level, double y);
 
   // Hyperparameters in normalised units; setting them refactorises.
   const Ar1Hyperparameters &hyperparameters() const { return covariance_->params(); }
   void set_hyperparameters(const Ar1Hyperparameters &params);
   // Recomputes mean/std from the current data and refactorises (a refit
-  // calls it first; add_observation keeps the old ones so that the factor
-  // can be extended).
+  // calls it first).
   void renormalise();
 
   double y_mean() const { return y_mean_; }

@@ -172,29 +172,5 @@ TEST(Fit, IsDeterministicAndImprovesTheObjective) {
   EXPECT_EQ(pa, pb);
 }
 
-TEST(Fit, UpdaterRefitsEveryKAdditions) {
-  MultiFidelityGp gp(1, 1);
-  RowMatrix x(3, 1);
-  x << 0.1, 0.5, 0.9;
-  gp.set_data(x, {0, 0, 0}, Eigen::Vector3d(1.0, -1.0, 0.5));
-  GpUpdater updater(gp, Eigen::VectorXd::Ones(1), {}, 3);
-  std::vector<double> before(gp.hyperparameters().packed_size()), after(before.size());
-  gp.hyperparameters().pack(before.data());
-  const double xs[5] = {0.2, 0.3, 0.7, 0.8, 0.4};
-  EXPECT_FALSE(updater.add(&xs[0], 0, 0.8));
-  EXPECT_FALSE(updater.add(&xs[1], 0, 0.2));
-  gp.hyperparameters().pack(after.data());
-  EXPECT_EQ(before, after);  // kept between refits
-  EXPECT_TRUE(updater.add(&xs[2], 0, -0.4));
-  EXPECT_EQ(updater.refits(), 1u);
-  gp.hyperparameters().pack(after.data());
-  EXPECT_NE(before, after);
-  EXPECT_FALSE(updater.add(&xs[3], 0, 0.1));
-  EXPECT_EQ(updater.added_since_refit(), 1u);
-  updater.refit();
-  EXPECT_EQ(updater.added_since_refit(), 0u);
-  EXPECT_EQ(gp.num_observations(), 7u);
-}
-
 }  // namespace
 }  // namespace mfal::model::test

@@ -170,30 +170,6 @@ TEST_P(GpPosterior, GradientsMatchFiniteDifferences) {
   }
 }
 
-TEST_P(GpPosterior, IncrementalAddMatchesDenseReference) {
-  const Case c = GetParam();
-  const size_t d = 3;
-  Problem p = make_problem(c, d, 13);
-  Problem first = p;
-  const size_t added = 4;
-  first.data.resize(p.data.size() - added);
-  first.y = p.y.head(p.y.size() - static_cast<Eigen::Index>(added));
-  MultiFidelityGp gp = make_gp(first, c.kernel);
-  const double m0 = gp.y_mean(), s0 = gp.y_std();
-  for (size_t i = p.data.size() - added; i < p.data.size(); ++i)
-    gp.add_observation(p.data[i].x.data(), p.data[i].level, p.y[static_cast<Eigen::Index>(i)]);
-  ASSERT_EQ(gp.num_observations(), p.data.size());
-  EXPECT_EQ(gp.y_mean(), m0);  // normalisation kept until the next refit
-  const DensePosterior ref = dense_posterior(p.params, p.data, p.y, p.test, m0, s0);
-  for (size_t a = 0; a < p.test.size(); ++a) {
-    double mean, var;
-    gp.predict(p.test[a].x.data(), p.test[a].level, mean, var, nullptr, nullptr);
-    EXPECT_NEAR(mean, ref.mean[static_cast<Eigen::Index>(a)], 1e-7 * s0);
-    EXPECT_NEAR(var, ref.cov(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(a)), 1e-7 * s0 * s0);
-  }
-  EXPECT_NEAR(gp.normalised_log_marginal_likelihood(), ref.lml_normalised, 1e-7 * std::abs(ref.lml_normalised));
-}
-
 TEST_P(GpPosterior, SamplesAreDeterministicAndMatchTheJointPosterior) {
   const Case c = GetParam();
   Problem p = make_problem(c, 2, 14);
@@ -246,9 +222,6 @@ TEST(GpDegenerate, DuplicatePointsFactoriseAndInterpolate) {
   gp.predict(&x0, 0, mean, var, nullptr, nullptr);
   EXPECT_NEAR(mean, 1.0, 1e-3);
   EXPECT_LT(var, 1e-3);
-  gp.add_observation(&x0, 0, 1.0);  // a third copy falls back to a full factorisation
-  gp.predict(&x0, 0, mean, var, nullptr, nullptr);
-  EXPECT_NEAR(mean, 1.0, 1e-3);
 }
 
 TEST(GpDegenerate, ConstantTargetsKeepUnitScale) {
@@ -314,7 +287,6 @@ TEST(GpDegenerate, RejectsNonFiniteAndOutOfRange) {
   EXPECT_THROW(gp.predict(&q, 0, mean, var, nullptr, nullptr), sdk::InvalidArgument);
   const double ok = 0.5;
   EXPECT_THROW(gp.predict(&ok, 2, mean, var, nullptr, nullptr), sdk::InvalidArgument);
-  EXPECT_THROW(gp.add_observation(&ok, 0, NAN), sdk::InvalidArgument);
 }
 
 }  // namespace
