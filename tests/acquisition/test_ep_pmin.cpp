@@ -2,13 +2,17 @@
 // the general closed form, and the Gauss-Hermite rule against known moments.
 #include "ep_pmin.hpp"
 #include "frozen_update.hpp"
+#include "innovation_information.hpp"
 #include "quadrature.hpp"
 
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <vector>
 
 namespace acq = mfal::plugins::acquisition;
 
@@ -233,4 +237,66 @@ TEST(FrozenPmin, InformationGainMatchesRerunningEp) {
       EXPECT_NEAR(i_fast, i_rerun, 0.05 * i_rerun + 1e-3);  // the frozen sites run ~4 % high
     }
   }
+}
+
+// The vectorised innovation grid against the point-by-point sum (each node's
+// log Z_k normalised by normalise_log, a failed factor at -inf): equal to
+// rounding, on frozen updates of real EP results and on hand-made
+// coefficients with failed factors, down to all of them failed (p uniform
+// at every node, so no information).
+TEST(FrozenPmin, VectorisedInnovationGridMatchesPointByPoint) {
+  const acq::Quadrature q = acq::gauss_hermite(16);
+  acq::InnovationInformation information(q);
+  auto reference = [&](const acq::FrozenPmin::Update &u) {
+    std::vector<Eigen::VectorXd> log_p;
+    for (double w : q.nodes) {
+      Eigen::VectorXd lp(u.log_z.size());
+      for (int k = 0; k < lp.size(); ++k)
+        lp[k] = u.log_z_at(k, w);
+      acq::normalise_log(lp);
+      log_p.push_back(lp);
+    }
+    return mutual_information(log_p, q);
+  };
+  int checked = 0;
+  for (uint64_t seed : {5u, 6u, 7u}) {
+    const int n = 12;
+    Eigen::VectorXd mu;
+    Eigen::MatrixXd sigma;
+    random_case(n, seed, mu, sigma);
+    const acq::FrozenPmin frozen(acq::ep_pmin(mu, sigma), mu, sigma);
+    for (double noise : {0.01, 1.0}) {
+      const Eigen::Index j = static_cast<Eigen::Index>(seed) % n;  // observe representer j
+      const Eigen::VectorXd c = sigma.col(j) / std::sqrt(sigma(j, j) + noise);
+      acq::FrozenPmin::Update u;
+      frozen.update(c, u);
+      const double expected = reference(u);
+      ASSERT_GT(expected, 1e-3);
+      EXPECT_NEAR(information(u), expected, 1e-12 * expected) << "seed " << seed << " noise " << noise;
+      ++checked;
+    }
+  }
+  std::mt19937_64 rng(11);
+  for (int failed : {0, 3, 9, 10}) {
+    acq::FrozenPmin::Update u;
+    u.log_z.resize(10);
+    u.h_c.resize(10);
+    u.q.resize(10);
+    u.s.resize(10);
+    u.delta.resize(10);
+    for (int k = 0; k < 10; ++k) {
+      const bool dead = k < failed;  // as FrozenPmin::update leaves a failed factor
+      const double s = dead ? 0.0 : 0.9 * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+      u.log_z[k] = dead ? -std::numeric_limits<double>::infinity() : -5.0 * std::abs(gaussian(rng));
+      u.h_c[k] = dead ? 0.0 : gaussian(rng);
+      u.q[k] = dead ? 0.0 : gaussian(rng);
+      u.s[k] = s;
+      u.delta[k] = 1.0 - s;
+    }
+    const double expected = reference(u);
+    if (failed == 10) EXPECT_NEAR(expected, 0.0, 1e-15);
+    EXPECT_NEAR(information(u), expected, 1e-12 * std::max(expected, 1.0)) << failed << " failed";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 10);
 }

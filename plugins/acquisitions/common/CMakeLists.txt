@@ -4,6 +4,7 @@
 add_library(mfal_acquisition_common STATIC
   ep_pmin.cpp
   frozen_update.cpp
+  innovation_information.cpp
   quadrature.cpp
   max_value_information.cpp
   min_value_gumbel.cpp

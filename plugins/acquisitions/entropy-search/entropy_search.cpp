@@ -23,8 +23,8 @@
 #include "config.hpp"
 #include "ep_pmin.hpp"
 #include "frozen_update.hpp"
+#include "innovation_information.hpp"
 #include "negligible_information.hpp"
-#include "quadrature.hpp"
 
 #include <mfal/plugin.hpp>
 
@@ -47,7 +47,7 @@ class EntropySearch : public mfal::sdk::Acquisition {
     rep_.candidates = c.count("candidates", 1000, 1, 1000000);
     rep_.proposal = parse_proposal(c.text("proposal", "ei"));
     rep_.kappa = c.number("kappa", 2.0, 0.0, 100.0);
-    quadrature_ = gauss_hermite(static_cast<int>(c.count("innovations", 16, 1, 200)));
+    information_ = InnovationInformation(gauss_hermite(static_cast<int>(c.count("innovations", 16, 1, 200))));
     cost_aware_ = c.flag("cost_aware", true);
     ep_.tolerance = c.number("ep_tolerance", 1e-3, 1e-12, 1.0);
     ep_.max_sweeps = static_cast<int>(c.count("ep_max_sweeps", 50, 1, 10000));
@@ -80,7 +80,7 @@ class EntropySearch : public mfal::sdk::Acquisition {
     model_.cross_covariance(x, level, representers_.data(), top_levels_.data(), n, c_.data());
     c_ /= std::sqrt(total);
     frozen_.update(c_, update_);
-    const double gain = information_or_zero(information_gain());
+    const double gain = information_or_zero(information_(update_));
     return cost_aware_ ? gain / model_.cost(level) : gain;
   }
 
@@ -88,31 +88,8 @@ class EntropySearch : public mfal::sdk::Acquisition {
   const Eigen::VectorXd &log_pmin() const { return log_pmin_; }
 
  private:
-  double information_gain() {
-    const int n = frozen_.size();
-    mixture_.setZero(n);
-    lp_.resize(n);
-    double mean_entropy = 0.0;
-    for (size_t j = 0; j < quadrature_.nodes.size(); ++j) {
-      for (int k = 0; k < n; ++k) lp_[k] = update_.log_z_at(k, quadrature_.nodes[j]);
-      normalise_log(lp_);
-      double h = 0.0;
-      for (int k = 0; k < n; ++k) {
-        if (!std::isfinite(lp_[k])) continue;
-        const double p = std::exp(lp_[k]);
-        h -= p * lp_[k];
-        mixture_[k] += quadrature_.weights[j] * p;
-      }
-      mean_entropy += quadrature_.weights[j] * h;
-    }
-    double prior_entropy = 0.0;
-    for (int k = 0; k < n; ++k)
-      if (mixture_[k] > 0.0) prior_entropy -= mixture_[k] * std::log(mixture_[k]);
-    return std::max(prior_entropy - mean_entropy, 0.0);
-  }
-
   RepresenterOptions rep_;
-  Quadrature quadrature_;
+  InnovationInformation information_;
   EpOptions ep_;
   bool cost_aware_ = true;
 
@@ -121,7 +98,7 @@ class EntropySearch : public mfal::sdk::Acquisition {
   std::vector<uint32_t> top_levels_;
   Eigen::VectorXd log_pmin_;
   FrozenPmin frozen_;
-  Eigen::VectorXd c_, mixture_, lp_;
+  Eigen::VectorXd c_;
   FrozenPmin::Update update_;
 };
 
