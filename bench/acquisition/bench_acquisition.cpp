@@ -4,8 +4,15 @@
 //   prepare   the plugin's per-iteration setup (representers + EP, Gumbel, ...)
 //   optimise  the core step next_point (its own prepare, then the
 //             multi-start search over both levels)
-// Targets (issue 4): entropy search < 0.5 s per iteration at n = 60, MES
-// < 50 ms. Single-threaded code; run it alone on the machine.
+// Targets (issue 18): entropy search ≤ 20 ms per iteration at n = 60, MES
+// ≤ 5 ms. Single-threaded code; run it alone on the machine.
+// With MFAL_BASELINE_PLUGIN_DIR set to a folder holding another build's
+// acquisition plugins (e.g. the previous commit's build/plugins), optimise
+// also runs that build's plugin of the same id on the same seeds, in the
+// same run: "ratio" = baseline CPU time / this CPU time (> 1 is a speed-up)
+// and "same_proposals" = the share of seeds whose proposals are equal bit
+// for bit ("same_level": on the same level; "max_dx": the largest
+// coordinate difference, box width 1).
 #include "acquisition/next_point.hpp"
 #include "acquisition/space_filling.hpp"
 #include "model/fit.hpp"
@@ -14,9 +21,13 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <memory>
+#include <time.h>
 
 namespace {
 
@@ -66,6 +77,19 @@ const mfal::plugin::Registry &registry() {
   return r;
 }
 
+const mfal::plugin::Registry *baseline_registry() {
+  static const char *dir = std::getenv("MFAL_BASELINE_PLUGIN_DIR");
+  if (!dir || !*dir) return nullptr;
+  static const mfal::plugin::Registry r(std::vector<std::filesystem::path>{dir});
+  return &r;
+}
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 void refit(benchmark::State &state) {
   Setup &s = setup(static_cast<size_t>(state.range(0)));
   for (auto _ : state) {
@@ -94,6 +118,31 @@ void optimise(benchmark::State &state, const char *id) {
     low_picks += p.level == 0;
   }
   state.counters["low_level_share"] = static_cast<double>(low_picks) / static_cast<double>(state.iterations());
+  const mfal::plugin::Registry *base = baseline_registry();
+  if (!base) return;
+  // The same seeds through both builds, CPU time of each.
+  auto old = base->create_acquisition(id);
+  constexpr int kSeeds = 5;
+  double t_new = 0.0, t_old = 0.0;
+  int same = 0, same_level = 0;
+  double max_dx = 0.0;  // largest coordinate difference of the proposals (box width 1)
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    options.seed = static_cast<uint64_t>(seed);
+    double t0 = thread_cpu_seconds();
+    const auto p = mfal::acquisition::next_point(*s.host->api(), acq, options);
+    t_new += thread_cpu_seconds() - t0;
+    t0 = thread_cpu_seconds();
+    const auto q = mfal::acquisition::next_point(*s.host->api(), old, options);
+    t_old += thread_cpu_seconds() - t0;
+    same += p.level == q.level && std::memcmp(p.x.data(), q.x.data(), p.x.size() * sizeof(double)) == 0;
+    same_level += p.level == q.level;
+    for (size_t j = 0; j < p.x.size(); ++j) max_dx = std::max(max_dx, std::abs(p.x[j] - q.x[j]));
+  }
+  state.counters["same_level"] = static_cast<double>(same_level) / kSeeds;
+  state.counters["max_dx"] = max_dx;
+  state.counters["baseline_ms"] = 1e3 * t_old / kSeeds;
+  state.counters["ratio"] = t_old / t_new;
+  state.counters["same_proposals"] = static_cast<double>(same) / kSeeds;
 }
 
 }  // namespace
