@@ -314,6 +314,12 @@ void AcquisitionInstance::prepare(const mfal_model_api &model, uint64_t seed) {
   invoke(manifest(), handle_, "prepare", [&](auto *a, auto *q) { return a->prepare(q, &model, seed); });
 }
 
+void AcquisitionInstance::set_pending(const double *xs, size_t dim, const uint32_t *levels, size_t n) {
+  const mfal_acquisition_v1 *api = handle_.api();
+  if (api->struct_size < MFAL_STRUCT_SIZE(mfal_acquisition_v1, set_pending) || !api->set_pending) return;
+  invoke(manifest(), handle_, "set_pending", [&](auto *a, auto *q) { return a->set_pending(q, xs, dim, levels, n); });
+}
+
 double AcquisitionInstance::evaluate(const double *x, size_t dim, uint32_t level, double *gradient) {
   double value = 0.0;
   double *g = has_gradient() ? gradient : nullptr;

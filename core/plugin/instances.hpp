@@ -177,6 +177,10 @@ class AcquisitionInstance {
 
   // The model table must stay valid until the next prepare.
   void prepare(const mfal_model_api &model, uint64_t seed);
+  // Since ABI 1.3: the points proposed but not yet observed (xs: n x dim);
+  // call before prepare. Plugins built before 1.3 (or without the entry)
+  // are not called: they see the pending points only through the model.
+  void set_pending(const double *xs, size_t dim, const uint32_t *levels, size_t n);
   // gradient: NULL or dim slots (filled only when has_gradient()).
   // Non-finite values are errors.
   double evaluate(const double *x, size_t dim, uint32_t level, double *gradient);

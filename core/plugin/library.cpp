@@ -55,7 +55,9 @@ std::shared_ptr<Library> Library::open(const Manifest &manifest) {
   if (d->abi_minor > MFAL_ABI_MINOR)
     throw fail("built for ABI " + version_text(d->abi_major, d->abi_minor) + ", newer than this host's ABI " +
                version_text(MFAL_ABI_MAJOR, MFAL_ABI_MINOR) + "; upgrade mfal");
-  if (d->abi_major != manifest.abi_major || d->abi_minor != manifest.abi_minor)
+  // The manifest names the ABI the plugin needs; a library rebuilt against a
+  // newer minor SDK (appended fields only) still serves it.
+  if (d->abi_major != manifest.abi_major || d->abi_minor < manifest.abi_minor)
     throw fail("/abi: the manifest says ABI " + version_text(manifest.abi_major, manifest.abi_minor) +
                " but the library was built for " + version_text(d->abi_major, d->abi_minor));
   if (!d->kind || manifest.kind != d->kind)

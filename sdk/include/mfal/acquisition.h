@@ -69,6 +69,25 @@ typedef struct mfal_acquisition_v1 {
      [instance-thread] */
   mfal_status (*evaluate)(mfal_acquisition *acq, const double *x, size_t dim, uint32_t level,
                           double *out_value, double *out_gradient);
+
+  /* ---- since 1.3: batch proposals -------------------------------------
+     Optional: NULL, or absent when struct_size ends before it; then the
+     acquisition sees pending points only through the model (below).
+
+     Called before every prepare with the n points (xs: n x dim, row-major;
+     levels: n) that have been proposed but not yet observed: the other
+     members of the batch and the evaluations still running. n = 0 when
+     there are none. The arrays are borrowed for the call; copy them.
+     The model handed to the following prepare already holds these points
+     as its LAST n observations, with the kriging believer's value (the
+     posterior mean given the real observations), so an acquisition that
+     does nothing here still avoids them (their variance has collapsed); one
+     with its own batch rule (local penalisation, q-EI, ...) can use the list
+     to tell them from real observations.
+     Errors: MFAL_ERR_INVALID_ARGUMENT for a wrong dimension or level.
+     [instance-thread] */
+  mfal_status (*set_pending)(mfal_acquisition *acq, const double *xs, size_t dim, const uint32_t *levels,
+                             size_t n);
 } mfal_acquisition_v1;
 
 #ifdef __cplusplus

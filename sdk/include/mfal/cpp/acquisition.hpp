@@ -31,6 +31,12 @@ class Acquisition {
   // x has model.dim() values; gradient is NULL or has dim() slots (only
   // asked for when flags() has MFAL_ACQ_HAS_GRADIENT).
   virtual double evaluate(const double *x, uint32_t level, double *gradient) = 0;
+  // Since 1.3: the points proposed but not yet observed (xs: n x dim,
+  // row-major), before each prepare; the model also holds them as its last n
+  // observations (kriging believer), so ignoring them is a valid choice.
+  virtual void set_pending(const double *xs, size_t dim, const uint32_t *levels, size_t n) {
+    (void)xs, (void)dim, (void)levels, (void)n;
+  }
 };
 
 namespace detail {
@@ -84,9 +90,22 @@ struct AcquisitionAdapter {
     });
   }
 
+  static mfal_status set_pending(mfal_acquisition *a, const double *xs, size_t dim, const uint32_t *levels,
+                                 size_t n) {
+    if (!a || (n > 0 && (!xs || !levels))) return MFAL_ERR_INVALID_ARGUMENT;
+    auto *ad = from(a);
+    return guard(ad->last_error, [&] { ad->impl->set_pending(xs, dim, levels, n); });
+  }
+
   static const void *table() {
-    static const mfal_acquisition_v1 t = {MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate), &create, &destroy,
-                                          &last_error_of, &describe, &prepare, &evaluate};
+    static const mfal_acquisition_v1 t = {MFAL_STRUCT_SIZE(mfal_acquisition_v1, set_pending),
+                                          &create,
+                                          &destroy,
+                                          &last_error_of,
+                                          &describe,
+                                          &prepare,
+                                          &evaluate,
+                                          &set_pending};
     return &t;
   }
   static constexpr const char *interface_id = MFAL_ACQUISITION_INTERFACE_V1;
