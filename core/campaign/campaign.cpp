@@ -35,6 +35,7 @@ MethodSpec parse_method(const json &v) {
   m.label = v.value("label", labels.at(m.name));
   m.acquisition = v.value("acquisition", m.acquisition);
   if (v.contains("acquisition_config")) m.acquisition_config = v.at("acquisition_config");
+  m.batch = v.value("batch", m.batch);
   if (v.contains("optimizer")) {
     const json &o = v.at("optimizer");
     m.optimizer.starts = o.value("starts", m.optimizer.starts);
@@ -171,7 +172,8 @@ json to_json(const MethodSpec &m) {
           {"optimizer",
            {{"starts", m.optimizer.starts},
             {"candidates", m.optimizer.candidates},
-            {"max_evals", m.optimizer.max_evals}}}};
+            {"max_evals", m.optimizer.max_evals}}},
+          {"batch", m.batch}};
 }
 
 namespace {
@@ -229,6 +231,9 @@ std::string run_hash(const Campaign &c, const MethodSpec &m, uint64_t seed) {
   json j = system_json(c);
   j["method"] = to_json(m);
   j["method"].erase("label");
+  // q = 1 is the sequential search every journal before batches ran: its
+  // hash stays as it was, so those journals still resume.
+  if (m.batch == 1) j["method"].erase("batch");
   j["seed"] = seed;
   return hex64(fnv1a64(j.dump()));
 }

@@ -42,6 +42,9 @@ struct MethodSpec {
   std::string acquisition = "entropy-search";
   nlohmann::json acquisition_config = nlohmann::json::object();
   OptimizerSpec optimizer;
+  // q: requests that may be outstanding at once; request i is decided from
+  // the evaluations of requests 0..i-q, the ones in between are pending.
+  int batch = 1;
 };
 
 struct ModelSpec {

@@ -23,6 +23,7 @@ EngineConfig engine_config(const Campaign &c, const MethodSpec &m, uint64_t seed
   e.confirm = c.confirm;
   e.distinct_tolerance = c.distinct_tolerance;
   e.confirm_limit = c.confirm_limit;
+  e.batch = static_cast<size_t>(m.batch);
   return e;
 }
 
@@ -80,6 +81,7 @@ Engine::Engine(EngineConfig config, std::unique_ptr<Proposer> proposer)
     : config_(std::move(config)), proposer_(std::move(proposer)) {
   if (config_.method != "random" && !proposer_) throw RuntimeError("engine: method '" + config_.method + "' needs a proposer");
   if (config_.costs.empty()) throw RuntimeError("engine: no levels");
+  if (config_.batch == 0) throw RuntimeError("engine: batch must be at least 1");
   design_ = initial_design(config_);
 }
 
@@ -98,9 +100,10 @@ int Engine::iterations_done() const {
   return n;
 }
 
-Observations Engine::observations() const {
+Observations Engine::observations(size_t horizon) const {
   Observations o;
-  for (const auto &e : evaluations_) {
+  for (size_t i = 0; i < horizon; ++i) {
+    const Evaluation &e = evaluations_[i];  // every request before the horizon is told
     o.x.push_back(e.request.x);
     o.level.push_back(e.request.level);
     o.y.push_back(e.result.robustness);
@@ -108,27 +111,37 @@ Observations Engine::observations() const {
     o.phase.push_back(e.request.phase);
     o.iteration.push_back(e.request.iteration);
   }
+  o.pending.assign(requests_.begin() + static_cast<long>(horizon), requests_.end());
   return o;
 }
 
-// The most negative lower-level counterexample whose point no top-level
-// evaluation (search or confirmation) has looked at yet, within
-// distinct_tolerance. Taking the most negative first and skipping points
-// near one already run on the top level confirms each distinct
-// counterexample once (greedy, so the choice is a pure function of the
-// evaluations); at most confirm_limit confirmations per run.
-std::optional<Request> Engine::next_confirmation() const {
+double Engine::committed_cost(size_t horizon) const {
+  double c = 0.0;
+  for (size_t i = 0; i < requests_.size(); ++i)
+    if (requests_[i].phase != "confirm") c += i < horizon ? evaluations_[i].result.cost : config_.costs.at(requests_[i].level);
+  return c;
+}
+
+// The most negative lower-level counterexample (among the results before the
+// horizon) whose point no top-level request (search or confirmation, asked
+// so far) has looked at yet, within distinct_tolerance. Taking the most
+// negative first and skipping points near one already asked on the top
+// level confirms each distinct counterexample once (greedy, so the choice is
+// a pure function of the evaluations); at most confirm_limit confirmations
+// per run.
+std::optional<Request> Engine::next_confirmation(size_t horizon) const {
   const uint32_t top = config_.top_level();
   size_t done = 0;
-  for (const auto &e : evaluations_) done += e.request.phase == "confirm";
+  for (const auto &r : requests_) done += r.phase == "confirm";
   if (config_.confirm_limit && done >= *config_.confirm_limit) return std::nullopt;
   const Evaluation *best = nullptr;
-  for (const auto &e : evaluations_) {
+  for (size_t i = 0; i < horizon; ++i) {
+    const Evaluation &e = evaluations_[i];
     if (e.request.level == top || e.request.phase == "confirm" || !(e.result.robustness < 0.0)) continue;
     if (best && !(e.result.robustness < best->result.robustness)) continue;  // ties: the earlier one
     bool seen = false;
-    for (const auto &t : evaluations_)
-      if (t.request.level == top && (t.request.confirms == e.index || same_point(t.request.x, e.request.x, config_))) {
+    for (const auto &t : requests_)
+      if (t.level == top && (t.confirms == e.index || same_point(t.x, e.request.x, config_))) {
         seen = true;
         break;
       }
@@ -145,28 +158,29 @@ std::optional<Request> Engine::next_confirmation() const {
   return r;
 }
 
-std::optional<Request> Engine::ask() {
-  if (pending_) return pending_;
-  const size_t index = evaluations_.size();
+std::optional<Request> Engine::decide(size_t index, size_t horizon) {
   const bool confirming = config_.method == "mfbo" && config_.num_levels() > 1;
 
   // The initial design first (in design order).
-  size_t initial_done = 0;
-  for (const auto &e : evaluations_) initial_done += e.request.phase == "initial";
-  if (initial_done < design_.size()) {
+  size_t initial_asked = 0, search_asked = 0;
+  for (const auto &r : requests_) {
+    initial_asked += r.phase == "initial";
+    search_asked += r.phase == "search";
+  }
+  if (initial_asked < design_.size()) {
     Request r;
     r.phase = "initial";
-    r.level = design_[initial_done].first;
-    r.x = design_[initial_done].second;
+    r.level = design_[initial_asked].first;
+    r.x = design_[initial_asked].second;
     r.seed = derive_seed(config_.seed, Stream::Evaluation, index);
-    return pending_ = r;
+    return r;
   }
   if (confirming && config_.confirm == "immediately")
-    if (auto r = next_confirmation()) return pending_ = r;
+    if (auto r = next_confirmation(horizon)) return r;
 
-  const int iteration = iterations_done() + 1;
+  const int iteration = static_cast<int>(search_asked) + 1;
   if (!search_over_ && iteration <= config_.budget.iterations) {
-    const double spent = search_cost();
+    const double spent = committed_cost(horizon);
     const double cheapest = config_.method == "mfbo" ? *std::min_element(config_.costs.begin(), config_.costs.end())
                                                      : config_.costs.back();
     if (!config_.budget.cost || spent + cheapest <= *config_.budget.cost + 1e-12) {
@@ -181,35 +195,75 @@ std::optional<Request> Engine::ask() {
         for (size_t k = 0; k < config_.lower.size(); ++k)
           r.x.push_back(config_.lower[k] + unit_double(gen()) * (config_.upper[k] - config_.lower[k]));
       } else {
-        const Proposal p = proposer_->propose(observations(), iteration,
+        const Proposal p = proposer_->propose(observations(horizon), iteration,
                                               derive_seed(config_.seed, Stream::Acquisition, static_cast<uint64_t>(iteration)));
         r.x = p.x;
         r.level = p.level;
         r.fit_time = p.fit_time;
         r.acq_time = p.acq_time;
       }
-      if (!config_.budget.cost || spent + config_.costs.at(r.level) <= *config_.budget.cost + 1e-12)
-        return pending_ = r;
+      if (!config_.budget.cost || spent + config_.costs.at(r.level) <= *config_.budget.cost + 1e-12) return r;
     }
     search_over_ = true;  // the cost budget cannot pay for the next evaluation
   }
   search_over_ = true;
   if (confirming && config_.confirm != "never")
-    if (auto r = next_confirmation()) return pending_ = r;
+    if (auto r = next_confirmation(horizon)) return r;
   return std::nullopt;
 }
+
+std::vector<Request> Engine::ask(size_t max) {
+  std::vector<Request> out;
+  while (out.size() < max) {
+    const size_t index = requests_.size();
+    const size_t horizon = index + 1 >= config_.batch ? index + 1 - config_.batch : 0;
+    if (!std::all_of(told_.begin(), told_.begin() + static_cast<long>(horizon), [](bool t) { return t; })) break;
+    std::optional<Request> r = decide(index, horizon);
+    if (!r && horizon < index) {
+      // Nothing by the window's rule: decide again once everything is told.
+      if (outstanding() > 0) break;
+      r = decide(index, index);
+    }
+    if (!r) break;
+    r->index = index;
+    requests_.push_back(*r);
+    told_.push_back(false);
+    out.push_back(std::move(*r));
+  }
+  return out;
+}
+
+std::optional<Request> Engine::ask() {
+  for (size_t i = 0; i < requests_.size(); ++i)
+    if (!told_[i]) return requests_[i];
+  auto next = ask(1);
+  if (next.empty()) return std::nullopt;
+  return next.front();
+}
+
+size_t Engine::outstanding() const { return static_cast<size_t>(std::count(told_.begin(), told_.end(), false)); }
 
 void Engine::tell(const Request &request, const EvalResult &result) {
   if (request.level >= config_.num_levels())
     throw RuntimeError("engine: level " + std::to_string(request.level) + " out of range");
+  if (request.index > requests_.size())
+    throw RuntimeError("engine: request " + std::to_string(request.index) + " told before request " +
+                       std::to_string(requests_.size()) + " was asked");
+  if (request.index == requests_.size()) {  // read back from a journal
+    requests_.push_back(request);
+    told_.push_back(false);
+  }
+  if (told_[request.index]) throw RuntimeError("engine: request " + std::to_string(request.index) + " told twice");
+  told_[request.index] = true;
   Evaluation e;
-  e.index = evaluations_.size();
-  e.request = request;
+  e.index = request.index;
+  e.request = requests_[request.index];
   e.result = result;
-  evaluations_.push_back(std::move(e));
+  const auto at = std::upper_bound(evaluations_.begin(), evaluations_.end(), e.index,
+                                   [](size_t i, const Evaluation &x) { return i < x.index; });
+  evaluations_.insert(at, std::move(e));
   // A confirmation after the search means the search had ended.
   if (request.phase == "confirm" && config_.confirm == "end") search_over_ = true;
-  pending_.reset();
 }
 
 }  // namespace mfal::campaign

@@ -5,11 +5,28 @@
 //   for (auto req = engine.ask(); req; req = engine.ask())
 //     engine.tell(*req, system.evaluate(req->x, req->level, req->seed));
 //
-// ask() is a pure function of the evaluations told so far and the run seed
-// (every random choice derives from (seed, purpose, iteration), the model
-// is refit from the data alone), so a run resumed from its journal — tell
-// the journal's evaluations, then keep asking — makes exactly the decisions
-// an uninterrupted run makes. Requests and evaluations are plain data.
+// or, with evaluation workers (batch q > 1: up to q requests outstanding):
+//
+//   for (;;) {
+//     for (auto &r : engine.ask(workers.free())) workers.submit(r);
+//     if (engine.outstanding() == 0) break;        // the run is complete
+//     auto [r, result] = workers.wait_any();       // any order
+//     engine.tell(r, result);
+//   }
+//
+// Request i (0-based, the order of asking) is decided from the evaluations
+// of requests 0 .. i-q alone, with requests i-q+1 .. i-1 as pending points
+// (the proposer fantasises them, kriging believer); results that came back
+// early are not looked at before their turn. So the decisions depend on q,
+// never on how many workers ran them or in which order they finished: a
+// run with q = 4 on one worker and on 64 makes the same requests, and q = 1
+// is the sequential search. When the rule for request i yields nothing
+// (the search is over and no confirmation is due) while requests are still
+// outstanding, request i is decided again once every request is told.
+// Every random choice derives from (seed, purpose, iteration), the model is
+// refit from the data alone, so a run resumed from its journal — tell the
+// journal's evaluations, then keep asking — makes exactly the decisions an
+// uninterrupted run makes. Requests and evaluations are plain data.
 //
 // Order of requests: the initial design (lowest level first); then search
 // iterations until the iteration or cost budget is spent; with confirm
@@ -40,6 +57,9 @@ struct Observations {
   std::vector<std::vector<double>> predicates;  // per-predicate robustness
   std::vector<std::string> phase;               // "initial" | "search" | "confirm"
   std::vector<int> iteration;                   // the request's iteration
+  // Requests size() .. size()+pending.size()-1: asked, not yet visible to
+  // this decision (batch q > 1); the proposer fantasises them.
+  std::vector<Request> pending;
   size_t size() const { return y.size(); }
 };
 
@@ -68,6 +88,7 @@ struct EngineConfig {
   std::string confirm = "end";
   double distinct_tolerance = 0.01;
   std::optional<size_t> confirm_limit;  // confirmations per run; none = no limit
+  size_t batch = 1;                      // q: requests outstanding at once
 
   uint32_t num_levels() const { return static_cast<uint32_t>(costs.size()); }
   uint32_t top_level() const { return num_levels() - 1; }
@@ -89,14 +110,22 @@ class Engine {
   Engine(EngineConfig config, std::unique_ptr<Proposer> proposer);
   ~Engine();
 
-  // The next evaluation to run, or nothing when the run is complete. Asking
-  // again before tell returns the same request.
+  // Sequential use: the oldest outstanding request if there is one (so with
+  // q = 1, asking again before tell returns the same request), else the
+  // next one; nothing when the run is complete.
   std::optional<Request> ask();
-  // Records the result of `request` (as returned by ask, or read back from
-  // a journal: then ask need not have been called).
+  // Up to `max` new requests (fewer while decisions wait for results); empty
+  // with nothing outstanding means the run is complete.
+  std::vector<Request> ask(size_t max);
+  // Records the result of `request` (as returned by ask, in any order, or
+  // read back from a journal: then ask need not have been called for the
+  // next request in order). Telling a request twice is an error.
   void tell(const Request &request, const EvalResult &result);
+  // Requests asked and not yet told.
+  size_t outstanding() const;
 
   const EngineConfig &config() const { return config_; }
+  // The evaluations told, by index (complete once the run is).
   const std::vector<Evaluation> &evaluations() const { return evaluations_; }
   // Cost of the initial design and the search (what the budget counts).
   double search_cost() const;
@@ -104,14 +133,20 @@ class Engine {
   int iterations_done() const;
 
  private:
-  std::optional<Request> next_confirmation() const;
-  Observations observations() const;
+  // Request `index` decided from the results of requests [0, horizon).
+  std::optional<Request> decide(size_t index, size_t horizon);
+  std::optional<Request> next_confirmation(size_t horizon) const;
+  Observations observations(size_t horizon) const;
+  // Cost of the non-confirmation requests asked: told ones inside the
+  // horizon at their result's cost, the others at their level's.
+  double committed_cost(size_t horizon) const;
 
   EngineConfig config_;
   std::unique_ptr<Proposer> proposer_;
   std::vector<std::pair<uint32_t, std::vector<double>>> design_;
-  std::vector<Evaluation> evaluations_;
-  std::optional<Request> pending_;
+  std::vector<Request> requests_;                 // every request asked, by index
+  std::vector<bool> told_;                        // by index
+  std::vector<Evaluation> evaluations_;           // told, sorted by index
   bool search_over_ = false;
 };
 

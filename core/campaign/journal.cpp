@@ -2,6 +2,7 @@
 
 #include "common/errors.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -14,31 +15,21 @@ namespace mfal::campaign {
 
 using nlohmann::json;
 
-json to_json(const Evaluation &e) {
-  const Request &q = e.request;
-  const EvalResult &r = e.result;
-  json j{{"type", "evaluation"},
-         {"index", e.index},
+json to_json(const Request &q) {
+  json j{{"type", "request"},
+         {"index", q.index},
          {"phase", q.phase},
          {"iteration", q.iteration},
          {"level", q.level},
          {"x", q.x},
-         {"seed", q.seed},
-         {"robustness", r.robustness},
-         {"predicates", r.predicates},
-         {"steps", r.steps},
-         {"cost", r.cost},
-         {"wall_time", r.wall_time},
-         {"fit_time", q.fit_time},
-         {"acq_time", q.acq_time}};
+         {"seed", q.seed}};
   if (q.confirms) j["confirms"] = *q.confirms;
   return j;
 }
 
-Evaluation evaluation_from_json(const json &j) {
-  Evaluation e;
-  e.index = j.at("index").get<size_t>();
-  Request &q = e.request;
+Request request_from_json(const json &j) {
+  Request q;
+  q.index = j.at("index").get<size_t>();
   q.phase = j.at("phase").get<std::string>();
   q.iteration = j.at("iteration").get<int>();
   q.level = j.at("level").get<uint32_t>();
@@ -47,6 +38,31 @@ Evaluation evaluation_from_json(const json &j) {
   if (j.contains("confirms")) q.confirms = j.at("confirms").get<size_t>();
   q.fit_time = j.value("fit_time", 0.0);
   q.acq_time = j.value("acq_time", 0.0);
+  return q;
+}
+
+// The request's fields and the result's (keys are sorted, so the line is the
+// same as when the two were written out one by one).
+json to_json(const Evaluation &e) {
+  const Request &q = e.request;
+  const EvalResult &r = e.result;
+  json j = to_json(q);
+  j["type"] = "evaluation";
+  j["index"] = e.index;
+  j["robustness"] = r.robustness;
+  j["predicates"] = r.predicates;
+  j["steps"] = r.steps;
+  j["cost"] = r.cost;
+  j["wall_time"] = r.wall_time;
+  j["fit_time"] = q.fit_time;
+  j["acq_time"] = q.acq_time;
+  return j;
+}
+
+Evaluation evaluation_from_json(const json &j) {
+  Evaluation e;
+  e.request = request_from_json(j);
+  e.index = e.request.index;
   EvalResult &r = e.result;
   r.robustness = j.at("robustness").get<double>();
   r.predicates = j.at("predicates").get<std::vector<double>>();
@@ -76,12 +92,16 @@ JournalContents read_journal(const std::filesystem::path &file) {
       if (line_no == 1) {
         if (type != "header") throw std::runtime_error("the first line is not a header");
         out.header = j;
+      } else if (type == "request") {
+        out.requests.push_back(request_from_json(j));
       } else {
         if (type != "evaluation") throw std::runtime_error("unknown line type '" + type + "'");
         Evaluation e = evaluation_from_json(j);
-        if (e.index != out.evaluations.size())
-          throw std::runtime_error("evaluation index " + std::to_string(e.index) + " out of sequence");
-        out.evaluations.push_back(std::move(e));
+        const auto at = std::lower_bound(out.evaluations.begin(), out.evaluations.end(), e.index,
+                                         [](const Evaluation &x, size_t i) { return x.index < i; });
+        if (at != out.evaluations.end() && at->index == e.index)
+          throw std::runtime_error("evaluation index " + std::to_string(e.index) + " recorded twice");
+        out.evaluations.insert(at, std::move(e));
       }
     } catch (const std::exception &e) {
       throw InputError(file.string() + ":" + std::to_string(line_no) + ": corrupt journal line: " + e.what());
@@ -90,6 +110,21 @@ JournalContents read_journal(const std::filesystem::path &file) {
     out.valid_bytes = pos;
   }
   if (out.header.is_null()) throw InputError(file.string() + ": the journal has no header line");
+  // A missing index below a recorded one is an evaluation in flight only if
+  // its request line says so; otherwise a line was lost.
+  std::vector<bool> requested;
+  for (const auto &r : out.requests) {
+    if (r.index >= requested.size()) requested.resize(r.index + 1, false);
+    requested[r.index] = true;
+  }
+  size_t expected = 0;
+  for (const auto &e : out.evaluations) {
+    for (; expected < e.index; ++expected)
+      if (expected >= requested.size() || !requested[expected])
+        throw InputError(file.string() + ": evaluation " + std::to_string(expected) +
+                         " is missing (no result and no request line), but later ones are recorded");
+    expected = e.index + 1;
+  }
   return out;
 }
 
@@ -122,6 +157,7 @@ JournalWriter::~JournalWriter() {
 }
 
 void JournalWriter::append(const Evaluation &e) { write_line(to_json(e).dump()); }
+void JournalWriter::append(const Request &r) { write_line(to_json(r).dump()); }
 
 void JournalWriter::write_line(const std::string &line) {
   const std::string data = line + "\n";

@@ -1,9 +1,12 @@
 // The journal: the only record of a run's progress. Append-only JSON lines:
 // a header {"type":"header", "hash", "seed", "campaign", "method", ...}
-// followed by one {"type":"evaluation", ...} line per evaluation, each
-// flushed and fsync'ed before the next evaluation starts. A run killed at
-// any moment loses at most the evaluation in flight; a torn last line is
-// dropped on reading.
+// followed, in the order things happen, by a {"type":"request", ...} line
+// when an evaluation is handed to a worker and an {"type":"evaluation", ...}
+// line (same "index") when its result is back; each line is fsync'ed before
+// the run goes on. With several workers results come back in any order. A
+// run killed at any moment loses only the evaluations in flight (requests
+// without a result: a resume runs them again); a torn last line is dropped
+// on reading. Journals of sequential runs may have no request lines.
 #pragma once
 
 #include "campaign/system.hpp"
@@ -21,6 +24,7 @@ namespace mfal::campaign {
 // What the engine asks for: serialisable, so that evaluations can run
 // anywhere.
 struct Request {
+  size_t index = 0;       // position in the run: the order the engine asked in
   std::string phase;      // "initial" | "search" | "confirm"
   int iteration = 0;      // search iteration (1-based); 0 for the initial design
   uint32_t level = 0;
@@ -40,10 +44,13 @@ struct Evaluation {
 
 nlohmann::json to_json(const Evaluation &e);
 Evaluation evaluation_from_json(const nlohmann::json &j);
+nlohmann::json to_json(const Request &r);  // a "request" line
+Request request_from_json(const nlohmann::json &j);
 
 struct JournalContents {
   nlohmann::json header;
-  std::vector<Evaluation> evaluations;
+  std::vector<Evaluation> evaluations;  // sorted by index (there may be gaps: evaluations in flight)
+  std::vector<Request> requests;        // the request lines, in file order
   uint64_t valid_bytes = 0;  // length of the complete lines
 };
 
@@ -62,6 +69,7 @@ class JournalWriter {
   JournalWriter &operator=(const JournalWriter &) = delete;
 
   void append(const Evaluation &e);
+  void append(const Request &r);
 
  private:
   void write_line(const std::string &line);

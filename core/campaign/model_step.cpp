@@ -8,6 +8,7 @@
 #include "model/model_api.hpp"
 #include "model/multifidelity_gp.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 
@@ -27,7 +28,7 @@ class BoProposer final : public Proposer {
                                                                            : model::KernelType::Rbf),
         refit_every_(c.model.refit_every), restarts_(c.model.restarts), per_predicate_(c.model.type == "per-predicate"),
         tree_(system.specification().nodes), num_predicates_(system.num_predicates()),
-        acquisition_(std::move(acquisition)), optimizer_(m.optimizer) {
+        acquisition_(std::move(acquisition)), optimizer_(m.optimizer), batch_(static_cast<size_t>(m.batch)) {
     const auto all = system.costs();
     costs_ = multi_ ? all : std::vector<double>{all.back()};
     width_.resize(static_cast<long>(lower_.size()));
@@ -44,14 +45,12 @@ class BoProposer final : public Proposer {
     const uint32_t levels = multi_ ? top_ + 1 : 1;
     const size_t d = lower_.size();
     // The iteration whose data the hyperparameters are fitted to, and how many
-    // rows existed then (every evaluation before its first search request).
+    // of the rows its proposal saw (the evaluations q or more requests before
+    // it: every evaluation before it when q = 1).
     const int refit_at = iteration - (iteration - 1) % refit_every_;
-    size_t prefix = rows.size();
-    for (size_t r = 0; r < rows.size(); ++r)
-      if (data.phase[rows[r]] == "search" && data.iteration[rows[r]] >= refit_at) {
-        prefix = r;
-        break;
-      }
+    const size_t cut = std::min(data.size(), visible_to(data, refit_at));
+    size_t prefix = 0;
+    while (prefix < rows.size() && rows[prefix] < cut) ++prefix;
     model::RowMatrix x(static_cast<long>(rows.size()), static_cast<long>(d));
     std::vector<uint32_t> lv;
     for (size_t r = 0; r < rows.size(); ++r) {
@@ -96,11 +95,14 @@ class BoProposer final : public Proposer {
     } else {
       surrogate = gps.front();
     }
+    const Pending pending = pending_rows(data);
+    if (!pending.levels.empty()) surrogate = believe(gps, surrogate, x, lv, pending);
     Proposal p;
     p.fit_time = seconds_since(t_fit);
 
     const auto t_acq = Clock::now();
     model::HostModel host(surrogate, costs_, lower_, upper_);
+    acquisition_.set_pending(pending.x.data(), d, pending.levels.data(), pending.levels.size());
     acquisition::NextPointOptions o;
     o.seed = seed;
     o.num_candidates = static_cast<size_t>(optimizer_.candidates);
@@ -126,6 +128,85 @@ class BoProposer final : public Proposer {
   size_t num_predicates_;
   plugin::AcquisitionInstance acquisition_;
   OptimizerSpec optimizer_;
+  size_t batch_;
+
+  // The index of the request of search iteration `it` (in the data, among
+  // the pending requests, or the one being decided now), and how many
+  // evaluations its decision saw: the requests at least q before it.
+  size_t visible_to(const Observations &data, int it) const {
+    size_t index = data.size() + data.pending.size();  // the request being decided
+    for (size_t i = 0; i < data.size(); ++i)
+      if (data.phase[i] == "search" && data.iteration[i] == it) index = i;
+    for (const auto &r : data.pending)
+      if (r.phase == "search" && r.iteration == it) index = r.index;
+    return index + 1 >= batch_ ? index + 1 - batch_ : 0;
+  }
+
+  struct Pending {
+    std::vector<double> x;  // n x d, row-major
+    std::vector<uint32_t> levels;
+  };
+  // The pending requests the model sees (bo: the top-level ones, as level 0).
+  Pending pending_rows(const Observations &data) const {
+    Pending p;
+    for (const auto &r : data.pending)
+      if (multi_ || r.level == top_) {
+        p.x.insert(p.x.end(), r.x.begin(), r.x.end());
+        p.levels.push_back(multi_ ? r.level : 0);
+      }
+    return p;
+  }
+
+  // Kriging believer (Ginsbourger, Le Riche & Carraro 2010): the pending
+  // points join the data with the posterior mean as their value, so the
+  // mean is unchanged and the variance collapses where an evaluation is
+  // already on its way. It needs nothing from the acquisition, so every
+  // plugin (entropy search, MES, EI, LCB, random, third-party ones built for
+  // 1.0) handles batches through the same optimiser step; local penalisation
+  // would need a Lipschitz constant and a positive acquisition, which
+  // entropy search's and LCB's values are not in general. The fantasies are
+  // the last rows of the model's data.
+  std::shared_ptr<const model::Surrogate> believe(const std::vector<std::shared_ptr<const model::MultiFidelityGp>> &gps,
+                                                  const std::shared_ptr<const model::Surrogate> &real,
+                                                  const model::RowMatrix &x, const std::vector<uint32_t> &lv,
+                                                  const Pending &pending) const {
+    const long n = static_cast<long>(x.rows()), m = static_cast<long>(pending.levels.size()), d = x.cols();
+    model::RowMatrix xs(n + m, d);
+    xs.topRows(n) = x;
+    for (long i = 0; i < m; ++i)
+      for (long k = 0; k < d; ++k) xs(n + i, k) = pending.x[static_cast<size_t>(i * d + k)];
+    std::vector<uint32_t> ls = lv;
+    ls.insert(ls.end(), pending.levels.begin(), pending.levels.end());
+    auto fantasy = [&](const model::Surrogate &s, const Eigen::VectorXd &observed) {
+      Eigen::VectorXd y(n + m);
+      y.head(n) = observed;
+      for (long i = 0; i < m; ++i) {
+        double mean, var;
+        s.predict(&pending.x[static_cast<size_t>(i * d)], pending.levels[static_cast<size_t>(i)], mean, var, nullptr,
+                  nullptr);
+        y[n + i] = mean;
+      }
+      return y;
+    };
+    std::vector<std::shared_ptr<const model::MultiFidelityGp>> believed;
+    for (const auto &gp : gps) {
+      auto b = std::make_shared<model::MultiFidelityGp>(static_cast<size_t>(d), gp->num_levels(), kernel_);
+      b->set_hyperparameters(gp->hyperparameters());
+      b->set_data(xs, ls, fantasy(*gp, gp->targets()));
+      believed.push_back(b);
+    }
+    if (!per_predicate_) return believed.front();
+    Eigen::VectorXd whole(n);
+    for (long r = 0; r < n; ++r) {
+      uint32_t level;
+      double y;
+      std::vector<double> xr(static_cast<size_t>(d));
+      real->observation(static_cast<size_t>(r), xr.data(), level, y);
+      whole[r] = y;
+    }
+    const Eigen::VectorXd w = fantasy(*real, whole);
+    return std::make_shared<TreeSurrogate>(believed, tree_, xs, ls, std::vector<double>(w.data(), w.data() + w.size()));
+  }
   // Hyperparameters by (refit iteration, component): a cache of a pure
   // function of the data, so dropping it changes nothing.
   std::map<std::pair<int, size_t>, model::Ar1Hyperparameters> hypers_;

@@ -1,6 +1,7 @@
 #include "campaign/runner.hpp"
 
 #include "campaign/engine.hpp"
+#include "campaign/evaluation_pool.hpp"
 #include "campaign/journal.hpp"
 #include "campaign/model_step.hpp"
 #include "campaign/progress.hpp"
@@ -35,6 +36,7 @@ struct Job {
   uint64_t seed;
   std::filesystem::path out;  // the campaign's output folder
   RunRecord *record;
+  size_t campaign_index;      // in the suite
 };
 
 SystemInfo system_info(const System &system) {
@@ -75,6 +77,11 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   const std::filesystem::path file = dir / "journal.jsonl";
   const std::string hash = run_hash(c, m, job.seed);
   std::unique_ptr<JournalWriter> writer;
+  // Results the journal holds beyond its first gap (an evaluation that was in
+  // flight when the process died): told when the engine asks for them again,
+  // never run twice; the gap itself is run again.
+  std::map<size_t, Evaluation> recorded;
+  std::map<size_t, Request> requested;  // the journal's request lines
   if (std::filesystem::exists(file)) {
     if (!options.resume)
       throw InputError(file.string() + ": a journal exists already; pass --resume to continue it or choose another --out");
@@ -82,7 +89,13 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     if (j.header.value("hash", std::string()) != hash)
       throw InputError(file.string() + ": the journal belongs to another campaign (hash " +
                        j.header.value("hash", std::string("?")) + ", this campaign's run is " + hash + ")");
-    for (const auto &e : j.evaluations) engine.tell(e.request, e.result);
+    for (auto &r : j.requests) requested.emplace(r.index, std::move(r));
+    for (auto &e : j.evaluations) {
+      if (recorded.empty() && e.index == engine.evaluations().size())
+        engine.tell(e.request, e.result);
+      else
+        recorded.emplace(e.index, std::move(e));
+    }
     writer = std::make_unique<JournalWriter>(file, j.valid_bytes);
   } else {
     std::filesystem::create_directories(dir);
@@ -104,16 +117,51 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     }
   };
   for (const auto &e : engine.evaluations()) account(e);
-  while (auto req = engine.ask()) {
-    const EvalResult r = system->evaluate(req->x, req->level, req->seed);
-    engine.tell(*req, r);
-    const Evaluation &e = engine.evaluations().back();
-    writer->append(e);
+  auto told = [&](const Evaluation &e) {
+    engine.tell(e.request, e.result);
     account(e);
-    u.phase = req->phase;
-    u.iteration = req->iteration;
-    u.level = req->level;
+    u.phase = e.request.phase;
+    u.iteration = e.request.iteration;
+    u.level = e.request.level;
     progress.update(u);
+  };
+  const size_t workers = static_cast<size_t>(std::clamp(options.workers, 1, m.batch));
+  // The first worker takes this run's System; the others build their own.
+  auto first = std::make_shared<std::unique_ptr<System>>(std::move(system));
+  const auto pool = options.pools ? options.pools(job.campaign_index) : make_thread_pool(workers, [&, first]() {
+    if (*first) return std::move(*first);
+    std::lock_guard<std::mutex> lock(registry_mutex);
+    return std::make_unique<System>(c, registry);
+  });
+  for (;;) {
+    bool replayed = false;
+    for (const Request &r : engine.ask(pool->free_slots())) {
+      auto expect_same = [&](const Request &was) {
+        if (was.x != r.x || was.level != r.level || was.seed != r.seed || was.phase != r.phase)
+          throw InputError(file.string() + ": request " + std::to_string(r.index) +
+                           " is not what this run asks for at that point (was the journal edited?)");
+      };
+      const auto it = recorded.find(r.index);
+      if (it == recorded.end()) {
+        // In flight when the journal stopped: run again, recorded once.
+        if (const auto was = requested.find(r.index); was != requested.end())
+          expect_same(was->second);
+        else
+          writer->append(r);
+        pool->submit(r);
+        continue;
+      }
+      expect_same(it->second.request);
+      told(it->second);
+      recorded.erase(it);
+      replayed = true;
+    }
+    if (replayed) continue;
+    if (engine.outstanding() == 0) break;  // nothing asked, nothing in flight: complete
+    auto [r, result] = pool->wait_any();
+    const Evaluation e{r.index, r, result};
+    writer->append(e);
+    told(e);
   }
   u.finished = true;
   progress.update(u);
@@ -140,7 +188,8 @@ void run_jobs(const std::vector<Job> &jobs, const plugin::Registry &registry, co
       }
     }
   };
-  const size_t n = std::max<size_t>(1, std::min<size_t>(static_cast<size_t>(std::max(1, options.jobs)), jobs.size()));
+  const int parallel = options.pools ? 1 : std::max(1, options.jobs);  // a pool serves one run at a time
+  const size_t n = std::max<size_t>(1, std::min<size_t>(static_cast<size_t>(parallel), jobs.size()));
   std::vector<std::thread> threads;
   for (size_t t = 1; t < n; ++t) threads.emplace_back(worker);
   worker();
@@ -218,10 +267,11 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
     runs += prepared[i].record.runs.size();
   }
   std::vector<Job> jobs;
-  for (auto &p : prepared) {
+  for (size_t i = 0; i < prepared.size(); ++i) {
+    Prepared &p = prepared[i];
     size_t k = 0;
     for (const auto &m : p.campaign->methods)
-      for (uint64_t seed : p.campaign->seeds) jobs.push_back({p.campaign, &m, seed, p.out, &p.record.runs[k++]});
+      for (uint64_t seed : p.campaign->seeds) jobs.push_back({p.campaign, &m, seed, p.out, &p.record.runs[k++], i});
   }
   Progress progress(runs, total, options.quiet);
   run_jobs(jobs, registry, options, progress);

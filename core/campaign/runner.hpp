@@ -4,10 +4,13 @@
 #pragma once
 
 #include "campaign/campaign.hpp"
+#include "campaign/evaluation_pool.hpp"
 #include "campaign/results.hpp"
 #include "plugin/registry.hpp"
 
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +20,11 @@ struct RunOptions {
   bool resume = false;  // continue the journals in `out`
   int jobs = 1;         // runs in parallel (threads, one System each)
   bool quiet = false;   // no progress on stderr
+  int workers = 1;      // evaluations of one run in parallel (threads, one System each; at most the method's batch)
+  // When set, every run's evaluations go to the pool this makes (by the
+  // campaign's position in the suite) instead of threads, and the runs go
+  // one after the other (MPI ranks: mpi_workers.hpp).
+  std::function<std::unique_ptr<EvaluationPool>(size_t campaign_index)> pools;
 };
 
 // Runs (or resumes) every run of `campaign` into `out` and writes the

@@ -79,7 +79,8 @@ TEST(Journal, CorruptLinesNameFileAndLine) {
   } catch (const InputError &e) {
     EXPECT_NE(std::string(e.what()).find("k.jsonl:2: corrupt journal line"), std::string::npos) << e.what();
   }
-  // An evaluation out of sequence (a line lost in the middle) is refused too.
+  // An evaluation missing in the middle with no request line saying it was
+  // in flight (a lost line) is refused too.
   text = test::read_text(dir / "j.jsonl");
   const size_t third = text.find('\n', second) + 1;
   test::write_text(dir / "m.jsonl", text.substr(0, second) + text.substr(third));

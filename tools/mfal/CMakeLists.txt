@@ -15,6 +15,9 @@ add_executable(mfal
   cmd_model.cpp)
 target_link_libraries(mfal PRIVATE mfal::core CLI11::CLI11)
 target_link_libraries(mfal PRIVATE mfal::train)
+if(TARGET mfal_campaign_mpi)
+  target_link_libraries(mfal PRIVATE mfal_campaign_mpi)
+endif()
 target_compile_definitions(mfal PRIVATE MFAL_VERSION="${PROJECT_VERSION}")
 # bin/ next to plugins/ in the build tree, so the binary finds ../plugins
 # there and ../lib/mfal/plugins once installed.

@@ -1,7 +1,8 @@
-// `mfal run CAMPAIGN.json|FOLDER [--out DIR] [--resume] [--jobs N] [--quiet]`:
+// `mfal run CAMPAIGN.json|FOLDER [--out DIR] [--resume] [--jobs N] [--workers W] [--quiet]`:
 // runs a campaign (every method × seed) or a suite (every campaign file of
 // a folder), writes the results and the report, prints the summary (for a
-// suite, the paper's comparison table).
+// suite, the paper's comparison table). Under an MPI launcher (`mpirun -n K`,
+// `srun`) with K > 1, rank 0 runs the engines and the other ranks evaluate.
 #include "commands.hpp"
 
 #include "campaign/campaign.hpp"
@@ -11,8 +12,15 @@
 #include "common/errors.hpp"
 #include "plugin/registry.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
+
+#ifdef MFAL_HAVE_MPI
+#include "campaign/mpi_workers.hpp"
+#endif
 
 namespace mfal::cli {
 
@@ -21,17 +29,50 @@ namespace {
 struct RunArgs {
   std::string path, out;
   bool resume = false, quiet = false;
-  int jobs = 1;
+  int jobs = 1, workers = 1;
 };
+
+// Whether an MPI launcher started this process as one of several ranks (read
+// from the launcher's environment, so a plain `mfal run` never starts MPI).
+bool launched_with_several_ranks() {
+  for (const char *var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"})
+    if (const char *v = std::getenv(var)) return std::atoi(v) > 1;
+  return false;
+}
 
 int run_command(const RunArgs &a) {
   namespace fs = std::filesystem;
   if (a.jobs < 1) throw InputError("--jobs: must be at least 1");
+  if (a.workers < 1) throw InputError("--workers: must be at least 1");
   const plugin::Registry registry(plugin::Registry::default_search_path());
   campaign::RunOptions options{a.resume, a.jobs, a.quiet};
-  if (fs::is_directory(a.path)) {
-    std::vector<campaign::Campaign> campaigns;
+  options.workers = a.workers;
+  const bool suite = fs::is_directory(a.path);
+  std::vector<campaign::Campaign> campaigns;
+  if (suite)
     for (const auto &file : campaign::campaign_files(a.path)) campaigns.push_back(campaign::load_campaign(file));
+  else
+    campaigns.push_back(campaign::load_campaign(a.path));
+
+#ifdef MFAL_HAVE_MPI
+  std::optional<campaign::mpi::Session> session;
+  std::unique_ptr<campaign::mpi::Workers> ranks;
+  if (launched_with_several_ranks()) {
+    session.emplace();
+    if (session->rank() != 0) {
+      campaign::mpi::serve(campaigns, registry);
+      return 0;
+    }
+    ranks = std::make_unique<campaign::mpi::Workers>(*session);
+    options.pools = [&](size_t campaign_index) { return ranks->pool(campaign_index); };
+  }
+#else
+  if (launched_with_several_ranks())
+    throw InputError("this mfal was built without MPI; under mpirun every rank would run the whole campaign into "
+                     "the same folder (rebuild with libopenmpi-dev installed)");
+#endif
+
+  if (suite) {
     const fs::path out = a.out.empty() ? fs::path("results") / fs::path(a.path).lexically_normal().filename() : fs::path(a.out);
     const auto records = campaign::run_suite(campaigns, registry, out, options);
     campaign::write_file_atomic(out / "suite.json", campaign::suite_json(records).dump(2) + "\n");
@@ -41,7 +82,7 @@ int run_command(const RunArgs &a) {
     std::cout << "report:  " << (out / "report.html").string() << "  (open it in a browser)\n";
     return 0;
   }
-  const campaign::Campaign c = campaign::load_campaign(a.path);
+  const campaign::Campaign &c = campaigns.front();
   const fs::path out = a.out.empty() ? c.output : fs::path(a.out);
   const auto record = campaign::run_campaign(c, registry, out, options);
   campaign::write_report(out, out / "report.html");
@@ -59,6 +100,8 @@ void register_run_command(CLI::App &app, Action &run) {
   cmd->add_option("--out", args->out, "Results folder (default: the campaign's 'output'; for a folder results/<folder>)");
   cmd->add_flag("--resume", args->resume, "Continue the runs recorded in the results folder's journals");
   cmd->add_option("--jobs,-j", args->jobs, "Runs (method × seed) executed in parallel");
+  cmd->add_option("--workers,-w", args->workers,
+                  "Evaluations of one run in parallel (at most the method's batch q; the results depend on q only)");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress on stderr");
   cmd->callback([&run, args] { run = [args] { return run_command(*args); }; });
 }

@@ -5,13 +5,17 @@
 // A falsification specification is then simply about y ("always y >= 0").
 //
 // Config: {"problem": "forrester" | "currin" | "park" | "borehole" |
-// "hartmann3", "level": "low" | "medium" | "high"} (medium only for hartmann3).
+// "hartmann3", "level": "low" | "medium" | "high"} (medium only for hartmann3),
+// and optionally "delay_ms": wall time each reset sleeps, to stand in for a
+// slow simulator (scaling measurements, tests of evaluation workers).
 #include "functions.hpp"
 
 #include <mfal/plugin.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -31,6 +35,9 @@ class BenchmarkSimulator : public mfal::sdk::Simulator {
       throw mfal::sdk::InvalidArgument("config: /level '" + level + "' is not a level of '" + problem_->name + "'");
     level_ = static_cast<std::size_t>(it - problem_->levels.begin());
     x_.assign(problem_->param_names.size(), 0.0);
+    const double delay = config.value("delay_ms", 0.0);
+    if (!(delay >= 0.0 && delay <= 3.6e6)) throw mfal::sdk::InvalidArgument("config: /delay_ms must be in [0, 3600000]");
+    delay_ = std::chrono::duration<double, std::milli>(delay);
   }
 
   mfal::sdk::SimulatorDescription describe() const override {
@@ -49,6 +56,7 @@ class BenchmarkSimulator : public mfal::sdk::Simulator {
   }
 
   void reset(const double *params, uint64_t /*seed*/, double *obs) override {
+    if (delay_.count() > 0.0) std::this_thread::sleep_for(delay_);
     std::copy(params, params + x_.size(), x_.begin());
     y_ = problem_->evaluate(level_, x_.data());
     if (!std::isfinite(y_)) throw mfal::sdk::NumericalError("the function value is not finite at these parameters");
@@ -72,6 +80,7 @@ class BenchmarkSimulator : public mfal::sdk::Simulator {
   std::size_t level_ = 0;
   std::vector<double> x_;
   double y_ = 0.0;
+  std::chrono::duration<double, std::milli> delay_{0.0};
 };
 
 }  // namespace mfal::plugins::benchmarks

@@ -1,0 +1,30 @@
+# Scale-out: batch proposals (q > 1) with pending points, the engine's
+# window, the ABI 1.3 pending-points entry, evaluation workers, --resume
+# with evaluations in flight, and (when OpenMPI is found) mpirun against
+# the single-process results.
+set(scale_fixtures "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+mfal_add_plugin(fx_pending SOURCES plugins/fx_pending.cpp OUTPUT_DIR "${scale_fixtures}"
+  MANIFESTS plugins/fx-pending.plugin.json)
+mfal_add_plugin(fx_pending_1_0 SOURCES plugins/fx_pending_1_0.cpp OUTPUT_DIR "${scale_fixtures}"
+  MANIFESTS plugins/fx-pending-1-0.plugin.json)
+set(scale_plugins mfal_plugin_benchmarks mfal_plugin_stl mfal_plugin_ei mfal_plugin_entropy-search
+  mfal_plugin_fx_pending mfal_plugin_fx_pending_1_0)
+mfal_add_test(test_scale_batch
+  SOURCES test_batch.cpp ../campaign/helpers.cpp
+  LINK mfal_campaign
+  DEPENDS ${scale_plugins})
+target_compile_definitions(test_scale_batch PRIVATE MFAL_SCALE_FIXTURES="${scale_fixtures}")
+mfal_add_test(test_scale_workers CLI
+  SOURCES test_workers.cpp ../campaign/helpers.cpp
+  LINK mfal_campaign
+  DEPENDS ${scale_plugins})
+
+# mpirun against the single-process results (only with MPI; CI installs it).
+if(TARGET mfal_campaign_mpi)
+  mfal_add_test(test_scale_mpi CLI
+    SOURCES test_mpi.cpp ../campaign/helpers.cpp
+    LINK mfal_campaign
+    DEPENDS ${scale_plugins})
+  target_compile_definitions(test_scale_mpi PRIVATE MFAL_MPIRUN="${MPIEXEC_EXECUTABLE}")
+  target_include_directories(test_scale_mpi PRIVATE ${PROJECT_SOURCE_DIR}/tests/foundation)
+endif()
