@@ -24,7 +24,12 @@ EngineConfig engine_config(const Campaign &c, const MethodSpec &m, uint64_t seed
   e.distinct_tolerance = c.distinct_tolerance;
   e.confirm_limit = c.confirm_limit;
   e.batch = static_cast<size_t>(m.batch);
+  e.on_failure = c.evaluation.on_failure;
   return e;
+}
+
+bool is_counterexample(const EvalResult &r, evaluation::OnFailure rule) {
+  return r.ok() ? r.robustness < 0.0 : rule == evaluation::OnFailure::counterexample;
 }
 
 namespace {
@@ -102,8 +107,13 @@ int Engine::iterations_done() const {
 
 Observations Engine::observations(size_t horizon) const {
   Observations o;
+  o.asking = requests_.size();
+  for (const auto &r : requests_)
+    if (r.phase == "search") o.search_index.push_back(r.index);
   for (size_t i = 0; i < horizon; ++i) {
     const Evaluation &e = evaluations_[i];  // every request before the horizon is told
+    if (!e.result.ok()) continue;           // never a number for the model
+    o.index.push_back(e.index);
     o.x.push_back(e.request.x);
     o.level.push_back(e.request.level);
     o.y.push_back(e.result.robustness);
@@ -134,11 +144,14 @@ std::optional<Request> Engine::next_confirmation(size_t horizon) const {
   size_t done = 0;
   for (const auto &r : requests_) done += r.phase == "confirm";
   if (config_.confirm_limit && done >= *config_.confirm_limit) return std::nullopt;
+  // Failures that count as counterexamples come first (they are as bad as it gets).
+  auto rank = [](const Evaluation &e) { return e.result.ok() ? e.result.robustness : -INFINITY; };
   const Evaluation *best = nullptr;
   for (size_t i = 0; i < horizon; ++i) {
     const Evaluation &e = evaluations_[i];
-    if (e.request.level == top || e.request.phase == "confirm" || !(e.result.robustness < 0.0)) continue;
-    if (best && !(e.result.robustness < best->result.robustness)) continue;  // ties: the earlier one
+    if (e.request.level == top || e.request.phase == "confirm" || !is_counterexample(e.result, config_.on_failure))
+      continue;
+    if (best && !(rank(e) < rank(*best))) continue;  // ties: the earlier one
     bool seen = false;
     for (const auto &t : requests_)
       if (t.level == top && (t.confirms == e.index || same_point(t.x, e.request.x, config_))) {

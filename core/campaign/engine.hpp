@@ -49,7 +49,8 @@
 
 namespace mfal::campaign {
 
-// The data a proposer sees: every evaluation so far, in journal order.
+// The data a proposer sees: every evaluation so far that gave a robustness
+// (failed ones are left out: they have no number), in journal order.
 struct Observations {
   std::vector<std::vector<double>> x;
   std::vector<uint32_t> level;
@@ -57,9 +58,12 @@ struct Observations {
   std::vector<std::vector<double>> predicates;  // per-predicate robustness
   std::vector<std::string> phase;               // "initial" | "search" | "confirm"
   std::vector<int> iteration;                   // the request's iteration
-  // Requests size() .. size()+pending.size()-1: asked, not yet visible to
-  // this decision (batch q > 1); the proposer fantasises them.
+  std::vector<size_t> index;                    // the request's index in the run
+  // Asked, not yet visible to this decision (batch q > 1: the requests
+  // after the horizon); the proposer fantasises them.
   std::vector<Request> pending;
+  size_t asking = 0;                // the index of the request being decided
+  std::vector<size_t> search_index;  // search iteration k (1-based) was request search_index[k-1]
   size_t size() const { return y.size(); }
 };
 
@@ -89,6 +93,7 @@ struct EngineConfig {
   double distinct_tolerance = 0.01;
   std::optional<size_t> confirm_limit;  // confirmations per run; none = no limit
   size_t batch = 1;                      // q: requests outstanding at once
+  evaluation::OnFailure on_failure = evaluation::OnFailure::skip;
 
   uint32_t num_levels() const { return static_cast<uint32_t>(costs.size()); }
   uint32_t top_level() const { return num_levels() - 1; }
@@ -96,6 +101,10 @@ struct EngineConfig {
 
 EngineConfig engine_config(const Campaign &c, const MethodSpec &m, uint64_t seed, const std::vector<double> &lower,
                            const std::vector<double> &upper, const std::vector<double> &costs);
+
+// Whether an evaluation counts as a counterexample: robustness < 0, or a
+// failed evaluation when the campaign's rule says failures count.
+bool is_counterexample(const EvalResult &result, evaluation::OnFailure rule);
 
 // The initial design as (level, x) pairs in evaluation order.
 std::vector<std::pair<uint32_t, std::vector<double>>> initial_design(const EngineConfig &config);

@@ -48,9 +48,9 @@ class BoProposer final : public Proposer {
     // of the rows its proposal saw (the evaluations q or more requests before
     // it: every evaluation before it when q = 1).
     const int refit_at = iteration - (iteration - 1) % refit_every_;
-    const size_t cut = std::min(data.size(), visible_to(data, refit_at));
+    const size_t cut = visible_to(data, refit_at);
     size_t prefix = 0;
-    while (prefix < rows.size() && rows[prefix] < cut) ++prefix;
+    while (prefix < rows.size() && data.index[rows[prefix]] < cut) ++prefix;
     model::RowMatrix x(static_cast<long>(rows.size()), static_cast<long>(d));
     std::vector<uint32_t> lv;
     for (size_t r = 0; r < rows.size(); ++r) {
@@ -130,15 +130,12 @@ class BoProposer final : public Proposer {
   OptimizerSpec optimizer_;
   size_t batch_;
 
-  // The index of the request of search iteration `it` (in the data, among
-  // the pending requests, or the one being decided now), and how many
-  // evaluations its decision saw: the requests at least q before it.
+  // How many requests the decision of search iteration `it` saw: the ones
+  // at least q before its own (failed evaluations included, so the count
+  // does not move when one fails).
   size_t visible_to(const Observations &data, int it) const {
-    size_t index = data.size() + data.pending.size();  // the request being decided
-    for (size_t i = 0; i < data.size(); ++i)
-      if (data.phase[i] == "search" && data.iteration[i] == it) index = i;
-    for (const auto &r : data.pending)
-      if (r.phase == "search" && r.iteration == it) index = r.index;
+    const size_t k = static_cast<size_t>(it - 1);
+    const size_t index = k < data.search_index.size() ? data.search_index[k] : data.asking;
     return index + 1 >= batch_ ? index + 1 - batch_ : 0;
   }
 

@@ -1,13 +1,14 @@
 #include "campaign/runner.hpp"
 
 #include "campaign/engine.hpp"
-#include "campaign/evaluation_pool.hpp"
 #include "campaign/journal.hpp"
 #include "campaign/model_step.hpp"
 #include "campaign/progress.hpp"
 #include "campaign/stats.hpp"
 #include "campaign/system.hpp"
 #include "common/errors.hpp"
+#include "evaluation/in_process.hpp"
+#include "evaluation/thread_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -60,6 +61,36 @@ size_t planned_evaluations(const Campaign &c, const MethodSpec &m) {
   return n;
 }
 
+// "MF-BO seed 3: evaluation 12 failed (level 0, x = [...], seed ...): crash: ...".
+std::string failure_line(const std::string &label, uint64_t run_seed, const Evaluation &e, const Space &space) {
+  std::ostringstream os;
+  os << std::setprecision(17) << label << " seed " << run_seed << ": evaluation " << e.index << " failed (level "
+     << e.request.level << ", x = {";
+  for (size_t i = 0; i < e.request.x.size(); ++i) os << (i ? ", " : "") << space.names[i] << ": " << e.request.x[i];
+  os << "}, evaluation seed " << e.request.seed << "): " << evaluation::to_string(e.result.failure->reason) << ": "
+     << e.result.failure->message << "; the run goes on";
+  return os.str();
+}
+
+// The evaluator of a run without MPI: in process for one worker, else one
+// thread (and System) per worker, at most q of them (more would idle).
+std::unique_ptr<evaluation::Evaluator> local_evaluator(const Campaign &c, const plugin::Registry &registry,
+                                                       std::unique_ptr<System> system, int workers, int batch) {
+  const int n = std::clamp(workers, 1, batch);
+  if (n == 1) {
+    struct Owning final : evaluation::InProcessEvaluator {  // keeps the System it evaluates on
+      explicit Owning(std::unique_ptr<System> s) : InProcessEvaluator(*s), system(std::move(s)) {}
+      std::unique_ptr<System> system;
+    };
+    return std::make_unique<Owning>(std::move(system));
+  }
+  std::vector<std::unique_ptr<System>> systems;
+  systems.push_back(std::move(system));
+  std::lock_guard<std::mutex> lock(registry_mutex);
+  while (systems.size() < static_cast<size_t>(n)) systems.push_back(std::make_unique<System>(c, registry));
+  return std::make_unique<evaluation::ThreadPoolEvaluator>(std::move(systems));
+}
+
 void run_job(const Job &job, const plugin::Registry &registry, const RunOptions &options, Progress &progress) {
   const Campaign &c = *job.campaign;
   const MethodSpec &m = *job.method;
@@ -82,6 +113,8 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   // never run twice; the gap itself is run again.
   std::map<size_t, Evaluation> recorded;
   std::map<size_t, Request> requested;  // the journal's request lines
+  // A journal without its header holds nothing: start it again.
+  if (options.resume && std::filesystem::exists(file) && read_journal(file).valid_bytes == 0) std::filesystem::remove(file);
   if (std::filesystem::exists(file)) {
     if (!options.resume)
       throw InputError(file.string() + ": a journal exists already; pass --resume to continue it or choose another --out");
@@ -110,32 +143,30 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   u.iterations = c.budget.iterations;
   u.best = NAN;
   auto account = [&](const Evaluation &e) {
-    if (e.request.level == top && (std::isnan(u.best) || e.result.robustness < u.best)) u.best = e.result.robustness;
+    if (e.request.level == top && e.result.ok() && (std::isnan(u.best) || e.result.robustness < u.best))
+      u.best = e.result.robustness;
     if (e.request.phase != "confirm") {
       u.cost += e.result.cost;
-      u.counterexamples += e.result.robustness < 0.0;
+      u.counterexamples += is_counterexample(e.result, c.evaluation.on_failure);
     }
   };
   for (const auto &e : engine.evaluations()) account(e);
+  const Space space = system->space();
   auto told = [&](const Evaluation &e) {
     engine.tell(e.request, e.result);
+    if (e.result.failure) progress.note(failure_line(m.label, job.seed, e, space));
     account(e);
     u.phase = e.request.phase;
     u.iteration = e.request.iteration;
     u.level = e.request.level;
     progress.update(u);
   };
-  const size_t workers = static_cast<size_t>(std::clamp(options.workers, 1, m.batch));
-  // The first worker takes this run's System; the others build their own.
-  auto first = std::make_shared<std::unique_ptr<System>>(std::move(system));
-  const auto pool = options.pools ? options.pools(job.campaign_index) : make_thread_pool(workers, [&, first]() {
-    if (*first) return std::move(*first);
-    std::lock_guard<std::mutex> lock(registry_mutex);
-    return std::make_unique<System>(c, registry);
-  });
+  const auto evaluator = options.evaluators ? options.evaluators(job.campaign_index)
+                                             : local_evaluator(c, registry, std::move(system), options.workers, m.batch);
+  std::map<uint64_t, Request> in_flight;  // by ticket: the request's index
   for (;;) {
     bool replayed = false;
-    for (const Request &r : engine.ask(pool->free_slots())) {
+    for (const Request &r : engine.ask(evaluator->capacity() - evaluator->in_flight())) {
       auto expect_same = [&](const Request &was) {
         if (was.x != r.x || was.level != r.level || was.seed != r.seed || was.phase != r.phase)
           throw InputError(file.string() + ": request " + std::to_string(r.index) +
@@ -148,7 +179,8 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
           expect_same(was->second);
         else
           writer->append(r);
-        pool->submit(r);
+        evaluator->submit({r.index, r.x, r.level, r.seed});
+        in_flight.emplace(r.index, r);
         continue;
       }
       expect_same(it->second.request);
@@ -158,8 +190,11 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     }
     if (replayed) continue;
     if (engine.outstanding() == 0) break;  // nothing asked, nothing in flight: complete
-    auto [r, result] = pool->wait_any();
-    const Evaluation e{r.index, r, result};
+    evaluation::Outcome o = evaluator->wait_any();
+    const auto it = in_flight.find(o.ticket);
+    if (it == in_flight.end()) throw RuntimeError("evaluator: an outcome for ticket " + std::to_string(o.ticket) + ", which is not in flight");
+    const Evaluation e{o.ticket, it->second, std::move(o.result)};
+    in_flight.erase(it);
     writer->append(e);
     told(e);
   }
@@ -188,7 +223,7 @@ void run_jobs(const std::vector<Job> &jobs, const plugin::Registry &registry, co
       }
     }
   };
-  const int parallel = options.pools ? 1 : std::max(1, options.jobs);  // a pool serves one run at a time
+  const int parallel = options.evaluators ? 1 : std::max(1, options.jobs);  // one run at a time per evaluator
   const size_t n = std::max<size_t>(1, std::min<size_t>(static_cast<size_t>(parallel), jobs.size()));
   std::vector<std::thread> threads;
   for (size_t t = 1; t < n; ++t) threads.emplace_back(worker);
@@ -221,7 +256,7 @@ void write_worst_trace(const CampaignRecord &rec, const plugin::Registry &regist
   const Evaluation *best = nullptr;
   for (const auto &r : rec.runs)
     for (const auto &e : r.evaluations)
-      if (e.request.level == top && (!best || e.result.robustness < best->result.robustness)) {
+      if (e.request.level == top && e.result.ok() && (!best || e.result.robustness < best->result.robustness)) {
         best = &e;
         best_run = &r;
       }

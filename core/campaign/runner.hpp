@@ -4,7 +4,7 @@
 #pragma once
 
 #include "campaign/campaign.hpp"
-#include "campaign/evaluation_pool.hpp"
+#include "evaluation/evaluator.hpp"
 #include "campaign/results.hpp"
 #include "plugin/registry.hpp"
 
@@ -21,10 +21,10 @@ struct RunOptions {
   int jobs = 1;         // runs in parallel (threads, one System each)
   bool quiet = false;   // no progress on stderr
   int workers = 1;      // evaluations of one run in parallel (threads, one System each; at most the method's batch)
-  // When set, every run's evaluations go to the pool this makes (by the
-  // campaign's position in the suite) instead of threads, and the runs go
-  // one after the other (MPI ranks: mpi_workers.hpp).
-  std::function<std::unique_ptr<EvaluationPool>(size_t campaign_index)> pools;
+  // When set, every run's evaluations go to the evaluator this makes (by the
+  // campaign's position in the suite) instead of this process's, and the
+  // runs go one after the other (MPI ranks: evaluation/mpi_ranks.hpp).
+  std::function<std::unique_ptr<evaluation::Evaluator>(size_t campaign_index)> evaluators;
 };
 
 // Runs (or resumes) every run of `campaign` into `out` and writes the

@@ -20,7 +20,7 @@ mfal_add_test(test_scale_workers CLI
   DEPENDS ${scale_plugins})
 
 # mpirun against the single-process results (only with MPI; CI installs it).
-if(TARGET mfal_campaign_mpi)
+if(TARGET mfal_evaluation_mpi)
   mfal_add_test(test_scale_mpi CLI
     SOURCES test_mpi.cpp ../campaign/helpers.cpp
     LINK mfal_campaign

@@ -203,7 +203,9 @@ TEST(BatchOnForrester, ProposalsAreDistinctAndInsideTheBox) {
 // the pending point: the duplicate rule only nudges it).
 TEST(BatchOnForrester, APendingPointChangesTheNextProposal) {
   for (const char *acq : {"entropy-search", "ei"}) {
-    const Campaign c = forrester(2, acq, std::string(acq) == "ei" ? "bo" : "mfbo", 4);
+    // q = 1: both proposals fit the same hyperparameters, so the pending
+    // point is the only difference.
+    const Campaign c = forrester(1, acq, std::string(acq) == "ei" ? "bo" : "mfbo", 4);
     System system(c, test::registry());
     auto proposer = make_proposer(c, c.methods[0], system, test::registry(), 5);
     Observations data;
@@ -216,7 +218,9 @@ TEST(BatchOnForrester, APendingPointChangesTheNextProposal) {
       data.predicates.push_back(r.predicates);
       data.phase.push_back("initial");
       data.iteration.push_back(0);
+      data.index.push_back(data.index.size());
     }
+    data.asking = data.size();
     const Proposal alone = proposer->propose(data, 1, 77);
     Request pending;
     pending.index = data.size();
@@ -225,6 +229,8 @@ TEST(BatchOnForrester, APendingPointChangesTheNextProposal) {
     pending.x = alone.x;
     pending.level = alone.level;
     data.pending.push_back(pending);
+    data.search_index.push_back(pending.index);
+    data.asking = pending.index + 1;
     const Proposal next = proposer->propose(data, 2, 77);
     EXPECT_TRUE(next.x != alone.x || next.level != alone.level) << acq;
     if (next.level == alone.level)

@@ -23,6 +23,7 @@ std::map<size_t, json> evaluations_of(const fs::path &journal) {
     json j = json::parse(line);
     if (j.at("type") != "evaluation") continue;
     for (const char *k : {"wall_time", "fit_time", "acq_time"}) j.erase(k);
+    if (j.value("status", "ok") == "ok") j.erase("status");  // journals before statuses had none
     EXPECT_TRUE(out.emplace(j.at("index").get<size_t>(), j).second) << journal;
   }
   return out;

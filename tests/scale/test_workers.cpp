@@ -41,6 +41,7 @@ std::map<size_t, json> evaluations_of(const fs::path &journal) {
   for (auto &j : lines_of(journal)) {
     if (j.at("type") != "evaluation") continue;
     for (const char *k : {"wall_time", "fit_time", "acq_time"}) j.erase(k);
+    if (j.value("status", "ok") == "ok") j.erase("status");  // journals before statuses had none
     const size_t index = j.at("index").get<size_t>();
     EXPECT_TRUE(out.emplace(index, j).second) << journal << ": evaluation " << index << " recorded twice";
   }
@@ -68,7 +69,9 @@ fs::path campaign(const fs::path &dir, const std::string &name, int q, double de
 }
 
 // Recorded with the engine before batches (commit 615b94e, `mfal run
-// campaigns/test/forrester.json --out DIR`): every method's evaluations.
+// campaigns/test/forrester.json --out DIR`): BO with EI and random search.
+// (Its MF-BO runs used entropy search, whose values main has changed since,
+// so they are no reference any more.)
 TEST(Workers, QOneGivesTheSequentialEnginesEvaluations) {
   const auto dir = test::scratch_dir("scale-q1");
   for (const char *workers : {"1", "3"}) {
@@ -76,7 +79,7 @@ TEST(Workers, QOneGivesTheSequentialEnginesEvaluations) {
     const auto r = run_mfal({"run", test::campaign_file("test/forrester.json").string(), "--out", out.string(),
                              "--workers", workers, "-q"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    for (const std::string label : {"mf-bo", "bo", "random"})
+    for (const std::string label : {"bo", "random"})
       for (int seed : {0, 1}) {
         const fs::path reference =
             fs::path(MFAL_TESTDATA_DIR) / "scale" / "forrester-before-batches" / label / ("seed-" + std::to_string(seed) + ".jsonl");

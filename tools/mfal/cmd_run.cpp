@@ -19,7 +19,7 @@
 #include <optional>
 
 #ifdef MFAL_HAVE_MPI
-#include "campaign/mpi_workers.hpp"
+#include "evaluation/mpi_ranks.hpp"
 #endif
 
 namespace mfal::cli {
@@ -55,16 +55,23 @@ int run_command(const RunArgs &a) {
     campaigns.push_back(campaign::load_campaign(a.path));
 
 #ifdef MFAL_HAVE_MPI
-  std::optional<campaign::mpi::Session> session;
-  std::unique_ptr<campaign::mpi::Workers> ranks;
+  namespace mpi = evaluation::mpi;
+  std::optional<mpi::Session> session;
+  // Rank 0 stops the other ranks however it leaves (so mpirun never hangs).
+  struct StopWorkers {
+    const mpi::Session *session = nullptr;
+    ~StopWorkers() {
+      if (session) mpi::stop_workers(*session);
+    }
+  } stop;
   if (launched_with_several_ranks()) {
     session.emplace();
     if (session->rank() != 0) {
-      campaign::mpi::serve(campaigns, registry);
+      mpi::serve(campaigns, registry);
       return 0;
     }
-    ranks = std::make_unique<campaign::mpi::Workers>(*session);
-    options.pools = [&](size_t campaign_index) { return ranks->pool(campaign_index); };
+    stop.session = &*session;
+    options.evaluators = [&](size_t campaign) { return std::make_unique<mpi::RankEvaluator>(*session, campaign); };
   }
 #else
   if (launched_with_several_ranks())
