@@ -24,7 +24,6 @@ namespace mfal::campaign {
 // What the engine asks for: serialisable, so that evaluations can run
 // anywhere.
 struct Request {
-  size_t index = 0;       // position in the run: the order the engine asked in
   std::string phase;      // "initial" | "search" | "confirm"
   int iteration = 0;      // search iteration (1-based); 0 for the initial design
   uint32_t level = 0;
@@ -33,6 +32,8 @@ struct Request {
   std::optional<size_t> confirms;  // confirm: index of the evaluation it confirms
   double fit_time = 0.0;  // seconds spent fitting / optimising the acquisition for it
   double acq_time = 0.0;
+  size_t index = 0;       // position in the run: the order the engine asked in (last, so
+                          // positional initialisers of the fields above still work)
 };
 
 // One journal entry: the request and its result.
