@@ -5,6 +5,8 @@
 #include "config/json_file.hpp"
 #include "config/schemas.hpp"
 
+#include <algorithm>
+#include <fstream>
 #include <set>
 
 namespace mfal::campaign {
@@ -14,7 +16,7 @@ namespace {
 using nlohmann::json;
 
 [[noreturn]] void fail(const std::filesystem::path &file, const std::string &pointer, const std::string &what) {
-  throw InputError(file.string() + ": " + pointer + ": " + what);
+  throw InputError((file.empty() ? std::string("campaign") : file.string()) + ": " + pointer + ": " + what);
 }
 
 PluginRef plugin_ref(const json &v, const char *default_id) {
@@ -45,10 +47,32 @@ MethodSpec parse_method(const json &v) {
   return m;
 }
 
+// The names of /space/params in the order the file writes them
+// (nlohmann::json sorts keys; the order is the user's, so results keep it).
+std::vector<std::string> written_param_order(const std::filesystem::path &file) {
+  std::ifstream in(file);
+  const auto doc = nlohmann::ordered_json::parse(in, nullptr, /*allow_exceptions=*/false);
+  std::vector<std::string> names;
+  if (doc.is_object() && doc.contains("space") && doc.at("space").is_object() && doc.at("space").contains("params") &&
+      doc.at("space").at("params").is_object())
+    for (const auto &item : doc.at("space").at("params").items()) names.push_back(item.key());
+  return names;
+}
+
 }  // namespace
 
 Campaign load_campaign(const std::filesystem::path &file) {
-  return parse_campaign(config::load_json_file(file), file);
+  Campaign c = parse_campaign(config::load_json_file(file), file);
+  order_params(c, written_param_order(file));
+  return c;
+}
+
+void order_params(Campaign &c, const std::vector<std::string> &order) {
+  auto rank = [&](const ParamSpec &p) {
+    return static_cast<size_t>(std::find(order.begin(), order.end(), p.name) - order.begin());
+  };
+  std::stable_sort(c.params.begin(), c.params.end(),
+                   [&](const ParamSpec &a, const ParamSpec &b) { return rank(a) < rank(b); });
 }
 
 Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
@@ -101,7 +125,10 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
   if (doc.contains("method") && doc.contains("methods"))
     fail(file, "/methods", "give either 'method' or 'methods', not both");
   if (doc.contains("methods")) {
-    for (const json &m : doc.at("methods")) c.methods.push_back(parse_method(m));
+    for (const json &m : doc.at("methods")) {
+      c.methods.push_back(parse_method(m));
+      c.methods.back().pointer = "/methods/" + std::to_string(c.methods.size() - 1);
+    }
   } else {
     c.methods.push_back(parse_method(doc.value("method", json::object())));
   }
@@ -142,6 +169,8 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     const json &b = doc.at("budget");
     c.budget.iterations = b.value("iterations", c.budget.iterations);
     if (b.contains("cost") && !b.at("cost").is_null()) c.budget.cost = b.at("cost").get<double>();
+    if (b.contains("total_cost") && !b.at("total_cost").is_null())
+      c.budget.total_cost = b.at("total_cost").get<double>();
   }
 
   if (!doc.contains("seeds")) {
@@ -161,11 +190,21 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     c.confirm_limit = doc.at("confirm_limit").get<size_t>();
   if (doc.contains("evaluation")) {
     const json &ev = doc.at("evaluation");
+    if (ev.value("isolation", std::string("process")) == "in-process") c.evaluation.isolation = Isolation::in_process;
+    if (ev.contains("timeout") && !ev.at("timeout").is_null()) {
+      c.evaluation.timeout = ev.at("timeout").get<double>();
+      if (c.evaluation.isolation == Isolation::in_process)
+        fail(file, "/evaluation/timeout", "a timeout needs worker processes (isolation \"process\"): an evaluation in this process cannot be stopped");
+    }
     if (ev.value("on_failure", std::string("skip")) == "counterexample")
       c.evaluation.on_failure = evaluation::OnFailure::counterexample;
   }
   c.output = doc.contains("output") ? std::filesystem::path(doc.at("output").get<std::string>())
                                     : std::filesystem::path("results") / c.name;
+  if (doc.contains("plugins"))
+    for (const json &folder : doc.at("plugins"))
+      c.plugin_folders.push_back(
+          std::filesystem::absolute(file.parent_path() / folder.get<std::string>()).lexically_normal());
   return c;
 }
 
@@ -215,6 +254,7 @@ json system_json(const Campaign &c) {
           {"distinct_tolerance", c.distinct_tolerance}};
   // Only when given, so the run hashes of campaigns without it stay as they were.
   if (c.confirm_limit) out["confirm_limit"] = *c.confirm_limit;
+  if (c.budget.total_cost) out["budget"]["total_cost"] = *c.budget.total_cost;
   // The failure rule changes the run's decisions; isolation and timeout do
   // not (a run may be resumed with another isolation).
   if (c.evaluation.on_failure != evaluation::OnFailure::skip) out["evaluation"] = {{"on_failure", "counterexample"}};
@@ -231,7 +271,9 @@ json to_json(const Campaign &c) {
   j["methods"] = json::array();
   for (const auto &m : c.methods) j["methods"].push_back(to_json(m));
   j["seeds"] = c.seeds;
-  j["evaluation"] = {{"on_failure", c.evaluation.on_failure == evaluation::OnFailure::skip ? "skip" : "counterexample"}};
+  j["evaluation"] = {{"isolation", c.evaluation.isolation == Isolation::process ? "process" : "in-process"},
+                     {"timeout", c.evaluation.timeout ? json(*c.evaluation.timeout) : json()},
+                     {"on_failure", c.evaluation.on_failure == evaluation::OnFailure::skip ? "skip" : "counterexample"}};
   j["output"] = c.output.string();
   return j;
 }

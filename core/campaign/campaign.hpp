@@ -47,6 +47,7 @@ struct MethodSpec {
   // q: requests that may be outstanding at once; request i is decided from
   // the evaluations of requests 0..i-q, the ones in between are pending.
   int batch = 1;
+  std::string pointer = "/method";  // where it is in the campaign file ("/methods/N")
 };
 
 struct ModelSpec {
@@ -64,11 +65,15 @@ struct InitialSpec {
 
 struct BudgetSpec {
   int iterations = 30;
-  std::optional<double> cost;
+  std::optional<double> cost;        // initial design + search
+  std::optional<double> total_cost;  // every evaluation, confirmations included
 };
 
-// What a failed evaluation means (campaign key "evaluation").
+// Where evaluations run and what a failed one means (campaign key "evaluation").
+enum class Isolation { process, in_process };
 struct EvaluationSpec {
+  Isolation isolation = Isolation::process;  // worker processes: crashes and hangs cost one evaluation
+  std::optional<double> timeout;             // seconds per evaluation (worker processes only)
   evaluation::OnFailure on_failure = evaluation::OnFailure::skip;
 };
 
@@ -92,6 +97,7 @@ struct Campaign {
   std::optional<size_t> confirm_limit;  // confirmation runs per run; none = no limit
   EvaluationSpec evaluation;
   std::filesystem::path output;
+  std::vector<std::filesystem::path> plugin_folders;  // "plugins", made absolute against the file's folder
 
   uint32_t num_levels() const { return static_cast<uint32_t>(levels.size()); }
 };
@@ -100,8 +106,12 @@ struct Campaign {
 // defaults. Throws mfal::InputError naming the file and the JSON pointer.
 Campaign load_campaign(const std::filesystem::path &file);
 // The same for a document already in memory; `file` is for messages and the
-// default name.
+// default name. A json object does not keep its keys' order: the searched
+// parameters come sorted by name until order_params puts them in the order
+// the user wrote (load_campaign does, from the file).
 Campaign parse_campaign(const nlohmann::json &doc, const std::filesystem::path &file);
+// Puts c.params in `order` (names not in it keep their place at the end).
+void order_params(Campaign &c, const std::vector<std::string> &order);
 
 // The campaign with every default written out (what summary.json records).
 nlohmann::json to_json(const Campaign &c);

@@ -99,6 +99,19 @@ double Engine::search_cost() const {
   return c;
 }
 
+double Engine::total_cost() const {
+  double c = 0.0;
+  for (const auto &e : evaluations_) c += e.result.cost;
+  return c;
+}
+
+bool Engine::affordable(double cost, bool search, size_t horizon) const {
+  constexpr double slack = 1e-12;  // costs are sums of decimals
+  if (search && config_.budget.cost && committed_cost(horizon, false) + cost > *config_.budget.cost + slack)
+    return false;
+  return !config_.budget.total_cost || committed_cost(horizon, true) + cost <= *config_.budget.total_cost + slack;
+}
+
 int Engine::iterations_done() const {
   int n = 0;
   for (const auto &e : evaluations_) n += e.request.phase == "search";
@@ -125,10 +138,11 @@ Observations Engine::observations(size_t horizon) const {
   return o;
 }
 
-double Engine::committed_cost(size_t horizon) const {
+double Engine::committed_cost(size_t horizon, bool with_confirmations) const {
   double c = 0.0;
   for (size_t i = 0; i < requests_.size(); ++i)
-    if (requests_[i].phase != "confirm") c += i < horizon ? evaluations_[i].result.cost : config_.costs.at(requests_[i].level);
+    if (with_confirmations || requests_[i].phase != "confirm")
+      c += i < horizon ? evaluations_[i].result.cost : config_.costs.at(requests_[i].level);
   return c;
 }
 
@@ -144,6 +158,7 @@ std::optional<Request> Engine::next_confirmation(size_t horizon) const {
   size_t done = 0;
   for (const auto &r : requests_) done += r.phase == "confirm";
   if (config_.confirm_limit && done >= *config_.confirm_limit) return std::nullopt;
+  if (!affordable(config_.costs.at(top), false, horizon)) return std::nullopt;
   // Failures that count as counterexamples come first (they are as bad as it gets).
   auto rank = [](const Evaluation &e) { return e.result.ok() ? e.result.robustness : -INFINITY; };
   const Evaluation *best = nullptr;
@@ -193,10 +208,9 @@ std::optional<Request> Engine::decide(size_t index, size_t horizon) {
 
   const int iteration = static_cast<int>(search_asked) + 1;
   if (!search_over_ && iteration <= config_.budget.iterations) {
-    const double spent = committed_cost(horizon);
     const double cheapest = config_.method == "mfbo" ? *std::min_element(config_.costs.begin(), config_.costs.end())
                                                      : config_.costs.back();
-    if (!config_.budget.cost || spent + cheapest <= *config_.budget.cost + 1e-12) {
+    if (affordable(cheapest, true, horizon)) {
       Request r;
       r.phase = "search";
       r.iteration = iteration;
@@ -215,7 +229,7 @@ std::optional<Request> Engine::decide(size_t index, size_t horizon) {
         r.fit_time = p.fit_time;
         r.acq_time = p.acq_time;
       }
-      if (!config_.budget.cost || spent + config_.costs.at(r.level) <= *config_.budget.cost + 1e-12) return r;
+      if (affordable(config_.costs.at(r.level), true, horizon)) return r;
     }
     search_over_ = true;  // the cost budget cannot pay for the next evaluation
   }

@@ -29,7 +29,10 @@
 // uninterrupted run makes. Requests and evaluations are plain data.
 //
 // Order of requests: the initial design (lowest level first); then search
-// iterations until the iteration or cost budget is spent; with confirm
+// iterations until the iteration or cost budget is spent (budget.cost counts
+// the design and the search; budget.total_cost counts every evaluation, and
+// no request — search or confirmation — is made that would exceed it;
+// requests still outstanding count at their level's cost); with confirm
 // "immediately", a top-level confirmation right after each lower-level
 // evaluation with robustness < 0; with confirm "end", after the search,
 // the confirmations of the distinct lower-level counterexamples not yet seen
@@ -136,8 +139,11 @@ class Engine {
   const EngineConfig &config() const { return config_; }
   // The evaluations told, by index (complete once the run is).
   const std::vector<Evaluation> &evaluations() const { return evaluations_; }
-  // Cost of the initial design and the search (what the budget counts).
+  // Cost of the initial design and the search (what budget.cost counts).
   double search_cost() const;
+  // Cost of every evaluation told, confirmations included (what
+  // budget.total_cost counts).
+  double total_cost() const;
   // Number of search iterations told.
   int iterations_done() const;
 
@@ -146,9 +152,14 @@ class Engine {
   std::optional<Request> decide(size_t index, size_t horizon);
   std::optional<Request> next_confirmation(size_t horizon) const;
   Observations observations(size_t horizon) const;
-  // Cost of the non-confirmation requests asked: told ones inside the
-  // horizon at their result's cost, the others at their level's.
-  double committed_cost(size_t horizon) const;
+  // Cost of the requests asked (confirmations only when asked): told ones
+  // inside the horizon at their result's cost, the others (in flight, or
+  // told after the horizon) at their level's, so what is outstanding counts
+  // against the budget and the decision never depends on timing.
+  double committed_cost(size_t horizon, bool with_confirmations) const;
+  // Whether the budgets leave room for one more evaluation of `cost`:
+  // budget.cost for a search request, budget.total_cost for every request.
+  bool affordable(double cost, bool search, size_t horizon) const;
 
   EngineConfig config_;
   std::unique_ptr<Proposer> proposer_;

@@ -57,6 +57,7 @@ json to_json(const Evaluation &e) {
   j["wall_time"] = r.wall_time;
   j["fit_time"] = q.fit_time;
   j["acq_time"] = q.acq_time;
+  if (r.region) j["region"] = *r.region;
   j["status"] = r.ok() ? "ok" : "failed";
   if (r.failure) {
     j["robustness"] = nullptr;
@@ -83,6 +84,7 @@ Evaluation evaluation_from_json(const json &j) {
   r.steps = j.at("steps").get<uint64_t>();
   r.cost = j.at("cost").get<double>();
   r.wall_time = j.value("wall_time", 0.0);
+  if (j.contains("region")) r.region = j.at("region").get<int>();
   return e;
 }
 

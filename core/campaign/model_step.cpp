@@ -19,17 +19,47 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// The distinct confirmed counterexamples the acquisition sees (ABI 1.1):
+// top-level evaluations with robustness < 0 in journal order, a point
+// within the campaign's distinct_tolerance of an earlier one skipped (the
+// rule of counterexamples.json).
+model::ConfirmedSet confirmed_set(const Observations &data, uint32_t top, const EngineConfig &rule) {
+  model::ConfirmedSet set;
+  set.distinct_tolerance = rule.distinct_tolerance;
+  for (size_t i = 0; i < data.size(); ++i) {
+    if (data.level[i] != top || !(data.y[i] < 0.0)) continue;
+    bool fresh = true;
+    for (const auto &p : set.x) fresh = fresh && !same_point(p, data.x[i], rule);
+    if (!fresh) continue;
+    set.x.push_back(data.x[i]);
+    set.y.push_back(data.y[i]);
+  }
+  return set;
+}
+
+// The flat-acquisition fallback explores as widely as the campaign asked:
+// the acquisition's own kappa when it has one (lcb, entropy search's LCB
+// proposal), else next_point's default.
+double configured_kappa(const MethodSpec &m) {
+  const auto kappa = m.acquisition_config.find("kappa");
+  return kappa != m.acquisition_config.end() && kappa->is_number() ? kappa->get<double>()
+                                                                   : acquisition::NextPointOptions{}.fallback_kappa;
+}
+
 class BoProposer final : public Proposer {
  public:
-  BoProposer(const Campaign &c, const MethodSpec &m, const System &system, plugin::AcquisitionInstance acquisition,
-             uint64_t seed)
-      : multi_(m.name == "mfbo"), top_(system.top_level()), seed_(seed), lower_(system.space().lower),
-        upper_(system.space().upper), kernel_(c.model.kernel == "matern52" ? model::KernelType::Matern52
-                                                                           : model::KernelType::Rbf),
+  BoProposer(const Campaign &c, const MethodSpec &m, const ProposerSpace &space,
+             plugin::AcquisitionInstance acquisition, uint64_t seed)
+      : multi_(m.name == "mfbo"), top_(static_cast<uint32_t>(space.costs.size() - 1)), seed_(seed),
+        lower_(space.lower), upper_(space.upper),
+        kernel_(c.model.kernel == "matern52" ? model::KernelType::Matern52 : model::KernelType::Rbf),
         refit_every_(c.model.refit_every), restarts_(c.model.restarts), per_predicate_(c.model.type == "per-predicate"),
-        tree_(system.specification().nodes), num_predicates_(system.num_predicates()),
-        acquisition_(std::move(acquisition)), optimizer_(m.optimizer), batch_(static_cast<size_t>(m.batch)) {
-    const auto all = system.costs();
+        tree_(space.tree), num_predicates_(space.num_predicates), acquisition_(std::move(acquisition)),
+        optimizer_(m.optimizer), fallback_kappa_(configured_kappa(m)), batch_(static_cast<size_t>(m.batch)) {
+    distinct_rule_.lower = lower_;
+    distinct_rule_.upper = upper_;
+    distinct_rule_.distinct_tolerance = c.distinct_tolerance;
+    const auto &all = space.costs;
     costs_ = multi_ ? all : std::vector<double>{all.back()};
     width_.resize(static_cast<long>(lower_.size()));
     for (size_t k = 0; k < lower_.size(); ++k) width_[static_cast<long>(k)] = upper_[k] - lower_[k];
@@ -101,14 +131,26 @@ class BoProposer final : public Proposer {
     p.fit_time = seconds_since(t_fit);
 
     const auto t_acq = Clock::now();
-    model::HostModel host(surrogate, costs_, lower_, upper_);
+    // The acquisition may keep the table until its next prepare (model.h),
+    // so the table outlives this call: the previous one is released only
+    // after the acquisition has been prepared on the new one.
+    auto host = std::make_unique<model::HostModel>(surrogate, costs_, lower_, upper_,
+                                                   confirmed_set(data, top_, distinct_rule_));
     acquisition_.set_pending(pending.x.data(), d, pending.levels.data(), pending.levels.size());
     acquisition::NextPointOptions o;
     o.seed = seed;
     o.num_candidates = static_cast<size_t>(optimizer_.candidates);
     o.num_starts = static_cast<size_t>(optimizer_.starts);
     o.max_evaluations = static_cast<size_t>(optimizer_.max_evals);
-    const auto next = acquisition::next_point(*host.api(), acquisition_, o);
+    o.fallback_kappa = fallback_kappa_;
+    const auto next = [&] {
+      try {
+        return acquisition::next_point(*host->api(), acquisition_, o);
+      } catch (const plugin::PluginError &e) {
+        throw plugin::PluginError("iteration " + std::to_string(iteration) + ": " + e.what(), e.status);
+      }
+    }();
+    host_ = std::move(host);
     p.acq_time = seconds_since(t_acq);
     p.x = next.x;
     p.level = multi_ ? next.level : top_;
@@ -126,8 +168,12 @@ class BoProposer final : public Proposer {
   bool per_predicate_;
   std::vector<sdk::SpecNode> tree_;
   size_t num_predicates_;
+  // Declared before the acquisition, so it is destroyed after it.
+  std::unique_ptr<model::HostModel> host_;  // the table the acquisition was last prepared with
   plugin::AcquisitionInstance acquisition_;
   OptimizerSpec optimizer_;
+  EngineConfig distinct_rule_;  // the box and distinct_tolerance, for same_point
+  double fallback_kappa_;
   size_t batch_;
 
   // How many requests the decision of search iteration `it` saw: the ones
@@ -211,15 +257,32 @@ class BoProposer final : public Proposer {
 
 }  // namespace
 
+ProposerSpace proposer_space(const System &system) {
+  return {system.space().lower, system.space().upper, system.costs(), system.specification().nodes,
+          system.num_predicates()};
+}
+
 std::unique_ptr<Proposer> make_proposer(const Campaign &c, const MethodSpec &m, const System &system,
+                                        const plugin::Registry &registry, uint64_t seed) {
+  return make_proposer(c, m, proposer_space(system), registry, seed);
+}
+
+std::unique_ptr<Proposer> make_proposer(const Campaign &c, const MethodSpec &m, const ProposerSpace &space,
                                         const plugin::Registry &registry, uint64_t seed) {
   try {
     registry.find(m.acquisition, "acquisition");
   } catch (const InputError &e) {
-    throw InputError(c.file.string() + ": /method/acquisition: " + e.what());
+    throw InputError(c.file.string() + ": " + m.pointer + "/acquisition: " + e.what());
   }
-  return std::make_unique<BoProposer>(c, m, system, registry.create_acquisition(m.acquisition, m.acquisition_config),
-                                      seed);
+  auto acquisition = [&] {
+    try {
+      return registry.create_acquisition(m.acquisition, m.acquisition_config);
+    } catch (const InputError &e) {
+      const std::string at = m.acquisition_config.empty() ? "/acquisition" : "/acquisition_config";
+      throw InputError(c.file.string() + ": " + m.pointer + at + ": " + e.what());
+    }
+  }();
+  return std::make_unique<BoProposer>(c, m, space, std::move(acquisition), seed);
 }
 
 }  // namespace mfal::campaign

@@ -1,13 +1,18 @@
 #include "campaign/runner.hpp"
 
+#include "campaign/check.hpp"
+#include "campaign/efficacy.hpp"
 #include "campaign/engine.hpp"
 #include "campaign/journal.hpp"
 #include "campaign/model_step.hpp"
+#include "campaign/plugin_folders.hpp"
 #include "campaign/progress.hpp"
+#include "campaign/run_journal.hpp"
 #include "campaign/stats.hpp"
 #include "campaign/system.hpp"
 #include "common/errors.hpp"
-#include "evaluation/in_process.hpp"
+#include "campaign/folder_lock.hpp"
+#include "evaluation/make_evaluator.hpp"
 #include "evaluation/thread_pool.hpp"
 
 #include <algorithm>
@@ -72,22 +77,17 @@ std::string failure_line(const std::string &label, uint64_t run_seed, const Eval
   return os.str();
 }
 
-// The evaluator of a run without MPI: in process for one worker, else one
-// thread (and System) per worker, at most q of them (more would idle).
+// The evaluator of a run without MPI, with `workers` evaluations at once
+// (at most q: more would idle): worker processes forked from `system` (the
+// default isolation), or with isolation "in-process" this process, on one
+// thread (and System) per worker when there are several.
 std::unique_ptr<evaluation::Evaluator> local_evaluator(const Campaign &c, const plugin::Registry &registry,
-                                                       std::unique_ptr<System> system, int workers, int batch) {
-  const int n = std::clamp(workers, 1, batch);
-  if (n == 1) {
-    struct Owning final : evaluation::InProcessEvaluator {  // keeps the System it evaluates on
-      explicit Owning(std::unique_ptr<System> s) : InProcessEvaluator(*s), system(std::move(s)) {}
-      std::unique_ptr<System> system;
-    };
-    return std::make_unique<Owning>(std::move(system));
-  }
+                                                       System &system, int workers, int batch) {
+  const size_t n = static_cast<size_t>(std::clamp(workers, 1, batch));
+  if (c.evaluation.isolation != Isolation::in_process || n == 1) return evaluation::make_evaluator(c.evaluation, system, n);
   std::vector<std::unique_ptr<System>> systems;
-  systems.push_back(std::move(system));
   std::lock_guard<std::mutex> lock(registry_mutex);
-  while (systems.size() < static_cast<size_t>(n)) systems.push_back(std::make_unique<System>(c, registry));
+  while (systems.size() < n) systems.push_back(std::make_unique<System>(c, registry));
   return std::make_unique<evaluation::ThreadPoolEvaluator>(std::move(systems));
 }
 
@@ -104,37 +104,12 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   Engine engine(engine_config(c, m, job.seed, system->space().lower, system->space().upper, system->costs()),
                 std::move(proposer));
 
-  const std::filesystem::path dir = run_dir(job.out, m.label, job.seed);
-  const std::filesystem::path file = dir / "journal.jsonl";
-  const std::string hash = run_hash(c, m, job.seed);
-  std::unique_ptr<JournalWriter> writer;
-  // Results the journal holds beyond its first gap (an evaluation that was in
-  // flight when the process died): told when the engine asks for them again,
-  // never run twice; the gap itself is run again.
-  std::map<size_t, Evaluation> recorded;
-  std::map<size_t, Request> requested;  // the journal's request lines
-  // A journal without its header holds nothing: start it again.
-  if (options.resume && std::filesystem::exists(file) && read_journal(file).valid_bytes == 0) std::filesystem::remove(file);
-  if (std::filesystem::exists(file)) {
-    if (!options.resume)
-      throw InputError(file.string() + ": a journal exists already; pass --resume to continue it or choose another --out");
-    JournalContents j = read_journal(file);
-    if (j.header.value("hash", std::string()) != hash)
-      throw InputError(file.string() + ": the journal belongs to another campaign (hash " +
-                       j.header.value("hash", std::string("?")) + ", this campaign's run is " + hash + ")");
-    for (auto &r : j.requests) requested.emplace(r.index, std::move(r));
-    for (auto &e : j.evaluations) {
-      if (recorded.empty() && e.index == engine.evaluations().size())
-        engine.tell(e.request, e.result);
-      else
-        recorded.emplace(e.index, std::move(e));
-    }
-    writer = std::make_unique<JournalWriter>(file, j.valid_bytes);
-  } else {
-    std::filesystem::create_directories(dir);
-    writer = std::make_unique<JournalWriter>(
-        file, json{{"hash", hash}, {"seed", job.seed}, {"campaign", c.name}, {"method", to_json(m)}});
-  }
+  const std::filesystem::path file = run_dir(job.out, m.label, job.seed) / "journal.jsonl";
+  const json header{{"hash", run_hash(c, m, job.seed)}, {"seed", job.seed}, {"campaign", c.name}, {"method", to_json(m)}};
+  JournalRest rest;
+  const auto writer = open_run_journal(file, header, options.resume, engine, &rest);
+  std::map<size_t, Evaluation> &recorded = rest.recorded;
+  const std::map<size_t, Request> &requested = rest.requested;
 
   const uint32_t top = system->top_level();
   ProgressUpdate u;
@@ -162,8 +137,12 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     progress.update(u);
   };
   const auto evaluator = options.evaluators ? options.evaluators(job.campaign_index)
-                                             : local_evaluator(c, registry, std::move(system), options.workers, m.batch);
+                                             : local_evaluator(c, registry, *system, options.workers, m.batch);
   std::map<uint64_t, Request> in_flight;  // by ticket: the request's index
+  // Request lines only when several evaluations can be in flight: with one
+  // at a time no result can follow a missing one, so a sequential journal
+  // stays what it was before batches (evaluation lines only).
+  const bool concurrent = std::min<size_t>(static_cast<size_t>(m.batch), evaluator->capacity()) > 1;
   for (;;) {
     bool replayed = false;
     for (const Request &r : engine.ask(evaluator->capacity() - evaluator->in_flight())) {
@@ -174,10 +153,11 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
       };
       const auto it = recorded.find(r.index);
       if (it == recorded.end()) {
-        // In flight when the journal stopped: run again, recorded once.
+        // Not recorded yet; if in flight when the journal stopped, run again
+        // under its request line (never written twice).
         if (const auto was = requested.find(r.index); was != requested.end())
           expect_same(was->second);
-        else
+        else if (concurrent)
           writer->append(r);
         evaluator->submit({r.index, r.x, r.level, r.seed});
         in_flight.emplace(r.index, r);
@@ -240,13 +220,18 @@ SystemInfo prepare_output(const Campaign &c, const plugin::Registry &registry, c
   SystemInfo info;
   {
     std::lock_guard<std::mutex> lock(registry_mutex);
-    info = system_info(System(c, registry));
+    info = system_info(check_campaign(c, registry));
   }
   const auto file = out / "campaign.json";
   if (std::filesystem::exists(file) && !resume)
     throw InputError(out.string() + ": holds results already; pass --resume to continue them or choose another --out");
   std::filesystem::create_directories(out);
-  write_file_atomic(file, json{{"file", c.file.string()}, {"source", c.source}, {"system", to_json(info)}}.dump(2) + "\n");
+  write_file_atomic(file, json{{"file", c.file.string()},
+                               {"source", c.source},
+                               {"system", to_json(info)},
+                               {"manifests", resolved_manifests(c, registry)}}
+                                  .dump(2) +
+                              "\n");
   return info;
 }
 
@@ -289,6 +274,15 @@ void finish(Prepared &p, const plugin::Registry &registry) {
 
 std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, const std::vector<std::filesystem::path> &outs,
                                     const plugin::Registry &registry, const RunOptions &options) {
+  // Every check a run makes comes before anything is written: a bad
+  // campaign leaves no results folder (taking the lock creates it).
+  for (const auto &c : campaigns) {
+    std::lock_guard<std::mutex> lock(registry_mutex);
+    check_campaign(c, registry);
+  }
+  // One run per results folder at a time, held until the results are written.
+  std::vector<std::unique_ptr<FolderLock>> locks;
+  for (const auto &out : outs) locks.push_back(std::make_unique<FolderLock>(out));
   std::vector<Prepared> prepared(campaigns.size());
   size_t total = 0, runs = 0;
   for (size_t i = 0; i < campaigns.size(); ++i) {
@@ -448,6 +442,8 @@ std::string suite_table(const std::vector<CampaignRecord> &records) {
   os << "mean ± std over seeds. paper count: evaluations with robustness < 0 on any level (the paper's count);\n"
         "confirmed: distinct top-level counterexamples; top evals, saved and cost: initial design + search;\n"
         "confirm cost: the top-level confirmation runs of lower-level counterexamples.\n";
+  // Campaigns with a total-cost budget: the equal-spend efficacy figures.
+  if (const std::string e = efficacy_table(records); !e.empty()) os << "\n" << e;
   return os.str();
 }
 

@@ -20,7 +20,9 @@ struct RunOptions {
   bool resume = false;  // continue the journals in `out`
   int jobs = 1;         // runs in parallel (threads, one System each)
   bool quiet = false;   // no progress on stderr
-  int workers = 1;      // evaluations of one run in parallel (threads, one System each; at most the method's batch)
+  // Evaluations of one run in parallel, at most the method's batch: worker
+  // processes (threads, one System each, with isolation "in-process").
+  int workers = 1;
   // When set, every run's evaluations go to the evaluator this makes (by the
   // campaign's position in the suite) instead of this process's, and the
   // runs go one after the other (MPI ranks: evaluation/mpi_ranks.hpp).

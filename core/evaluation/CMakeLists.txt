@@ -3,7 +3,10 @@
 add_library(mfal_evaluation STATIC
   evaluator.cpp
   in_process.cpp
-  thread_pool.cpp)
+  thread_pool.cpp
+  worker_protocol.cpp
+  worker_pool.cpp
+  make_evaluator.cpp)
 target_link_libraries(mfal_evaluation PUBLIC mfal_campaign_system)
 find_package(Threads REQUIRED)
 target_link_libraries(mfal_evaluation PRIVATE Threads::Threads)

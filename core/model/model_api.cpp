@@ -96,14 +96,48 @@ double api_noise_variance(const mfal_model *m, uint32_t level) {
 
 const char *api_last_error(const mfal_model *m) { return self(m).last_error(); }
 
+size_t api_num_confirmed(const mfal_model *m) { return self(m).confirmed().y.size(); }
+
+mfal_status api_confirmed(const mfal_model *m, size_t i, double *x, double *y) {
+  return self(m).guarded([&] {
+    require(x && y, "out_x or out_y");
+    const auto &c = self(m).confirmed();
+    if (i >= c.y.size())
+      throw mfal::sdk::InvalidArgument("confirmed counterexample " + std::to_string(i) + " of " +
+                                       std::to_string(c.y.size()));
+    std::copy(c.x[i].begin(), c.x[i].end(), x);
+    *y = c.y[i];
+  });
+}
+
+double api_distinct_tolerance(const mfal_model *m) { return self(m).confirmed().distinct_tolerance; }
+
+mfal_status api_predict_batch(const mfal_model *m, const double *xs, const uint32_t *levels, size_t n, double *mean,
+                              double *var) {
+  return self(m).guarded([&] {
+    if (n == 0) return;
+    require(xs && levels && mean && var, "xs, levels, out_mean or out_var");
+    self(m).surrogate().predict_batch(xs, levels, n, mean, var);
+  });
+}
+
+mfal_status api_cross_covariance_batch(const mfal_model *m, const double *xs, const uint32_t *levels, size_t n,
+                                       const double *rs, const uint32_t *rs_levels, size_t r, double *cov) {
+  return self(m).guarded([&] {
+    if (n == 0 || r == 0) return;
+    require(xs && levels && rs && rs_levels && cov, "xs, levels, rs, rs_levels or out_cov");
+    self(m).surrogate().cross_covariance_batch(xs, levels, n, rs, rs_levels, r, cov);
+  });
+}
+
 }  // namespace
 
 namespace mfal::model {
 
 HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<double> costs,
-                     std::vector<double> lower, std::vector<double> upper)
+                     std::vector<double> lower, std::vector<double> upper, ConfirmedSet confirmed)
     : surrogate_(std::move(surrogate)), costs_(std::move(costs)), lower_(std::move(lower)), upper_(std::move(upper)),
-      api_{} {
+      confirmed_(std::move(confirmed)), api_{} {
   if (!surrogate_) throw sdk::InvalidArgument("host model: no surrogate");
   if (costs_.size() != surrogate_->num_levels())
     throw sdk::InvalidArgument("host model: " + std::to_string(costs_.size()) + " costs for " +
@@ -114,8 +148,13 @@ HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<dou
     throw sdk::InvalidArgument("host model: bounds do not match the dimension");
   for (size_t k = 0; k < lower_.size(); ++k)
     if (!(lower_[k] < upper_[k])) throw sdk::InvalidArgument("host model: empty box in dimension " + std::to_string(k));
+  if (confirmed_.x.size() != confirmed_.y.size())
+    throw sdk::InvalidArgument("host model: confirmed counterexamples need one robustness each");
+  for (const auto &x : confirmed_.x)
+    if (x.size() != lower_.size()) throw sdk::InvalidArgument("host model: a confirmed counterexample has the wrong dimension");
+  if (!(confirmed_.distinct_tolerance >= 0.0)) throw sdk::InvalidArgument("host model: negative distinct tolerance");
 
-  api_.struct_size = MFAL_STRUCT_SIZE(mfal_model_api, last_error);
+  api_.struct_size = MFAL_STRUCT_SIZE(mfal_model_api, cross_covariance_batch);
   api_.model = reinterpret_cast<mfal_model *>(this);
   api_.dim = api_dim;
   api_.num_levels = api_num_levels;
@@ -130,11 +169,21 @@ HostModel::HostModel(std::shared_ptr<const Surrogate> surrogate, std::vector<dou
   api_.incumbent = api_incumbent;
   api_.noise_variance = api_noise_variance;
   api_.last_error = api_last_error;
+  api_.num_confirmed = api_num_confirmed;  // since 1.1
+  api_.confirmed = api_confirmed;
+  api_.distinct_tolerance = api_distinct_tolerance;
+  api_.predict_batch = api_predict_batch;  // since 1.2
+  api_.cross_covariance_batch = api_cross_covariance_batch;
 }
 
+// A copy per thread: the shared message may be rewritten by another thread
+// the moment the lock is released, so its c_str() must not escape. The text
+// stays valid until this thread's next last_error call.
 const char *HostModel::last_error() const {
+  thread_local std::string copy;
   std::lock_guard<std::mutex> lock(error_mutex_);
-  return last_error_.c_str();
+  copy = last_error_;
+  return copy.c_str();
 }
 
 }  // namespace mfal::model

@@ -34,6 +34,11 @@
 
 namespace mfal::plugin {
 
+// The lowest level of the messages plugins log that reach stderr (an
+// mfal_log_level; default MFAL_LOG_WARNING, `--verbose` lowers it to
+// MFAL_LOG_DEBUG). [thread-safe]
+void set_log_threshold(int32_t level);
+
 // A failed call into a plugin, with the plugin's status code.
 struct PluginError : mfal::RuntimeError {
   PluginError(const std::string &message, mfal_status code) : mfal::RuntimeError(message), status(code) {}
@@ -184,11 +189,20 @@ class AcquisitionInstance {
   // gradient: NULL or dim slots (filled only when has_gradient()).
   // Non-finite values are errors.
   double evaluate(const double *x, size_t dim, uint32_t level, double *gradient);
+  // Since ABI 1.2: whether the plugin serves evaluate_batch (its table is
+  // long enough and the entry is set).
+  bool has_batch() const { return has_batch_; }
+  // n points (xs: n x dim row-major) into values (n); gradients NULL or
+  // n x dim (filled only when has_gradient()). Requires has_batch().
+  void evaluate_batch(const double *xs, size_t n, size_t dim, const uint32_t *levels, double *values,
+                      double *gradients);
 
  private:
   InstanceOrigin origin_;
   detail::OwnedHandle<mfal_acquisition_v1, mfal_acquisition> handle_;
   uint32_t flags_ = 0;
+  bool has_batch_ = false;
+  bool has_pending_ = false;  // since ABI 1.3: the table reaches set_pending
 };
 
 }  // namespace mfal::plugin

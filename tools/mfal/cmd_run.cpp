@@ -6,6 +6,7 @@
 #include "commands.hpp"
 
 #include "campaign/campaign.hpp"
+#include "campaign/plugin_folders.hpp"
 #include "campaign/report.hpp"
 #include "campaign/results.hpp"
 #include "campaign/runner.hpp"
@@ -44,7 +45,6 @@ int run_command(const RunArgs &a) {
   namespace fs = std::filesystem;
   if (a.jobs < 1) throw InputError("--jobs: must be at least 1");
   if (a.workers < 1) throw InputError("--workers: must be at least 1");
-  const plugin::Registry registry(plugin::Registry::default_search_path());
   campaign::RunOptions options{a.resume, a.jobs, a.quiet};
   options.workers = a.workers;
   const bool suite = fs::is_directory(a.path);
@@ -53,6 +53,7 @@ int run_command(const RunArgs &a) {
     for (const auto &file : campaign::campaign_files(a.path)) campaigns.push_back(campaign::load_campaign(file));
   else
     campaigns.push_back(campaign::load_campaign(a.path));
+  const plugin::Registry registry = campaign::campaign_registry(campaigns);
 
 #ifdef MFAL_HAVE_MPI
   namespace mpi = evaluation::mpi;

@@ -4,13 +4,15 @@
 //    "tree", "tree_is_exact", "rows", "signals", "time_step"}
 #include "commands.hpp"
 
+#include "campaign/formula_error.hpp"
 #include "common/errors.hpp"
 #include "plugin/registry.hpp"
 #include "trace_file.hpp"
 
-#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace mfal::cli {
@@ -20,7 +22,7 @@ using Ordered = nlohmann::ordered_json;  // output keys in the order written
 
 struct SpecEvalOptions {
   std::string formula, spec, trace;
-  double time_step = -1;  // < 0: from the trace file, else 0
+  std::optional<double> time_step;  // none: from the trace file, else unknown (0)
 };
 
 Ordered tree_json(const std::vector<sdk::SpecNode> &nodes, uint32_t k = 0) {
@@ -31,24 +33,12 @@ Ordered tree_json(const std::vector<sdk::SpecNode> &nodes, uint32_t k = 0) {
   return {{n.op == MFAL_SPEC_MIN ? "min" : n.op == MFAL_SPEC_MAX ? "max" : "neg", children}};
 }
 
-// The plugin's message for a formula that does not parse starts at
-// "formula:LINE:COL:"; show it with the offending line and a caret.
-[[noreturn]] void rethrow_formula_error(const InputError &e, const std::string &formula) {
-  const std::string what = e.what();
-  const size_t at = what.find("formula:");
-  size_t line = 0, column = 0;
-  if (at == std::string::npos || std::sscanf(what.c_str() + at, "formula:%zu:%zu:", &line, &column) != 2) throw e;
-  std::istringstream in(formula);
-  std::string text;
-  for (size_t k = 0; k < line && std::getline(in, text); ++k) {
-  }
-  throw InputError(what.substr(at) + "\n  " + text + "\n  " + std::string(column > 0 ? column - 1 : 0, ' ') + "^");
-}
-
 int eval(const SpecEvalOptions &o) {
   if (o.formula.empty() == o.spec.empty()) throw InputError("spec eval: give exactly one of --formula and --spec");
+  if (o.time_step && !(std::isfinite(*o.time_step) && *o.time_step > 0))
+    throw InputError("--time-step: must be a positive number of seconds, got " + std::to_string(*o.time_step));
   const TraceFile trace = read_trace_file(o.trace);
-  const double time_step = o.time_step >= 0 ? o.time_step : trace.time_step.value_or(0.0);
+  const double time_step = o.time_step ? *o.time_step : trace.time_step.value_or(0.0);
 
   const plugin::Registry registry(plugin::Registry::default_search_path());
   std::unique_ptr<plugin::SpecificationInstance> spec;
@@ -59,7 +49,8 @@ int eval(const SpecEvalOptions &o) {
       spec = std::make_unique<plugin::SpecificationInstance>(
           registry.create_specification("stl", trace.signals, time_step, {{"formula", o.formula}}));
     } catch (const InputError &e) {
-      rethrow_formula_error(e, o.formula);
+      if (auto shown = campaign::formula_error_with_caret(e.what(), o.formula)) throw InputError(*shown);
+      throw;
     }
   }
   const auto result = spec->robustness(trace.values.data(), trace.rows, trace.signals.size());

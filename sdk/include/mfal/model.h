@@ -26,7 +26,7 @@ extern "C" {
 typedef struct mfal_model mfal_model; /* opaque host object */
 
 typedef struct mfal_model_api {
-  size_t struct_size; /* MFAL_STRUCT_SIZE(mfal_model_api, last_error) */
+  size_t struct_size; /* MFAL_STRUCT_SIZE(mfal_model_api, last_error) for 1.0; distinct_tolerance since 1.1; cross_covariance_batch since 1.2 */
   mfal_model *model;  /* pass as the first argument of every function */
 
   size_t (*dim)(const mfal_model *m);           /* input dimension d */
@@ -76,8 +76,46 @@ typedef struct mfal_model_api {
   /* Noise variance of an observation at `level` (in observation units). */
   double (*noise_variance)(const mfal_model *m, uint32_t level);
 
-  /* Message of the last failed call on this model; never NULL. */
+  /* Message of the last failed call on this model; never NULL. Owned by
+     the host; valid until the calling thread's next last_error call. */
   const char *(*last_error)(const mfal_model *m);
+
+  /* ---- since 1.1: the campaign's confirmed counterexamples ----
+     Present when struct_size >= MFAL_STRUCT_SIZE(mfal_model_api,
+     distinct_tolerance); a 1.0 host stops at last_error, so read these
+     only after checking (mfal::sdk::ModelView::has_confirmed does). They
+     let an acquisition seek distinct failures: a confirmed counterexample
+     is a top-level evaluation (search or confirmation) with robustness
+     < 0; the list keeps one per point under the campaign's distinctness
+     rule, in journal order (the rule of counterexamples.json). Coordinates
+     are those of the searched box, robustness in observation units. */
+
+  /* Number of distinct confirmed counterexamples (0 before the first). */
+  size_t (*num_confirmed)(const mfal_model *m);
+  /* Writes confirmed counterexample i: x (d values) and its top-level
+     robustness (< 0). Errors: MFAL_ERR_INVALID_ARGUMENT for i out of range
+     or a NULL output. */
+  mfal_status (*confirmed)(const mfal_model *m, size_t i, double *out_x, double *out_y);
+  /* The campaign's distinctness rule: two points are one counterexample
+     when every coordinate differs by at most this fraction of the box's
+     width along it. 0 when the host has no campaign (every point is
+     distinct). */
+  double (*distinct_tolerance)(const mfal_model *m);
+
+  /* --- since 1.2 (present when struct_size >= MFAL_STRUCT_SIZE(
+     mfal_model_api, cross_covariance_batch)) --- */
+
+  /* predict at n points at once (xs: n x d row-major, levels[n]): out_mean
+     and out_var (n each). Same values as n predict calls (up to rounding),
+     computed as matrix products. Errors: as predict. */
+  mfal_status (*predict_batch)(const mfal_model *m, const double *xs, const uint32_t *levels, size_t n,
+                               double *out_mean, double *out_var);
+
+  /* Posterior covariance of each of n points (xs, levels) with each of r
+     points (rs, rs_levels): out_cov (n x r, row-major), row i being what
+     cross_covariance(xs[i], levels[i], rs, rs_levels, r) returns. */
+  mfal_status (*cross_covariance_batch)(const mfal_model *m, const double *xs, const uint32_t *levels, size_t n,
+                                        const double *rs, const uint32_t *rs_levels, size_t r, double *out_cov);
 } mfal_model_api;
 
 #ifdef __cplusplus

@@ -1,5 +1,5 @@
 // Fixture: an acquisition built for ABI 1.0 whose table ends at evaluate,
-// although memory after it holds a set_pending entry that aborts: the host
+// although memory after it holds evaluate_batch and set_pending entries that abort: the host
 // must read struct_size and never call past it. Its value is always -1.
 #include <mfal/mfal.h>
 
@@ -22,6 +22,9 @@ mfal_status evaluate(mfal_acquisition *, const double *, size_t, uint32_t, doubl
   *value = -1.0;
   return MFAL_OK;
 }
+mfal_status evaluate_batch(mfal_acquisition *, const double *, size_t, size_t, const uint32_t *, double *, double *) {
+  std::abort();
+}
 mfal_status set_pending(mfal_acquisition *, const double *, size_t, const uint32_t *, size_t) { std::abort(); }
 
 const mfal_acquisition_v1 table = {MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate),
@@ -31,6 +34,7 @@ const mfal_acquisition_v1 table = {MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluat
                                    describe,
                                    prepare,
                                    evaluate,
+                                   evaluate_batch,
                                    set_pending};
 
 const void *get_interface(const char *id) {

@@ -31,6 +31,15 @@ class Acquisition {
   // x has model.dim() values; gradient is NULL or has dim() slots (only
   // asked for when flags() has MFAL_ACQ_HAS_GRADIENT).
   virtual double evaluate(const double *x, uint32_t level, double *gradient) = 0;
+  // Since 1.2: n points (xs: n x dim row-major, levels[n]) into values[n]
+  // and, when not NULL, gradients (n x dim). Must give what evaluate gives
+  // point by point; override it to share work across the batch (batched
+  // model predictions). The default calls evaluate per point.
+  virtual void evaluate_batch(const double *xs, size_t n, const uint32_t *levels, double *values,
+                              double *gradients, size_t dim) {
+    for (size_t i = 0; i < n; ++i)
+      values[i] = evaluate(xs + i * dim, levels[i], gradients ? gradients + i * dim : nullptr);
+  }
   // Since 1.3: the points proposed but not yet observed (xs: n x dim,
   // row-major), before each prepare; the model also holds them as its last n
   // observations (kriging believer), so ignoring them is a valid choice.
@@ -90,6 +99,24 @@ struct AcquisitionAdapter {
     });
   }
 
+  static mfal_status evaluate_batch(mfal_acquisition *a, const double *xs, size_t n, size_t dim,
+                                    const uint32_t *levels, double *values, double *gradients) {
+    if (!a || (n > 0 && (!xs || !levels || !values))) return MFAL_ERR_INVALID_ARGUMENT;
+    auto *ad = from(a);
+    return guard(ad->last_error, [&] {
+      if (!ad->model.valid()) throw StateError("evaluate_batch: call prepare first");
+      if (dim != ad->model.dim())
+        throw InvalidArgument("evaluate_batch: expected dimension " + std::to_string(ad->model.dim()));
+      for (size_t i = 0; i < n; ++i)
+        if (levels[i] >= ad->model.num_levels()) throw InvalidArgument("evaluate_batch: level out of range");
+      if (n == 0) return;
+      double *g = (ad->impl->flags() & MFAL_ACQ_HAS_GRADIENT) ? gradients : nullptr;
+      ad->impl->evaluate_batch(xs, n, levels, values, g, dim);
+      for (size_t i = 0; i < n; ++i)
+        if (std::isnan(values[i])) throw NumericalError("evaluate_batch: value is NaN");
+    });
+  }
+
   static mfal_status set_pending(mfal_acquisition *a, const double *xs, size_t dim, const uint32_t *levels,
                                  size_t n) {
     if (!a || (n > 0 && (!xs || !levels))) return MFAL_ERR_INVALID_ARGUMENT;
@@ -105,6 +132,7 @@ struct AcquisitionAdapter {
                                           &describe,
                                           &prepare,
                                           &evaluate,
+                                          &evaluate_batch,
                                           &set_pending};
     return &t;
   }
