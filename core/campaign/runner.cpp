@@ -203,8 +203,7 @@ void run_jobs(const std::vector<Job> &jobs, const plugin::Registry &registry, co
       }
     }
   };
-  const int parallel = options.evaluators ? 1 : std::max(1, options.jobs);  // one run at a time per evaluator
-  const size_t n = std::max<size_t>(1, std::min<size_t>(static_cast<size_t>(parallel), jobs.size()));
+  const size_t n = std::max<size_t>(1, std::min<size_t>(static_cast<size_t>(std::max(1, options.jobs)), jobs.size()));
   std::vector<std::thread> threads;
   for (size_t t = 1; t < n; ++t) threads.emplace_back(worker);
   worker();

@@ -24,8 +24,9 @@ struct RunOptions {
   // processes (threads, one System each, with isolation "in-process").
   int workers = 1;
   // When set, every run's evaluations go to the evaluator this makes (by the
-  // campaign's position in the suite) instead of this process's, and the
-  // runs go one after the other (MPI ranks: evaluation/mpi_ranks.hpp).
+  // campaign's position in the suite) instead of this process's; it must be
+  // safe to call from `jobs` run threads at once (MPI ranks:
+  // evaluation/mpi_ranks.hpp).
   std::function<std::unique_ptr<evaluation::Evaluator>(size_t campaign_index)> evaluators;
 };
 

@@ -13,6 +13,7 @@
 #include "common/errors.hpp"
 #include "plugin/registry.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -31,6 +32,7 @@ struct RunArgs {
   std::string path, out;
   bool resume = false, quiet = false;
   int jobs = 1, workers = 1;
+  double rank_timeout = 10.0;  // MPI: seconds of silence after which a busy rank is taken for dead
 };
 
 // Whether an MPI launcher started this process as one of several ranks (read
@@ -59,20 +61,22 @@ int run_command(const RunArgs &a) {
   namespace mpi = evaluation::mpi;
   std::optional<mpi::Session> session;
   // Rank 0 stops the other ranks however it leaves (so mpirun never hangs).
-  struct StopWorkers {
-    const mpi::Session *session = nullptr;
-    ~StopWorkers() {
-      if (session) mpi::stop_workers(*session);
+  struct StopRanks {
+    std::optional<mpi::RankPool> pool;
+    ~StopRanks() {
+      if (pool) pool->stop();
     }
-  } stop;
+  } ranks;
   if (launched_with_several_ranks()) {
     session.emplace();
     if (session->rank() != 0) {
-      mpi::serve(campaigns, registry);
+      mpi::serve(*session, campaigns, registry);
       return 0;
     }
-    stop.session = &*session;
-    options.evaluators = [&](size_t campaign) { return std::make_unique<mpi::RankEvaluator>(*session, campaign); };
+    ranks.pool.emplace(*session, a.rank_timeout);
+    // Enough runs at once to keep every rank busy even with q = 1.
+    options.jobs = std::max(options.jobs, static_cast<int>(ranks.pool->ranks()));
+    options.evaluators = [&](size_t campaign) { return ranks.pool->evaluator(campaign); };
   }
 #else
   if (launched_with_several_ranks())
@@ -110,6 +114,9 @@ void register_run_command(CLI::App &app, Action &run) {
   cmd->add_option("--jobs,-j", args->jobs, "Runs (method × seed) executed in parallel");
   cmd->add_option("--workers,-w", args->workers,
                   "Evaluations of one run in parallel (at most the method's batch q; the results depend on q only)");
+  cmd->add_option("--rank-timeout", args->rank_timeout,
+                  "Under MPI: seconds a busy rank may stay silent before it is taken for dead and its evaluations "
+                  "run again on another rank (default 10)");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress on stderr");
   cmd->callback([&run, args] { run = [args] { return run_command(*args); }; });
 }
