@@ -26,3 +26,4 @@ add_library(mfal_campaign STATIC
 target_link_libraries(mfal_campaign PUBLIC mfal_campaign_system mfal_evaluation mfal_common mfal_config mfal_plugin_host mfal_model mfal_acquisition_opt)
 find_package(Threads REQUIRED)
 target_link_libraries(mfal_campaign PRIVATE Threads::Threads)
+

@@ -13,6 +13,7 @@
 #include "common/errors.hpp"
 #include "campaign/folder_lock.hpp"
 #include "evaluation/make_evaluator.hpp"
+#include "evaluation/thread_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -41,6 +42,7 @@ struct Job {
   uint64_t seed;
   std::filesystem::path out;  // the campaign's output folder
   RunRecord *record;
+  size_t campaign_index;      // in the suite
 };
 
 SystemInfo system_info(const System &system) {
@@ -75,6 +77,20 @@ std::string failure_line(const std::string &label, uint64_t run_seed, const Eval
   return os.str();
 }
 
+// The evaluator of a run without MPI, with `workers` evaluations at once
+// (at most q: more would idle): worker processes forked from `system` (the
+// default isolation), or with isolation "in-process" this process, on one
+// thread (and System) per worker when there are several.
+std::unique_ptr<evaluation::Evaluator> local_evaluator(const Campaign &c, const plugin::Registry &registry,
+                                                       System &system, int workers, int batch) {
+  const size_t n = static_cast<size_t>(std::clamp(workers, 1, batch));
+  if (c.evaluation.isolation != Isolation::in_process || n == 1) return evaluation::make_evaluator(c.evaluation, system, n);
+  std::vector<std::unique_ptr<System>> systems;
+  std::lock_guard<std::mutex> lock(registry_mutex);
+  while (systems.size() < n) systems.push_back(std::make_unique<System>(c, registry));
+  return std::make_unique<evaluation::ThreadPoolEvaluator>(std::move(systems));
+}
+
 void run_job(const Job &job, const plugin::Registry &registry, const RunOptions &options, Progress &progress) {
   const Campaign &c = *job.campaign;
   const MethodSpec &m = *job.method;
@@ -90,7 +106,10 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
 
   const std::filesystem::path file = run_dir(job.out, m.label, job.seed) / "journal.jsonl";
   const json header{{"hash", run_hash(c, m, job.seed)}, {"seed", job.seed}, {"campaign", c.name}, {"method", to_json(m)}};
-  const auto writer = open_run_journal(file, header, options.resume, engine);
+  JournalRest rest;
+  const auto writer = open_run_journal(file, header, options.resume, engine, &rest);
+  std::map<size_t, Evaluation> &recorded = rest.recorded;
+  const std::map<size_t, Request> &requested = rest.requested;
 
   const uint32_t top = system->top_level();
   ProgressUpdate u;
@@ -107,18 +126,57 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     }
   };
   for (const auto &e : engine.evaluations()) account(e);
-  const std::unique_ptr<evaluation::Evaluator> evaluator = evaluation::make_evaluator(c.evaluation, *system);
-  while (auto req = engine.ask()) {
-    const EvalResult r = evaluation::evaluate(*evaluator, {engine.evaluations().size(), req->x, req->level, req->seed});
-    engine.tell(*req, r);
-    const Evaluation &e = engine.evaluations().back();
-    writer->append(e);
-    if (r.failure) progress.note(failure_line(m.label, job.seed, e, system->space()));
+  const Space space = system->space();
+  auto told = [&](const Evaluation &e) {
+    engine.tell(e.request, e.result);
+    if (e.result.failure) progress.note(failure_line(m.label, job.seed, e, space));
     account(e);
-    u.phase = req->phase;
-    u.iteration = req->iteration;
-    u.level = req->level;
+    u.phase = e.request.phase;
+    u.iteration = e.request.iteration;
+    u.level = e.request.level;
     progress.update(u);
+  };
+  const auto evaluator = options.evaluators ? options.evaluators(job.campaign_index)
+                                             : local_evaluator(c, registry, *system, options.workers, m.batch);
+  std::map<uint64_t, Request> in_flight;  // by ticket: the request's index
+  // Request lines only when several evaluations can be in flight: with one
+  // at a time no result can follow a missing one, so a sequential journal
+  // stays what it was before batches (evaluation lines only).
+  const bool concurrent = std::min<size_t>(static_cast<size_t>(m.batch), evaluator->capacity()) > 1;
+  for (;;) {
+    bool replayed = false;
+    for (const Request &r : engine.ask(evaluator->capacity() - evaluator->in_flight())) {
+      auto expect_same = [&](const Request &was) {
+        if (was.x != r.x || was.level != r.level || was.seed != r.seed || was.phase != r.phase)
+          throw InputError(file.string() + ": request " + std::to_string(r.index) +
+                           " is not what this run asks for at that point (was the journal edited?)");
+      };
+      const auto it = recorded.find(r.index);
+      if (it == recorded.end()) {
+        // Not recorded yet; if in flight when the journal stopped, run again
+        // under its request line (never written twice).
+        if (const auto was = requested.find(r.index); was != requested.end())
+          expect_same(was->second);
+        else if (concurrent)
+          writer->append(r);
+        evaluator->submit({r.index, r.x, r.level, r.seed});
+        in_flight.emplace(r.index, r);
+        continue;
+      }
+      expect_same(it->second.request);
+      told(it->second);
+      recorded.erase(it);
+      replayed = true;
+    }
+    if (replayed) continue;
+    if (engine.outstanding() == 0) break;  // nothing asked, nothing in flight: complete
+    evaluation::Outcome o = evaluator->wait_any();
+    const auto it = in_flight.find(o.ticket);
+    if (it == in_flight.end()) throw RuntimeError("evaluator: an outcome for ticket " + std::to_string(o.ticket) + ", which is not in flight");
+    const Evaluation e{o.ticket, it->second, std::move(o.result)};
+    in_flight.erase(it);
+    writer->append(e);
+    told(e);
   }
   u.finished = true;
   progress.update(u);
@@ -237,10 +295,11 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
     runs += prepared[i].record.runs.size();
   }
   std::vector<Job> jobs;
-  for (auto &p : prepared) {
+  for (size_t i = 0; i < prepared.size(); ++i) {
+    Prepared &p = prepared[i];
     size_t k = 0;
     for (const auto &m : p.campaign->methods)
-      for (uint64_t seed : p.campaign->seeds) jobs.push_back({p.campaign, &m, seed, p.out, &p.record.runs[k++]});
+      for (uint64_t seed : p.campaign->seeds) jobs.push_back({p.campaign, &m, seed, p.out, &p.record.runs[k++], i});
   }
   Progress progress(runs, total, options.quiet);
   run_jobs(jobs, registry, options, progress);

@@ -4,10 +4,13 @@
 #pragma once
 
 #include "campaign/campaign.hpp"
+#include "evaluation/evaluator.hpp"
 #include "campaign/results.hpp"
 #include "plugin/registry.hpp"
 
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +20,14 @@ struct RunOptions {
   bool resume = false;  // continue the journals in `out`
   int jobs = 1;         // runs in parallel (threads, one System each)
   bool quiet = false;   // no progress on stderr
+  // Evaluations of one run in parallel, at most the method's batch: worker
+  // processes (threads, one System each, with isolation "in-process").
+  int workers = 1;
+  // When set, every run's evaluations go to the evaluator this makes (by the
+  // campaign's position in the suite) instead of this process's; it must be
+  // safe to call from `jobs` run threads at once (MPI ranks:
+  // evaluation/mpi_ranks.hpp).
+  std::function<std::unique_ptr<evaluation::Evaluator>(size_t campaign_index)> evaluators;
 };
 
 // Runs (or resumes) every run of `campaign` into `out` and writes the

@@ -3,7 +3,23 @@
 add_library(mfal_evaluation STATIC
   evaluator.cpp
   in_process.cpp
+  thread_pool.cpp
   worker_protocol.cpp
   worker_pool.cpp
   make_evaluator.cpp)
 target_link_libraries(mfal_evaluation PUBLIC mfal_campaign_system)
+find_package(Threads REQUIRED)
+target_link_libraries(mfal_evaluation PRIVATE Threads::Threads)
+
+# Evaluations on MPI ranks: optional, the rest of the build is the same
+# without MPI. Serialises tasks and outcomes as journal lines, so it builds
+# on the campaign library.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_library(mfal_evaluation_mpi STATIC mpi_ranks.cpp)
+  target_link_libraries(mfal_evaluation_mpi PUBLIC mfal_campaign MPI::MPI_CXX)
+  target_compile_definitions(mfal_evaluation_mpi INTERFACE MFAL_HAVE_MPI)
+  message(STATUS "mfal: MPI found: mpirun -n K mfal run spreads evaluations over the ranks")
+else()
+  message(STATUS "mfal: MPI not found: no MPI evaluator")
+endif()

@@ -321,6 +321,7 @@ AcquisitionInstance::AcquisitionInstance(std::shared_ptr<Library> library, nlohm
   invoke(manifest(), handle_, "describe", [&](auto *a, auto *q) { return a->describe(q, &info); });
   flags_ = info.flags;
   has_batch_ = api->struct_size >= MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate_batch) && api->evaluate_batch;
+  has_pending_ = api->struct_size >= MFAL_STRUCT_SIZE(mfal_acquisition_v1, set_pending) && api->set_pending;
 }
 
 AcquisitionInstance::~AcquisitionInstance() = default;
@@ -350,6 +351,11 @@ size_t first_non_finite(const double *v, size_t n, size_t count) {
 }
 
 }  // namespace
+
+void AcquisitionInstance::set_pending(const double *xs, size_t dim, const uint32_t *levels, size_t n) {
+  if (!has_pending_) return;
+  invoke(manifest(), handle_, "set_pending", [&](auto *a, auto *q) { return a->set_pending(q, xs, dim, levels, n); });
+}
 
 double AcquisitionInstance::evaluate(const double *x, size_t dim, uint32_t level, double *gradient) {
   double value = 0.0;

@@ -8,13 +8,17 @@
 //
 // Config: {"problem": "forrester" | "currin" | "park" | "borehole" |
 // "hartmann3" | "four-branch" | "multimodal", "level": "low" | "medium" |
-// "high"} (medium only for hartmann3).
+// "high"} (medium only for hartmann3), and optionally "delay_ms": wall time
+// each reset sleeps, to stand in for a slow simulator (scaling measurements,
+// tests of evaluation workers).
 #include "functions.hpp"
 
 #include <mfal/plugin.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -34,6 +38,9 @@ class BenchmarkSimulator : public mfal::sdk::Simulator {
       throw mfal::sdk::InvalidArgument("config: /level '" + level + "' is not a level of '" + problem_->name + "'");
     level_ = static_cast<std::size_t>(it - problem_->levels.begin());
     x_.assign(problem_->param_names.size(), 0.0);
+    const double delay = config.value("delay_ms", 0.0);
+    if (!(delay >= 0.0 && delay <= 3.6e6)) throw mfal::sdk::InvalidArgument("config: /delay_ms must be in [0, 3600000]");
+    delay_ = std::chrono::duration<double, std::milli>(delay);
   }
 
   mfal::sdk::SimulatorDescription describe() const override {
@@ -53,6 +60,7 @@ class BenchmarkSimulator : public mfal::sdk::Simulator {
   }
 
   void reset(const double *params, uint64_t /*seed*/, double *obs) override {
+    if (delay_.count() > 0.0) std::this_thread::sleep_for(delay_);
     std::copy(params, params + x_.size(), x_.begin());
     y_ = problem_->evaluate(level_, x_.data());
     if (!std::isfinite(y_)) throw mfal::sdk::NumericalError("the function value is not finite at these parameters");
@@ -77,6 +85,7 @@ class BenchmarkSimulator : public mfal::sdk::Simulator {
   std::size_t level_ = 0;
   std::vector<double> x_;
   double y_ = 0.0;
+  std::chrono::duration<double, std::milli> delay_{0.0};
 };
 
 }  // namespace mfal::plugins::benchmarks

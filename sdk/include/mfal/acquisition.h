@@ -38,7 +38,7 @@ typedef struct mfal_acquisition_info {
 } mfal_acquisition_info;
 
 typedef struct mfal_acquisition_v1 {
-  size_t struct_size; /* MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate) for 1.0, .. evaluate_batch) since 1.2 */
+  size_t struct_size; /* MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate) for 1.0, .. evaluate_batch) since 1.2, .. set_pending) since 1.3 */
 
   /* Creates an instance from info->config_json. On failure *out stays NULL
      and the reason goes to info->error_buffer. [thread-safe] */
@@ -84,6 +84,27 @@ typedef struct mfal_acquisition_v1 {
      [instance-thread] */
   mfal_status (*evaluate_batch)(mfal_acquisition *acq, const double *xs, size_t n, size_t dim,
                                 const uint32_t *levels, double *out_values, double *out_gradients);
+
+  /* --- since 1.3 (present when struct_size >= MFAL_STRUCT_SIZE(
+     mfal_acquisition_v1, set_pending); may be NULL) --- */
+
+  /* Batch proposals. When NULL or absent, the acquisition sees pending
+     points only through the model (below).
+
+     Called before every prepare with the n points (xs: n x dim, row-major;
+     levels: n) that have been proposed but not yet observed: the other
+     members of the batch and the evaluations still running. n = 0 when
+     there are none. The arrays are borrowed for the call; copy them.
+     The model handed to the following prepare already holds these points
+     as its LAST n observations, with the kriging believer's value (the
+     posterior mean given the real observations), so an acquisition that
+     does nothing here still avoids them (their variance has collapsed); one
+     with its own batch rule (local penalisation, q-EI, ...) can use the list
+     to tell them from real observations.
+     Errors: MFAL_ERR_INVALID_ARGUMENT for a wrong dimension or level.
+     [instance-thread] */
+  mfal_status (*set_pending)(mfal_acquisition *acq, const double *xs, size_t dim, const uint32_t *levels,
+                             size_t n);
 } mfal_acquisition_v1;
 
 #ifdef __cplusplus

@@ -21,7 +21,7 @@ int main(void) {
   CHECK(MFAL_STRUCT_SIZE(mfal_step_result, truncated) == offsetof(mfal_step_result, truncated) + sizeof(int32_t));
   CHECK(MFAL_STRUCT_SIZE(mfal_simulator_v1, signals) == sizeof(mfal_simulator_v1));
   CHECK(MFAL_STRUCT_SIZE(mfal_model_api, cross_covariance_batch) == sizeof(mfal_model_api));
-  CHECK(MFAL_STRUCT_SIZE(mfal_acquisition_v1, evaluate_batch) == sizeof(mfal_acquisition_v1));
+  CHECK(MFAL_STRUCT_SIZE(mfal_acquisition_v1, set_pending) == sizeof(mfal_acquisition_v1));
   CHECK(strcmp(mfal_status_text(MFAL_OK), "ok") == 0);
   CHECK(strcmp(mfal_status_text(MFAL_ERR_NUMERICAL), "numerical failure") == 0);
   CHECK(strcmp(mfal_status_text(12345), "unknown status") == 0);
