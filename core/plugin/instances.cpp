@@ -219,6 +219,10 @@ ControllerInstance::ControllerInstance(std::shared_ptr<Library> library, nlohman
       action_dim_(layout.action_dim),
       discrete_(layout.action_type == MFAL_ACTION_DISCRETE),
       num_actions_(layout.num_actions) {
+  if (!discrete_ && layout.action_lower && layout.action_upper) {
+    action_lower_.assign(layout.action_lower, layout.action_lower + action_dim_);
+    action_upper_.assign(layout.action_upper, layout.action_upper + action_dim_);
+  }
   const auto *api = static_cast<const mfal_controller_v1 *>(
       origin_.library->interface(MFAL_CONTROLLER_INTERFACE_V1, MFAL_STRUCT_SIZE(mfal_controller_v1, act)));
   CreateCall create(manifest(), origin_.config);
@@ -237,10 +241,18 @@ void ControllerInstance::reset(uint64_t seed) {
 void ControllerInstance::act(const double *obs, double *action) {
   invoke(manifest(), handle_, "act", [&](auto *a, auto *c) { return a->act(c, obs, obs_dim_, action, action_dim_); });
   require_finite(manifest(), "act", "action", action, action_dim_);
+  // The layout's bounds are the contract (mfal/layout.h): an action outside
+  // them fails here, by any margin, and never reaches the simulator.
   if (discrete_ && (action[0] != std::floor(action[0]) || action[0] < 0 || action[0] >= double(num_actions_)))
-    throw PluginError(prefix(manifest()) + ": act: discrete action " + std::to_string(action[0]) +
+    throw PluginError(prefix(manifest()) + ": act: discrete action " + json(action[0]).dump() +
                           " is not an index in [0, " + std::to_string(num_actions_) + ")",
-                      MFAL_ERR_NUMERICAL);
+                      MFAL_ERR_INTERNAL);
+  for (size_t i = 0; i < action_lower_.size(); ++i)
+    if (action[i] < action_lower_[i] || action[i] > action_upper_[i])
+      throw PluginError(prefix(manifest()) + ": act: action [" + std::to_string(i) + "] = " + json(action[i]).dump() +
+                            " is outside the simulator's bounds [" + json(action_lower_[i]).dump() + ", " +
+                            json(action_upper_[i]).dump() + "]",
+                        MFAL_ERR_INTERNAL);
 }
 
 // ------------------------------------------------------------ specification

@@ -130,7 +130,10 @@ class ControllerInstance {
 
   const Manifest &manifest() const { return origin_.manifest(); }
   void reset(uint64_t seed);
-  // obs: obs_dim values; action: action_dim slots.
+  // obs: obs_dim values; action: action_dim slots. An action outside the
+  // layout's action space (a continuous value outside its bounds, a
+  // discrete one that is not an index) is a PluginError (MFAL_ERR_INTERNAL):
+  // the controller broke its contract.
   void act(const double *obs, double *action);
 
  private:
@@ -139,6 +142,7 @@ class ControllerInstance {
   size_t obs_dim_ = 0, action_dim_ = 0;
   bool discrete_ = false;
   int64_t num_actions_ = 0;
+  std::vector<double> action_lower_, action_upper_;  // continuous only
 };
 
 class SpecificationInstance {

@@ -182,6 +182,29 @@ TEST_F(Instances, ControllerRefusesALayoutItCannotServe) {
                      "got 2 observations and 1 discrete action values");
 }
 
+// The simulator's action bounds are checked on every action, at the bound
+// itself and one ulp past it; nothing is clipped.
+TEST_F(Instances, ContinuousActionOutsideTheSimulatorsBoundsIsAnError) {
+  auto sim = registry_.create_simulator("fx-integrator");  // action bounds [-1, 1]
+  auto ctrl = registry_.create_controller("fx-proportional", sim.layout(), {{"clamp", false}, {"gain", 1.0}});
+  double action = 0.0;
+  for (const double obs : {-1.0, 1.0, 0.25}) {  // u = -obs: on the bounds and inside
+    ctrl.act(&obs, &action);
+    EXPECT_EQ(action, -obs);
+  }
+  for (const double obs : {std::nextafter(1.0, 2.0), -std::nextafter(1.0, 2.0), 3.0}) {
+    try {
+      ctrl.act(&obs, &action);
+      FAIL() << "action " << -obs << " accepted";
+    } catch (const PluginError &e) {
+      EXPECT_EQ(e.status, MFAL_ERR_INTERNAL);
+      EXPECT_CONTAINS(e.what(), "plugin 'fx-proportional' (");
+      EXPECT_CONTAINS(e.what(), "act: action [0] = " + nlohmann::json(-obs).dump() +
+                                    " is outside the simulator's bounds [-1.0, 1.0]");
+    }
+  }
+}
+
 TEST_F(Instances, CreateFailureShowsThePluginsMessage) {
   const std::string m = error_of<InputError>([&] { registry_.create_simulator("fx-bad-config"); });
   EXPECT_CONTAINS(m, "plugin 'fx-bad-config' (");

@@ -44,7 +44,9 @@ typedef struct mfal_controller_v1 {
   mfal_status (*reset)(mfal_controller *ctrl, uint64_t seed);
 
   /* Computes the action for `obs` (obs_dim values) into out_action
-     (action_dim values). Errors: MFAL_ERR_INVALID_ARGUMENT for wrong sizes;
+     (action_dim values), inside the layout's action space (the host fails
+     the evaluation otherwise, see layout.h). Errors:
+     MFAL_ERR_INVALID_ARGUMENT for wrong sizes;
      MFAL_ERR_NUMERICAL for a non-finite observation. [instance-thread] */
   mfal_status (*act)(mfal_controller *ctrl, const double *obs, size_t obs_dim,
                      double *out_action, size_t action_dim);

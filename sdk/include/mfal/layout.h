@@ -15,7 +15,12 @@ typedef enum mfal_action_type {
   /* One action value that is an integer index in [0, num_actions),
      passed as a double (action_dim == 1). */
   MFAL_ACTION_DISCRETE = 0,
-  /* action_dim real values within [action_lower, action_upper]. */
+  /* action_dim real values within [action_lower, action_upper]. The host
+     checks every action a controller returns against the simulator's
+     layout and never clips: a value outside the bounds (by any margin) or a
+     discrete value that is not an index fails that evaluation (reason
+     plugin-error) and never reaches the simulator. A controller whose
+     output can leave the bounds clamps it itself. */
   MFAL_ACTION_CONTINUOUS = 1
 } mfal_action_type;
 
