@@ -190,6 +190,7 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
   if (doc.contains("evaluation")) {
     const json &ev = doc.at("evaluation");
     if (ev.value("isolation", std::string("process")) == "in-process") c.evaluation.isolation = Isolation::in_process;
+    c.evaluation.isolation_given = ev.contains("isolation");
     if (ev.contains("timeout") && !ev.at("timeout").is_null()) {
       c.evaluation.timeout = ev.at("timeout").get<double>();
       if (c.evaluation.isolation == Isolation::in_process)

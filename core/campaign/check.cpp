@@ -1,11 +1,33 @@
 #include "campaign/check.hpp"
 
 #include "campaign/model_step.hpp"
+#include "common/errors.hpp"
 
 namespace mfal::campaign {
 
+namespace {
+
+// Worker processes are forks of mfal: a plugin that says it cannot run in
+// one (fork_safe false) makes the campaign evaluate in process, so neither
+// an explicit isolation "process" nor a timeout can be honoured.
+void check_isolation(const Campaign &c, const System &system) {
+  const auto unsafe = system.fork_unsafe_plugins();
+  if (unsafe.empty() || c.evaluation.isolation != Isolation::process) return;
+  const std::string file = c.file.empty() ? std::string("campaign") : c.file.string();
+  const std::string why = "plugin " + unsafe.front() +
+                          " cannot run in a forked worker process (its manifest says \"fork_safe\": false), so "
+                          "evaluations run in this process";
+  if (c.evaluation.isolation_given)
+    throw InputError(file + ": /evaluation/isolation: " + why + "; write \"in-process\" (or leave it out)");
+  if (c.evaluation.timeout)
+    throw InputError(file + ": /evaluation/timeout: " + why + ", where an evaluation cannot be stopped; remove the timeout");
+}
+
+}  // namespace
+
 System check_campaign(const Campaign &c, const plugin::Registry &registry) {
   System system(c, registry);
+  check_isolation(c, system);
   for (const MethodSpec &m : c.methods)
     if (m.name != "random") make_proposer(c, m, system, registry, c.seeds.front());
   return system;

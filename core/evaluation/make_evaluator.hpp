@@ -1,5 +1,6 @@
 // The evaluator a campaign asks for (campaign key "evaluation"): worker
-// processes by default, this process on request.
+// processes by default, this process on request or when a plugin of the
+// system is not fork-safe (its manifest's fork_safe false).
 #pragma once
 
 #include "campaign/campaign.hpp"

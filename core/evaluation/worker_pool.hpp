@@ -13,8 +13,10 @@
 // plugin.
 //
 // Caveats of fork without exec: a plugin that starts threads while being
-// created (an interpreter, a thread pool) has no threads in the workers; use
-// isolation "in-process" for such a plugin. Workers get SIGKILL when the
+// created (an interpreter, a thread pool) has no threads in the workers.
+// Such a plugin says so in its manifest ("fork_safe": false, as the Python
+// bridges do); make_evaluator then never builds a pool for its system and
+// check_campaign refuses isolation "process" or a timeout for it. Workers get SIGKILL when the
 // thread that started them ends (PR_SET_PDEATHSIG), so keep a pool on one
 // thread; the pool kills its workers when destroyed.
 #pragma once

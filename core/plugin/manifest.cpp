@@ -24,6 +24,7 @@ Manifest load_manifest(const std::filesystem::path &file) {
   if (auto f = j.find("fidelity"); f != j.end()) m.fidelity = static_cast<int>(f->get<double>());
   if (auto c = j.find("cost"); c != j.end()) m.cost = c->get<double>();
   if (auto p = j.find("config_paths"); p != j.end()) m.config_paths = p->get<std::vector<std::string>>();
+  m.fork_safe = j.value("fork_safe", true);
   return m;
 }
 

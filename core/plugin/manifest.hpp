@@ -29,6 +29,9 @@ struct Manifest {
   std::optional<int> fidelity;    // simulators: larger = more accurate
   std::optional<double> cost;     // simulators: cost of one evaluation
   std::vector<std::string> config_paths;  // config keys holding file paths
+  // false: the plugin cannot run in a forked worker process (threads or an
+  // interpreter started at create); its campaigns evaluate in process.
+  bool fork_safe = true;
 
   // "id (path)" for messages.
   std::string where() const { return "'" + id + "' (" + path.string() + ")"; }

@@ -3,14 +3,22 @@
 #include <mfal/cpp/errors.hpp>
 
 #include <dlfcn.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <mutex>
 
 namespace mfal::plugins::python_bridge {
 
+namespace {
+// The process whose interpreter the instances use (set once; a fork copies it).
+std::atomic<pid_t> interpreter_process{0};
+}  // namespace
+
 void ensure_interpreter() {
   static std::once_flag once;
   std::call_once(once, [] {
+    interpreter_process = ::getpid();
     if (Py_IsInitialized()) return;  // inside a Python process: use its interpreter
     Dl_info info{};
     if (dladdr(reinterpret_cast<void *>(&Py_InitializeEx), &info) && info.dli_fname)
@@ -18,6 +26,15 @@ void ensure_interpreter() {
     Py_InitializeEx(0);  // 0: leave signal handling (Ctrl-C) to the host
     PyEval_SaveThread();  // release the GIL; calls take it when they need it
   });
+}
+
+void require_interpreter_process() {
+  if (::getpid() == interpreter_process.load()) return;
+  throw sdk::Error(MFAL_ERR_STATE,
+                   "this Python instance was created in another process (a forked evaluation worker): a fork does not "
+                   "carry a Python interpreter safely, so the Python bridges run in process; give the manifest "
+                   "\"fork_safe\": false (then mfal evaluates in process) or set the campaign's evaluation.isolation "
+                   "to \"in-process\"");
 }
 
 void add_to_sys_path(const std::vector<std::string> &folders, const std::string &resource_dir) {

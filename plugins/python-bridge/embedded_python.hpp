@@ -26,6 +26,12 @@ namespace py = pybind11;
 // Starts the interpreter once (no-op when one runs already). Thread-safe.
 void ensure_interpreter();
 
+// Throws sdk::Error (MFAL_ERR_STATE) when called in a process other than the
+// one that started the interpreter (a fork of it, where taking the GIL could
+// hang forever): the bridges' manifests say "fork_safe": false, and this
+// catches a manifest that does not.
+void require_interpreter_process();
+
 // Prepends each folder (relative to resource_dir unless absolute) to
 // sys.path, once. Call with the GIL held.
 void add_to_sys_path(const std::vector<std::string> &folders, const std::string &resource_dir);
@@ -52,6 +58,7 @@ std::string traceback_text(const py::error_already_set &e);
 
 template <class Body>
 auto with_python(const std::string &what, mfal_status status, Body &&body) -> decltype(body()) {
+  require_interpreter_process();  // before the GIL: in a fork, taking it may never return
   py::gil_scoped_acquire gil;
   try {
     return body();

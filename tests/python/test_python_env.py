@@ -7,9 +7,10 @@ campaign carry on."""
 
 import json
 import os
+import shutil
 
 import mfal
-from support import PLUGIN_DIR, ScratchTest, env_with_plugins, mfal as mfal_cli, read_journal
+from support import PLUGIN_DIR, SOURCE_DIR, ScratchTest, env_with_plugins, mfal as mfal_cli, read_journal
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PARAMS = [
@@ -33,6 +34,7 @@ def flaky_manifest(folder):
     doc = {"id": "flaky", "kind": "simulator", "plugin": "python-env",
            "library": os.path.join(PLUGIN_DIR, "python-env", "libmfal_python-env.so"),
            "abi": {"major": 1, "minor": 0}, "description": "test env that raises in step", "fidelity": 0, "cost": 1,
+           "fork_safe": False,
            "config": {"env": "flaky_env:FlakyEnv", "python_path": [os.path.join(HERE, "envs")],
                       "params": [{"name": "start", "lower": 0.0, "upper": 1.0, "set": "option"},
                                  {"name": "fail", "lower": 0.0, "upper": 1.0}],
@@ -147,3 +149,57 @@ class PythonExceptionTest(ScratchTest):
             self.assertIn("Traceback", e["failure"]["message"])
         for e in ok:
             self.assertAlmostEqual(e["robustness"], 0.5 - (e["x"][0] + 0.6), delta=1e-12)
+
+
+class ForkSafetyTest(ScratchTest):
+    """The Python bridges never run in a forked worker: their manifests say
+    "fork_safe": false (mfal then evaluates in process and refuses an
+    explicit isolation "process"), and a manifest written without the key
+    fails each evaluation with a message instead of touching the interpreter
+    in the fork."""
+
+    def campaign(self, level, evaluation=None):
+        doc = {"name": "fork", "system": {"levels": [level], "controller": "policy-cartpole",
+                                          "specification": "spec-cartpole"},
+               "method": {"name": "random"}, "initial": {"points": [2]}, "budget": {"iterations": 1}}
+        if evaluation is not None:
+            doc["evaluation"] = evaluation
+        return self.write_json("%s.json" % level, doc)
+
+    def unmarked_manifest(self):
+        with open(os.path.join(SOURCE_DIR, "plugins", "simulators", "python-env", "python-cartpole.plugin.json")) as f:
+            doc = json.load(f)
+        del doc["fork_safe"]
+        doc["id"] = "python-cartpole-unmarked"
+        doc["library"] = os.path.join(PLUGIN_DIR, "python-env", "libmfal_python-env.so")
+        doc["config"]["python_path"] = [os.path.join(SOURCE_DIR, "plugins", "simulators", "python-env", "envs")]
+        os.makedirs(self.path("plugins"), exist_ok=True)
+        self.write_json(os.path.join("plugins", "unmarked.plugin.json"), doc)
+        return env_with_plugins(self.path("plugins"))
+
+    def evaluations(self, campaign, env=None):
+        mfal_cli("run", campaign, "--out", self.path("out"), "--quiet", env=env)
+        _, evaluations = read_journal(self.path("out", "runs", "random", "seed-0", "journal.jsonl"))
+        shutil.rmtree(self.path("out"))
+        return evaluations
+
+    def test_marked_bridge_runs_in_process(self):
+        evaluations = self.evaluations(self.campaign("python-cartpole"))
+        self.assertEqual(len(evaluations), 3)
+        self.assertTrue(all(e["status"] == "ok" for e in evaluations))
+        for evaluation in ({"isolation": "process"}, {"timeout": 10}):
+            p = mfal_cli("validate", self.campaign("python-cartpole", evaluation), check=False)
+            self.assertEqual(p.returncode, 2, p.stderr)
+            pointer = "/evaluation/isolation" if "isolation" in evaluation else "/evaluation/timeout"
+            self.assertIn(pointer + ": plugin 'python-cartpole' (", p.stderr)
+
+    def test_unmarked_manifest_fails_in_a_forked_worker(self):
+        env = self.unmarked_manifest()
+        forked = self.evaluations(self.campaign("python-cartpole-unmarked"), env)
+        self.assertEqual(len(forked), 3)
+        for e in forked:
+            self.assertEqual(e["status"], "failed")
+            self.assertEqual(e["failure"]["reason"], "plugin-error")
+            self.assertIn("created in another process (a forked evaluation worker)", e["failure"]["message"])
+        in_process = self.evaluations(self.campaign("python-cartpole-unmarked", {"isolation": "in-process"}), env)
+        self.assertTrue(all(e["status"] == "ok" for e in in_process))
