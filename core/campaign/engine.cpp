@@ -52,6 +52,15 @@ std::vector<std::vector<double>> design_points(size_t n, const EngineConfig &cfg
   return pts;
 }
 
+// The random method's point of a search iteration: uniform in the box,
+// drawn from the iteration's own stream.
+std::vector<double> uniform_point(const EngineConfig &cfg, int iteration) {
+  std::mt19937_64 gen(derive_seed(cfg.seed, Stream::Random, static_cast<uint64_t>(iteration)));
+  std::vector<double> x;
+  for (size_t k = 0; k < cfg.lower.size(); ++k) x.push_back(cfg.lower[k] + unit_double(gen()) * (cfg.upper[k] - cfg.lower[k]));
+  return x;
+}
+
 }  // namespace
 
 std::vector<std::pair<uint32_t, std::vector<double>>> initial_design(const EngineConfig &cfg) {
@@ -196,18 +205,25 @@ std::optional<Request> Engine::ask() {
       r.iteration = iteration;
       r.seed = derive_seed(config_.seed, Stream::Evaluation, index);
       if (config_.method == "random") {
-        const uint64_t s = derive_seed(config_.seed, Stream::Random, static_cast<uint64_t>(iteration));
-        std::mt19937_64 gen(s);
         r.level = config_.top_level();
-        for (size_t k = 0; k < config_.lower.size(); ++k)
-          r.x.push_back(config_.lower[k] + unit_double(gen()) * (config_.upper[k] - config_.lower[k]));
+        r.x = uniform_point(config_, iteration);
       } else {
-        const Proposal p = proposer_->propose(observations(), iteration,
-                                              derive_seed(config_.seed, Stream::Acquisition, static_cast<uint64_t>(iteration)));
-        r.x = p.x;
-        r.level = p.level;
-        r.fit_time = p.fit_time;
-        r.acq_time = p.acq_time;
+        try {
+          const Proposal p = proposer_->propose(observations(), iteration,
+                                                derive_seed(config_.seed, Stream::Acquisition, static_cast<uint64_t>(iteration)));
+          r.x = p.x;
+          r.level = p.level;
+          r.fit_time = p.fit_time;
+          r.acq_time = p.acq_time;
+        } catch (const std::exception &e) {
+          // A failed proposal (a fit that breaks down, an acquisition
+          // returning NaN) costs its iteration, never the run: the random
+          // method's point for this iteration is evaluated instead, and the
+          // reason goes to the journal. Deterministic, so a resume repeats it.
+          r.level = config_.top_level();
+          r.x = uniform_point(config_, iteration);
+          r.proposal_failure = e.what();
+        }
       }
       if (affordable(config_.costs.at(r.level), true)) return pending_ = r;
     }

@@ -20,7 +20,10 @@
 // the confirmations of the distinct lower-level counterexamples not yet seen
 // on the top level, most negative first (a counterexample within
 // distinct_tolerance of a point already run on the top level is skipped),
-// at most confirm_limit of them.
+// at most confirm_limit of them. A search iteration whose proposer throws
+// evaluates the random method's point of that iteration instead (on the top
+// level; Request::proposal_failure says why): a failed proposal costs one
+// iteration, never the run.
 #pragma once
 
 #include "campaign/campaign.hpp"

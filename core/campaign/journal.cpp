@@ -33,6 +33,7 @@ json to_json(const Evaluation &e) {
          {"fit_time", q.fit_time},
          {"acq_time", q.acq_time}};
   if (q.confirms) j["confirms"] = *q.confirms;
+  if (!q.proposal_failure.empty()) j["proposal_failure"] = q.proposal_failure;
   if (r.region) j["region"] = *r.region;
   j["status"] = r.ok() ? "ok" : "failed";
   if (r.failure) {
@@ -54,6 +55,7 @@ Evaluation evaluation_from_json(const json &j) {
   if (j.contains("confirms")) q.confirms = j.at("confirms").get<size_t>();
   q.fit_time = j.value("fit_time", 0.0);
   q.acq_time = j.value("acq_time", 0.0);
+  q.proposal_failure = j.value("proposal_failure", std::string());
   EvalResult &r = e.result;
   if (j.value("status", std::string("ok")) == "failed") {
     const json &f = j.at("failure");

@@ -29,6 +29,9 @@ struct Request {
   std::optional<size_t> confirms;  // confirm: index of the evaluation it confirms
   double fit_time = 0.0;  // seconds spent fitting / optimising the acquisition for it
   double acq_time = 0.0;
+  // search: why the proposer failed (empty: it did not); x and level are
+  // then the engine's fallback, a uniform point on the top level.
+  std::string proposal_failure;
 };
 
 // One journal entry: the request and its result.

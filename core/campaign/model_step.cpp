@@ -141,13 +141,8 @@ class BoProposer final : public Proposer {
     o.num_starts = static_cast<size_t>(optimizer_.starts);
     o.max_evaluations = static_cast<size_t>(optimizer_.max_evals);
     o.fallback_kappa = fallback_kappa_;
-    const auto next = [&] {
-      try {
-        return acquisition::next_point(*host->api(), acquisition_, o);
-      } catch (const plugin::PluginError &e) {
-        throw plugin::PluginError("iteration " + std::to_string(iteration) + ": " + e.what(), e.status);
-      }
-    }();
+    // A failure here costs the iteration (the engine names it and falls back).
+    const auto next = acquisition::next_point(*host->api(), acquisition_, o);
     host_ = std::move(host);
     p.acq_time = seconds_since(t_acq);
     p.x = next.x;

@@ -132,7 +132,7 @@ json run_summary(const RunRecord &run, const CampaignRecord &rec) {
   std::vector<double> cost(levels, 0.0);
   std::vector<int> evals(levels, 0), paper_per_level(levels, 0);
   double confirm_cost = 0.0, sim = 0.0, fit = 0.0, acq = 0.0;
-  int confirm_evals = 0, paper = 0, iterations = 0, failed = 0;
+  int confirm_evals = 0, paper = 0, iterations = 0, failed = 0, failed_proposals = 0;
   double min_top = std::numeric_limits<double>::infinity();
   for (const auto &e : run.evaluations) {
     const auto &q = e.request;
@@ -140,6 +140,7 @@ json run_summary(const RunRecord &run, const CampaignRecord &rec) {
     fit += q.fit_time;
     acq += q.acq_time;
     failed += !e.result.ok();
+    failed_proposals += !q.proposal_failure.empty();
     if (q.level == top && e.result.ok()) min_top = std::min(min_top, e.result.robustness);
     if (q.phase == "confirm") {
       confirm_cost += e.result.cost;
@@ -172,6 +173,7 @@ json run_summary(const RunRecord &run, const CampaignRecord &rec) {
           {"cost", total},
           {"confirmation", {{"evaluations", confirm_evals}, {"cost", confirm_cost}}},
           {"failed_evaluations", failed},
+          {"failed_proposals", failed_proposals},
           {"min_top_robustness", std::isfinite(min_top) ? json(min_top) : json()},
           {"efficacy", to_json(run_efficacy(run, rec))},
           {"time", {{"simulation", sim}, {"fitting", fit}, {"acquisition", acq}}}};

@@ -75,6 +75,13 @@ std::string failure_line(const std::string &label, uint64_t run_seed, const Eval
   return os.str();
 }
 
+// "MF-BO seed 3: iteration 4: the proposal failed: ...; ...".
+std::string proposal_failure_line(const std::string &label, uint64_t run_seed, const Request &r) {
+  return label + " seed " + std::to_string(run_seed) + ": iteration " + std::to_string(r.iteration) +
+         ": the proposal failed: " + r.proposal_failure +
+         "; a uniform point on the top level was evaluated instead and the run goes on";
+}
+
 void run_job(const Job &job, const plugin::Registry &registry, const RunOptions &options, Progress &progress) {
   const Campaign &c = *job.campaign;
   const MethodSpec &m = *job.method;
@@ -113,6 +120,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     engine.tell(*req, r);
     const Evaluation &e = engine.evaluations().back();
     writer->append(e);
+    if (!req->proposal_failure.empty()) progress.note(proposal_failure_line(m.label, job.seed, *req));
     if (r.failure) progress.note(failure_line(m.label, job.seed, e, system->space()));
     account(e);
     u.phase = req->phase;

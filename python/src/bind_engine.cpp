@@ -183,6 +183,8 @@ void bind_engine(py::module_ &m) {
       .def_readonly("phase", &Request::phase, "'initial', 'search' or 'confirm'")
       .def_readonly("iteration", &Request::iteration, "search iteration (1-based); 0 in the initial design")
       .def_readonly("confirms", &Request::confirms, "confirm: index of the evaluation it confirms")
+      .def_readonly("proposal_failure", &Request::proposal_failure,
+                    "search: why the proposal failed ('' if it did not); x is then the random method's point")
       .def("__repr__", [](const Request &r) {
         std::string x;
         for (double v : r.x) x += (x.empty() ? "" : ", ") + std::to_string(v);

@@ -6,6 +6,7 @@
 #include "campaign/results.hpp"
 #include "campaign/system.hpp"
 #include "campaign/tree_surrogate.hpp"
+#include "common/errors.hpp"
 #include "helpers.hpp"
 
 #include <gtest/gtest.h>
@@ -89,6 +90,54 @@ EvalResult fake_eval(const Request &r, double cost) { return {r.x[0] - 0.5, {r.x
 std::vector<Evaluation> drive(Engine &e, const EngineConfig &cfg) {
   while (auto r = e.ask()) e.tell(*r, fake_eval(*r, cfg.costs.at(r->level)));
   return e.evaluations();
+}
+
+// Proposes x0 = 0.9 on level 0, except that it throws on iteration 2.
+class FailsOnce final : public Proposer {
+ public:
+  Proposal propose(const Observations &, int iteration, uint64_t) override {
+    if (iteration == 2) throw RuntimeError("the acquisition returned NaN (at model level 0, x = [0.25])");
+    return {{0.9, 0.0, 15.0}, 0, 0.0, 0.0};
+  }
+};
+
+// A proposer that throws costs its iteration only: that iteration evaluates
+// the random method's point for it on the top level, with the reason on the
+// request; the search goes on; a resume from the journal repeats it.
+TEST(Engine, FailedProposalFallsBackToTheRandomPointOfItsIteration) {
+  auto cfg = config("mfbo", {2, 1});
+  cfg.budget.iterations = 3;
+  cfg.confirm = "never";
+  Engine e(cfg, std::make_unique<FailsOnce>());
+  const auto evals = drive(e, cfg);
+  auto random_cfg = cfg;
+  random_cfg.method = "random";
+  Engine random(random_cfg, nullptr);
+  std::vector<Request> random_search;
+  for (const auto &ev : drive(random, random_cfg))
+    if (ev.request.phase == "search") random_search.push_back(ev.request);
+  ASSERT_EQ(evals.size(), 6u);  // 3 initial + 3 search: none lost
+  ASSERT_EQ(random_search.size(), 3u);
+  const Request &failed = evals[4].request;
+  EXPECT_EQ(failed.iteration, 2);
+  EXPECT_EQ(failed.proposal_failure, "the acquisition returned NaN (at model level 0, x = [0.25])");
+  EXPECT_EQ(failed.level, 1u);
+  EXPECT_EQ(failed.x, random_search[1].x);
+  for (size_t i : {3u, 5u}) {
+    EXPECT_TRUE(evals[i].request.proposal_failure.empty());
+    EXPECT_EQ(evals[i].request.x[0], 0.9);
+    EXPECT_EQ(evals[i].request.level, 0u);
+  }
+  // The journal keeps the reason; read back, it is the same request.
+  const Evaluation back = evaluation_from_json(to_json(evals[4]));
+  EXPECT_EQ(back.request.proposal_failure, failed.proposal_failure);
+  EXPECT_FALSE(to_json(evals[3]).contains("proposal_failure"));
+  Engine resumed(cfg, std::make_unique<FailsOnce>());
+  for (size_t i = 0; i < 4; ++i) resumed.tell(evals[i].request, evals[i].result);
+  const auto again = resumed.ask();
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->x, failed.x);
+  EXPECT_EQ(again->proposal_failure, failed.proposal_failure);
 }
 
 TEST(Engine, ConfirmsLowerLevelCounterexamplesAtTheEnd) {
