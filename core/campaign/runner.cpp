@@ -163,14 +163,10 @@ void run_jobs(const std::vector<Job> &jobs, const plugin::Registry &registry, co
 }
 
 // Prepares the output folder of one campaign: campaign.json, and the check
-// that a resume continues the same campaign.
-SystemInfo prepare_output(const Campaign &c, const plugin::Registry &registry, const std::filesystem::path &out,
-                          bool resume) {
-  SystemInfo info;
-  {
-    std::lock_guard<std::mutex> lock(registry_mutex);
-    info = system_info(check_campaign(c, registry));
-  }
+// that a resume continues the same campaign. `info`: what check_campaign
+// built, described.
+void prepare_output(const Campaign &c, const SystemInfo &info, const plugin::Registry &registry,
+                    const std::filesystem::path &out, bool resume) {
   const auto file = out / "campaign.json";
   if (std::filesystem::exists(file) && !resume)
     throw InputError(out.string() + ": holds results already; pass --resume to continue them or choose another --out");
@@ -181,7 +177,6 @@ SystemInfo prepare_output(const Campaign &c, const plugin::Registry &registry, c
                                {"manifests", resolved_manifests(c, registry)}}
                                   .dump(2) +
                               "\n");
-  return info;
 }
 
 void write_worst_trace(const CampaignRecord &rec, const plugin::Registry &registry, const std::filesystem::path &out) {
@@ -225,9 +220,10 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
                                     const plugin::Registry &registry, const RunOptions &options) {
   // Every check a run makes comes before anything is written: a bad
   // campaign leaves no results folder (taking the lock creates it).
+  std::vector<SystemInfo> checked;
   for (const auto &c : campaigns) {
     std::lock_guard<std::mutex> lock(registry_mutex);
-    check_campaign(c, registry);
+    checked.push_back(system_info(check_campaign(c, registry)));
   }
   // One run per results folder at a time, held until the results are written.
   std::vector<std::unique_ptr<FolderLock>> locks;
@@ -239,7 +235,8 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
     prepared[i].campaign = &c;
     prepared[i].out = outs[i];
     prepared[i].record.campaign = c;
-    prepared[i].record.system = prepare_output(c, registry, outs[i], options.resume);
+    prepared[i].record.system = checked[i];
+    prepare_output(c, checked[i], registry, outs[i], options.resume);
     prepared[i].record.runs.resize(c.methods.size() * c.seeds.size());
     for (const auto &m : c.methods) total += planned_evaluations(c, m) * c.seeds.size();
     runs += prepared[i].record.runs.size();
