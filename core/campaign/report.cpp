@@ -1,6 +1,7 @@
 #include "campaign/report.hpp"
 
 #include "campaign/efficacy.hpp"
+#include "campaign/failures_html.hpp"
 
 #include "campaign/stats.hpp"
 #include "campaign/svg_plot.hpp"
@@ -410,7 +411,9 @@ std::string experiment_section(const std::string &experiment, const std::vector<
         "and search, any level) with robustness &lt; 0, as the paper counts; <b>confirmed</b>: distinct top-level "
         "counterexamples (found on the top level or confirmed there).</p>\n";
 
-  os << efficacy_html(groups) << counterexample_table(inputs);
+  std::vector<const CampaignRecord *> records;
+  for (const ReportInput *in : inputs) records.push_back(&in->record);
+  os << efficacy_html(groups) << counterexample_table(inputs) << failures_html(records);
 
   // Charts.
   int iterations = 0;

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -77,8 +78,10 @@ TEST(CampaignWithFaults, WorkerProcessesTurnCrashesIntoFailedEvaluations) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json summary = json::parse(std::ifstream(out / "summary.json"));
   std::map<std::string, int> reasons;
+  int failed = 0;
   for (uint64_t seed = 0; seed < 3; ++seed) {
     const Counts c = count(out, seed);
+    failed += c.failed;
     for (const auto &[k, v] : c.reasons) reasons[k] += v;
     const json &run = summary.at("runs").at(seed);
     EXPECT_EQ(run.at("evaluations").get<int>(), 16);  // every seed ran to the end
@@ -97,6 +100,17 @@ TEST(CampaignWithFaults, WorkerProcessesTurnCrashesIntoFailedEvaluations) {
   std::string header;
   std::getline(csv, header);
   EXPECT_NE(header.find(",status,failure"), std::string::npos) << header;
+  // The report shows them too: a row per failure (up to 40), the totals.
+  std::stringstream report;
+  report << std::ifstream(out / "report.html").rdbuf();
+  const std::string html = report.str();
+  EXPECT_NE(html.find("<h3>Failures</h3>"), std::string::npos);
+  for (const char *reason : {"evaluation: crash", "evaluation: non-finite", "evaluation: plugin-error"})
+    EXPECT_NE(html.find(reason), std::string::npos) << reason;
+  EXPECT_NE(html.find(std::to_string(failed) + " failed evaluation(s) and 0 failed proposal(s) in all (" +
+                      std::to_string(std::min(failed, 40)) + " shown)"),
+            std::string::npos)
+      << failed;
 }
 
 TEST(CampaignWithFaults, InProcessNanAndThrowAreFailedEvaluationsToo) {

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 namespace mfal::test {
 namespace {
@@ -184,22 +186,61 @@ TEST(Cli, VerboseShowsPluginMessagesBelowWarning) {
   }
 }
 
-// A failing acquisition in a run names the iteration, the level and the
-// point, and the plugin's own message.
-TEST(Cli, FailingAcquisitionInARunNamesIterationLevelAndPoint) {
+// A failing acquisition costs its iteration, not the run: the iteration
+// evaluates the random method's point for it (same seed, same iteration) on
+// the top level, the journal and stderr name the plugin, level and point,
+// and every seed runs to the end (exit 0).
+TEST(Cli, FailingAcquisitionCostsItsIterationNotTheRun) {
   const auto dir = scratch_dir("cli-failing-acquisition");
   const nlohmann::json campaign = {
       {"system", {{"levels", {"forrester-low", "forrester-high"}}, {"specification", {{"formula", "always (y >= 0)"}}}}},
-      {"method", {{"name", "mfbo"}, {"acquisition", "fx-acq-fail-above"}, {"acquisition_config", {{"at", 0.6}}}}},
+      {"methods",
+       {{{"name", "mfbo"}, {"label", "mf"}, {"acquisition", "fx-acq-fail-above"}, {"acquisition_config", {{"at", 0.6}}}},
+        {{"name", "random"}, {"label", "random"}}}},
       {"initial", {{"points", {3, 2}}}},
       {"budget", {{"iterations", 2}}},
+      {"seeds", 2},
       {"plugins", {kBroken + "/fx_bad_acquisition"}}};
   const std::string file = write_file(dir, "c.json", campaign.dump());
-  const auto r = mfal({"run", file, "--out", (dir / "out").string(), "--quiet"});
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_CONTAINS(r.err, "mfal: iteration 1: plugin 'fx-acq-fail-above' (");
-  EXPECT_CONTAINS(r.err, "): evaluate: numerical failure: fx-bad-acquisition: deliberate failure (at model level ");
-  EXPECT_CONTAINS(r.err, ", x = [0.");
+  const auto out = dir / "out";
+  const auto r = mfal({"run", file, "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_CONTAINS(r.err, "mf seed 1: iteration 2: the proposal failed: plugin 'fx-acq-fail-above' (");
+  EXPECT_CONTAINS(r.err, "; a uniform point on the top level was evaluated instead and the run goes on");
+  auto search_lines = [&](const std::string &label, uint64_t seed) {
+    std::vector<nlohmann::json> lines;
+    std::ifstream in(out / "runs" / label / ("seed-" + std::to_string(seed)) / "journal.jsonl");
+    for (std::string line; std::getline(in, line);) {
+      const auto j = nlohmann::json::parse(line);
+      if (j.value("phase", "") == "search") lines.push_back(j);
+    }
+    return lines;
+  };
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  for (uint64_t seed = 0; seed < 2; ++seed) {
+    const auto mf = search_lines("mf", seed), random = search_lines("random", seed);
+    ASSERT_EQ(mf.size(), 2u) << "seed " << seed;
+    ASSERT_EQ(random.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+      const std::string why = mf[i].value("proposal_failure", "");
+      EXPECT_CONTAINS(why, "evaluate: numerical failure: fx-bad-acquisition: deliberate failure (at model level ");
+      EXPECT_CONTAINS(why, ", x = [0.");
+      EXPECT_EQ(mf[i].at("level"), 1);
+      EXPECT_EQ(mf[i].at("x"), random[i].at("x"));
+      EXPECT_EQ(mf[i].at("status"), "ok");
+      EXPECT_FALSE(random[i].contains("proposal_failure"));
+    }
+    for (const auto &run : summary.at("runs"))
+      if (run.at("seed") == seed) EXPECT_EQ(run.at("failed_proposals"), run.at("label") == "mf" ? 2 : 0);
+  }
+  std::stringstream report;
+  report << std::ifstream(out / "report.html").rdbuf();
+  EXPECT_CONTAINS(report.str(), "0 failed evaluation(s) and 4 failed proposal(s) in all (4 shown)");
+  EXPECT_CONTAINS(report.str(), "proposal (a random point was evaluated)");
+  // --resume reads the fallbacks back and has nothing left to do.
+  const auto again = mfal({"run", file, "--out", out.string(), "--resume", "--quiet"});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(search_lines("mf", 1).size(), 2u);
 }
 
 struct BadCheck {
