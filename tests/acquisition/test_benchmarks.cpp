@@ -111,3 +111,20 @@ TEST(Benchmarks, ConfigErrorsNameTheField) {
     EXPECT_NE(std::string(e.what()).find("/level"), std::string::npos) << e.what();
   }
 }
+
+// A key the benchmarks do not know (a misspelt "level", a campaign's
+// override) is refused naming the key, never ignored: an input error (exit 2).
+TEST(Benchmarks, UnknownConfigKeysAreRefused) {
+  for (const char *key : {"levl", "delay"}) {
+    try {
+      bundled().create_simulator("forrester-high", {{key, "high"}});
+      FAIL() << key << " accepted";
+    } catch (const mfal::InputError &e) {
+      EXPECT_NE(std::string(e.what()).find("plugin 'forrester-high' ("), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("create: invalid argument: config /" + std::string(key) +
+                                           ": unknown key (known: problem, level)"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}

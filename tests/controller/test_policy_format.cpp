@@ -206,6 +206,38 @@ TEST(PolicyFormat, OtherErrorsNameThePointer) {
   EXPECT_NE(parse_error(no_head).find("policy.json: /: missing member 'head'"), std::string::npos) << parse_error(no_head);
 }
 
+// A key the schema does not allow (a misspelling) is an error naming its
+// pointer, in both the parser and the schema; metadata stays free-form.
+TEST(PolicyFormat, UnknownMembersAreRefusedByParserAndSchema) {
+  const auto schema = mfal::config::Schema::load(std::filesystem::path(MFAL_SOURCE_DIR) / "schemas/policy.schema.json");
+  const json continuous = small_policy({{"type", "continuous"}, {"bounding", "clip"}});
+  const json discrete = small_policy({{"type", "discrete"}, {"num_actions", 2}});
+  struct Case {
+    json doc;
+    const char *pointer;
+  } cases[] = {
+      {continuous, "/activations"},
+      {continuous, "/observation/clipping"},
+      {continuous, "/layers/1/biases"},
+      {continuous, "/layers/0/weights/rows"},
+      {continuous, "/head/lower"},
+      {discrete, "/head/bounding"},
+      {continuous, "/head/a~1b"},  // the key "a/b", escaped in the pointer
+  };
+  for (const auto &c : cases) {
+    json doc = c.doc;
+    doc[json::json_pointer(c.pointer)] = 1;
+    EXPECT_NE(parse_error(doc).find(std::string("policy.json: ") + c.pointer + ": unknown member (expected one of: "),
+              std::string::npos)
+        << c.pointer << " -> " << parse_error(doc);
+    EXPECT_FALSE(schema.accepts(doc)) << c.pointer;
+  }
+  json free = continuous;
+  free["metadata"]["anything"] = {{"nested", true}};
+  EXPECT_EQ(parse_error(free), "(no error)");
+  EXPECT_TRUE(schema.accepts(free));
+}
+
 TEST(PolicyFormat, UnreadableAndInvalidFiles) {
   EXPECT_THROW(mlp::load_policy("/nonexistent/policy.json"), std::runtime_error);
   const auto file = std::filesystem::temp_directory_path() / "mfal_policy_bad.json";

@@ -108,6 +108,11 @@ TEST_F(ModelFitCli, RejectsBadInputNamingFileAndPointer) {
   expect_rejected({"--data", good, "--predict", write("p2.json", R"([{"x": [1, 2]}])")},
                   {"p2.json: /0/x: has 2 values, expected 1"});
   expect_rejected({"--data", good, "--kernel", "linear"}, {"--kernel", "linear"});
+  // Unknown members (a misspelt level would silently mean level 0 or the top).
+  expect_rejected({"--data", write("key.json", R"([{"x": [1], "y": 1}, {"x": [2], "y": 2, "levl": 1}])")},
+                  {"key.json: /1/levl: unknown member (a data row has x, y and level)"});
+  expect_rejected({"--data", good, "--predict", write("p3.json", R"([{"x": [1], "y": 1}])")},
+                  {"p3.json: /0/y: unknown member (a prediction row has x and level)"});
 }
 
 }  // namespace

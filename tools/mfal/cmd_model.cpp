@@ -53,6 +53,11 @@ Rows read_rows(const std::string &file, bool with_y, size_t dim, uint32_t defaul
     const std::string at = "/" + std::to_string(i);
     const json &row = doc[i];
     if (!row.is_object()) bad(file, at, "expected an object {\"x\": [...]" + std::string(with_y ? ", \"y\": ..." : "") + "}");
+    // A misspelt key ("levl") would silently mean the default: refused.
+    for (const auto &item : row.items())
+      if (item.key() != "x" && item.key() != "level" && (!with_y || item.key() != "y"))
+        bad(file, at + (json::json_pointer() / item.key()).to_string(),
+            with_y ? "unknown member (a data row has x, y and level)" : "unknown member (a prediction row has x and level)");
     if (!row.contains("x")) bad(file, at, "missing \"x\"");
     const json &x = row["x"];
     if (!x.is_array() || x.empty()) bad(file, at + "/x", "expected a non-empty array of numbers");

@@ -23,6 +23,20 @@ class Reader {
     if (!v.is_object()) fail(pointer, "expected an object");
     return v;
   }
+  // The object at `pointer` with no members but `allowed` (the schema's
+  // additionalProperties: false): a misspelt key is an error, not a default.
+  const json &only(const json &v, const std::string &pointer, std::initializer_list<const char *> allowed) const {
+    object(v, pointer);
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      bool known = false;
+      for (const char *a : allowed) known = known || it.key() == a;
+      if (known) continue;
+      std::string names;
+      for (const char *a : allowed) names += std::string(names.empty() ? "" : ", ") + a;
+      fail(pointer + (json::json_pointer() / it.key()).to_string(), "unknown member (expected one of: " + names + ")");
+    }
+    return v;
+  }
   // Member `key` of object `obj` at `pointer`, or nullptr when optional and absent.
   const json *member(const json &obj, const std::string &pointer, const char *key, bool required) const {
     auto it = obj.find(key);
@@ -71,7 +85,7 @@ Eigen::VectorXd to_vector(const std::vector<double> &v) {
 std::string shape_text(int64_t rows, int64_t cols) { return std::to_string(rows) + "x" + std::to_string(cols); }
 
 void read_observation(const Reader &r, const json &doc, Policy &p) {
-  const json &obs = r.object(*r.member(doc, "", "observation", true), "/observation");
+  const json &obs = r.only(*r.member(doc, "", "observation", true), "/observation", {"dim", "names", "mean", "std", "clip"});
   const int64_t dim = r.integer(*r.member(obs, "/observation", "dim", true), "/observation/dim");
   if (dim < 1) r.fail("/observation/dim", "must be at least 1, got " + std::to_string(dim));
   const auto n = static_cast<size_t>(dim);
@@ -102,12 +116,12 @@ void read_layers(const Reader &r, const json &doc, Policy &p) {
   int64_t inputs = p.obs_mean.size();
   for (size_t k = 0; k < layers.size(); ++k) {
     const std::string at = "/layers/" + std::to_string(k);
-    const json &layer = r.object(layers[k], at);
+    const json &layer = r.only(layers[k], at, {"weights", "bias", "activation"});
     const auto bias = r.numbers(*r.member(layer, at, "bias", true), at + "/bias");
     if (bias.empty()) r.fail(at + "/bias", "a layer needs at least one output");
     const auto outputs = static_cast<int64_t>(bias.size());
 
-    const json &w = r.object(*r.member(layer, at, "weights", true), at + "/weights");
+    const json &w = r.only(*r.member(layer, at, "weights", true), at + "/weights", {"shape", "data"});
     const json &shape = *r.member(w, at + "/weights", "shape", true);
     if (!shape.is_array() || shape.size() != 2) r.fail(at + "/weights/shape", "expected [rows, columns]");
     const int64_t rows = r.integer(shape[0], at + "/weights/shape/0");
@@ -143,6 +157,7 @@ void read_head(const Reader &r, const json &doc, Policy &p) {
   const auto outputs = static_cast<int64_t>(p.output_dim());
   const std::string last = "/layers/" + std::to_string(p.layers.size() - 1);
   if (type == "discrete") {
+    r.only(head, "/head", {"type", "num_actions"});
     p.head = HeadType::discrete;
     p.num_actions = r.integer(*r.member(head, "/head", "num_actions", true), "/head/num_actions");
     if (p.num_actions < 2) r.fail("/head/num_actions", "a discrete head needs at least 2 actions");
@@ -150,6 +165,7 @@ void read_head(const Reader &r, const json &doc, Policy &p) {
       r.fail("/head/num_actions", std::to_string(p.num_actions) + " actions, but the last layer (" + last + ") has " +
                                       std::to_string(outputs) + " outputs");
   } else if (type == "continuous") {
+    r.only(head, "/head", {"type", "action_dim", "bounding", "low", "high"});
     p.head = HeadType::continuous;
     if (const json *d = r.member(head, "/head", "action_dim", false)) {
       const int64_t dim = r.integer(*d, "/head/action_dim");
@@ -201,7 +217,7 @@ Activation activation_from_string(const std::string &name) {
 
 Policy parse_policy(const json &doc, const std::string &source) {
   const Reader r(source);
-  r.object(doc, "");
+  r.only(doc, "", {"format", "version", "observation", "layers", "head", "metadata"});
   if (const json *format = r.member(doc, "", "format", false))
     if (r.string(*format, "/format") != "mfal-policy") r.fail("/format", "expected \"mfal-policy\"");
   const int64_t version = r.integer(*r.member(doc, "", "version", true), "/version");

@@ -9,4 +9,4 @@ mfal_add_plugin(benchmarks
     hartmann3-low.plugin.json hartmann3-medium.plugin.json hartmann3-high.plugin.json
     four-branch-low.plugin.json four-branch-high.plugin.json
     multimodal-low.plugin.json multimodal-high.plugin.json
-  LINK nlohmann_json::nlohmann_json)
+  LINK mfal_sim_common)

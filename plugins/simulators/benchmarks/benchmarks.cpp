@@ -8,7 +8,8 @@
 //
 // Config: {"problem": "forrester" | "currin" | "park" | "borehole" |
 // "hartmann3" | "four-branch" | "multimodal", "level": "low" | "medium" |
-// "high"} (medium only for hartmann3).
+// "high"} (medium only for hartmann3); any other key is refused.
+#include "common/config.hpp"
 #include "functions.hpp"
 
 #include <mfal/plugin.hpp>
@@ -24,7 +25,8 @@ namespace mfal::plugins::benchmarks {
 class BenchmarkSimulator : public mfal::sdk::Simulator {
  public:
   explicit BenchmarkSimulator(const mfal::sdk::CreateContext &ctx) {
-    const auto config = nlohmann::json::parse(ctx.config_json());
+    const auto config = simulators::parse_config(ctx.config_json());
+    simulators::check_keys(config, "", {"problem", "level"});
     if (!config.contains("problem") || !config["problem"].is_string())
       throw mfal::sdk::InvalidArgument("config: /problem must be a string naming the benchmark problem");
     problem_ = &find_problem(config["problem"].get<std::string>());
