@@ -138,4 +138,8 @@ TEST_F(PluginFolder, ReportsBadConfigAndFiles) {
   write("bad.policy.json", doc);
   const std::string e = create_error(layout(true, 4), {{"policy", "bad.policy.json"}});
   EXPECT_NE(e.find("bad.policy.json: /layers/1/weights: expected 8x8, got 8x7"), std::string::npos) << e;
+  // A misspelt key is refused (the policy would still load: it must not pass silently).
+  write("p.policy.json", random_policy("tanh", {{"type", "discrete"}, {"num_actions", 4}}, 4));
+  const std::string key = create_error(layout(true, 4), {{"polcy", "p.policy.json"}});
+  EXPECT_NE(key.find("config: /polcy: unknown key (known: policy)"), std::string::npos) << key;
 }
