@@ -39,6 +39,7 @@ Request request_from_json(const json &j) {
   if (j.contains("confirms")) q.confirms = j.at("confirms").get<size_t>();
   q.fit_time = j.value("fit_time", 0.0);
   q.acq_time = j.value("acq_time", 0.0);
+  q.proposal_failure = j.value("proposal_failure", std::string());
   return q;
 }
 
@@ -57,6 +58,7 @@ json to_json(const Evaluation &e) {
   j["wall_time"] = r.wall_time;
   j["fit_time"] = q.fit_time;
   j["acq_time"] = q.acq_time;
+  if (!q.proposal_failure.empty()) j["proposal_failure"] = q.proposal_failure;
   if (r.region) j["region"] = *r.region;
   j["status"] = r.ok() ? "ok" : "failed";
   if (r.failure) {

@@ -10,7 +10,8 @@
 // "hartmann3" | "four-branch" | "multimodal", "level": "low" | "medium" |
 // "high"} (medium only for hartmann3), and optionally "delay_ms": wall time
 // each reset sleeps, to stand in for a slow simulator (scaling measurements,
-// tests of evaluation workers).
+// tests of evaluation workers); any other key is refused.
+#include "common/config.hpp"
 #include "functions.hpp"
 
 #include <mfal/plugin.hpp>
@@ -28,7 +29,8 @@ namespace mfal::plugins::benchmarks {
 class BenchmarkSimulator : public mfal::sdk::Simulator {
  public:
   explicit BenchmarkSimulator(const mfal::sdk::CreateContext &ctx) {
-    const auto config = nlohmann::json::parse(ctx.config_json());
+    const auto config = simulators::parse_config(ctx.config_json());
+    simulators::check_keys(config, "", {"problem", "level", "delay_ms"});
     if (!config.contains("problem") || !config["problem"].is_string())
       throw mfal::sdk::InvalidArgument("config: /problem must be a string naming the benchmark problem");
     problem_ = &find_problem(config["problem"].get<std::string>());
