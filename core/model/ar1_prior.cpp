@@ -1,14 +1,15 @@
 #include "model/ar1_prior.hpp"
 
+#include <mfal/cpp/errors.hpp>
+
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace mfal::model {
 
 Ar1Hyperparameters::Ar1Hyperparameters(KernelType type, size_t dim, uint32_t num_levels)
     : kernels(num_levels, Kernel(type, dim)), noise(num_levels, 1e-4), eta(num_levels, 1.0) {
-  if (num_levels == 0) throw std::invalid_argument("AR1 model needs at least one level");
+  if (num_levels == 0) throw sdk::InvalidArgument("AR1 model needs at least one level");
 }
 
 size_t Ar1Hyperparameters::packed_size(size_t dim, uint32_t num_levels) {

@@ -1,7 +1,8 @@
 #include "model/kernel.hpp"
 
+#include <mfal/cpp/errors.hpp>
+
 #include <cmath>
-#include <stdexcept>
 
 namespace mfal::model {
 
@@ -12,7 +13,7 @@ const double kSqrt5 = std::sqrt(5.0);
 KernelType parse_kernel_type(const std::string &name) {
   if (name == "rbf") return KernelType::Rbf;
   if (name == "matern52") return KernelType::Matern52;
-  throw std::invalid_argument("unknown kernel \"" + name + "\" (expected \"rbf\" or \"matern52\")");
+  throw sdk::InvalidArgument("unknown kernel \"" + name + "\" (expected \"rbf\" or \"matern52\")");
 }
 
 const char *kernel_name(KernelType type) { return type == KernelType::Rbf ? "rbf" : "matern52"; }
@@ -20,19 +21,19 @@ const char *kernel_name(KernelType type) { return type == KernelType::Rbf ? "rbf
 Kernel::Kernel(KernelType type, size_t dim)
     : type_(type), lengthscales_(Eigen::VectorXd::Ones(static_cast<Eigen::Index>(dim))),
       inv_ls2_(Eigen::VectorXd::Ones(static_cast<Eigen::Index>(dim))) {
-  if (dim == 0) throw std::invalid_argument("kernel: dimension must be positive");
+  if (dim == 0) throw sdk::InvalidArgument("kernel: dimension must be positive");
 }
 
 void Kernel::set_variance(double variance) {
-  if (!(variance > 0.0) || !std::isfinite(variance)) throw std::invalid_argument("kernel: variance must be positive");
+  if (!(variance > 0.0) || !std::isfinite(variance)) throw sdk::InvalidArgument("kernel: variance must be positive");
   variance_ = variance;
 }
 
 void Kernel::set_lengthscales(const Eigen::VectorXd &lengthscales) {
-  if (lengthscales.size() != lengthscales_.size()) throw std::invalid_argument("kernel: wrong number of lengthscales");
+  if (lengthscales.size() != lengthscales_.size()) throw sdk::InvalidArgument("kernel: wrong number of lengthscales");
   for (Eigen::Index k = 0; k < lengthscales.size(); ++k)
     if (!(lengthscales[k] > 0.0) || !std::isfinite(lengthscales[k]))
-      throw std::invalid_argument("kernel: lengthscales must be positive");
+      throw sdk::InvalidArgument("kernel: lengthscales must be positive");
   lengthscales_ = lengthscales;
   inv_ls2_ = lengthscales_.array().square().inverse();
 }

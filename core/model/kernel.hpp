@@ -13,7 +13,7 @@ namespace mfal::model {
 
 enum class KernelType { Rbf, Matern52 };
 
-// "rbf" / "matern52"; throws std::invalid_argument on anything else.
+// "rbf" / "matern52"; throws sdk::InvalidArgument on anything else.
 KernelType parse_kernel_type(const std::string &name);
 const char *kernel_name(KernelType type);
 

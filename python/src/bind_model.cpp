@@ -9,6 +9,8 @@
 #include "model/fit.hpp"
 #include "model/multifidelity_gp.hpp"
 
+#include <mfal/cpp/errors.hpp>
+
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -58,7 +60,7 @@ class Model {
     if (levels < 1) throw InputError("levels: at least one");
     try {
       kernel_ = model::parse_kernel_type(kernel);
-    } catch (const std::invalid_argument &e) {
+    } catch (const sdk::InvalidArgument &e) {
       throw InputError(std::string("kernel: ") + e.what());
     }
   }

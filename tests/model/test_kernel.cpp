@@ -2,7 +2,10 @@
 // inputs and to the log-hyperparameters against central finite differences
 // over random hyperparameters.
 #include "finite_difference.hpp"
+#include "model/ar1_prior.hpp"
 #include "model/kernel.hpp"
+
+#include <mfal/cpp/errors.hpp>
 
 #include <gtest/gtest.h>
 
@@ -104,7 +107,17 @@ INSTANTIATE_TEST_SUITE_P(Kernels, KernelTest, ::testing::Values(KernelType::Rbf,
 TEST(KernelParse, RejectsUnknownNames) {
   EXPECT_EQ(mfal::model::parse_kernel_type("rbf"), KernelType::Rbf);
   EXPECT_EQ(mfal::model::parse_kernel_type("matern52"), KernelType::Matern52);
-  EXPECT_THROW(mfal::model::parse_kernel_type("linear"), std::invalid_argument);
+  EXPECT_THROW(mfal::model::parse_kernel_type("linear"), mfal::sdk::InvalidArgument);
+}
+
+// core/model throws one family (sdk::Error): callers catch it, and the host
+// model API's guard maps it to a status code.
+TEST(KernelParse, BadArgumentsThrowTheModelFamily) {
+  Kernel k(KernelType::Rbf, 2);
+  EXPECT_THROW(k.set_variance(-1.0), mfal::sdk::InvalidArgument);
+  EXPECT_THROW(k.set_lengthscales(Eigen::VectorXd::Ones(3)), mfal::sdk::InvalidArgument);
+  EXPECT_THROW(Kernel(KernelType::Rbf, 0), mfal::sdk::InvalidArgument);
+  EXPECT_THROW(mfal::model::Ar1Hyperparameters(KernelType::Rbf, 2, 0), mfal::sdk::InvalidArgument);
 }
 
 }  // namespace

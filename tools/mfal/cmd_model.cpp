@@ -15,6 +15,8 @@
 #include "config/json_file.hpp"
 #include "model/fit.hpp"
 
+#include <mfal/cpp/errors.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -92,7 +94,7 @@ int fit(const ModelFitOptions &o) {
   model::KernelType kernel;
   try {
     kernel = model::parse_kernel_type(o.kernel);
-  } catch (const std::invalid_argument &e) {
+  } catch (const sdk::InvalidArgument &e) {
     throw InputError(std::string("--kernel: ") + e.what());
   }
   const Rows data = read_rows(o.data, true, 0, 0);
