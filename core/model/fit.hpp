@@ -2,8 +2,8 @@
 // log-hyperparameters (Ar1Hyperparameters::pack) with NLopt's L-BFGS and the
 // analytic gradient of likelihood.hpp, from the current hyperparameters (the
 // previous optimum) plus the best of a seeded random start set (screened by
-// the objective's value); each start runs a short probe and only the best
-// continues to convergence (successive halving). Inside bounds, under weak
+// the objective's value); each start runs up to a probe budget and only the
+// best continues (successive halving, off by default). Inside bounds, under weak
 // priors that keep 2–10-point data sets from collapsing:
 //   log ℓ_k   ~ N(log(width_k / 2), 1), below the mean only   ℓ_k ∈ [0.01, 100]·width_k
 //   log σ²    ~ N(0, 3²)                                      σ²  ∈ [1e-6, 1e3]
@@ -28,7 +28,12 @@ struct FitOptions {
   unsigned random_starts = 8;     // random candidates, screened by value
   unsigned optimised_starts = 2;  // best candidates optimised, besides the current hyperparameters
   uint64_t seed = 0;
-  unsigned probe_evaluations = 30;  // per optimised start; the best one then continues
+  // Per optimised start; the best one then continues to max_evaluations
+  // (successive halving). By default every start runs to convergence: with a
+  // 30-evaluation probe, the start ahead after the probe was often not the
+  // one that converged highest (two-level Forrester, 18 points: 2.5 nats
+  // short of the likelihood's maximum).
+  unsigned probe_evaluations = 150;
   unsigned max_evaluations = 150;   // for the best start, probe included
   double relative_tolerance = 1e-4;  // on the log posterior; tighter buys little prediction accuracy
   double noise_floor = 1e-6;

@@ -7,10 +7,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <nlopt.h>
 
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <random>
 
 namespace mfal::model::test {
 namespace {
@@ -99,6 +101,81 @@ TEST(FitEdges, LikelihoodMatchesTheDenseReferenceOnTheWholeBox) {
     }
     std::cout << "scale " << scale << ": 2187 grid points, worst error " << worst << " of its allowance, largest cond(K) "
               << worst_condition << "\n";
+  }
+}
+
+// The largest log likelihood an independent search finds: derivative-free
+// BOBYQA on the dense reference, inside the fit's box, from 12 seeded
+// starts spread over the whole box.
+double dense_maximum(const std::vector<Point> &pts, const Eigen::VectorXd &y, const Eigen::VectorXd &lower,
+                     const Eigen::VectorXd &upper) {
+  struct Data {
+    const std::vector<Point> *pts;
+    const Eigen::VectorXd *y;
+  } data{&pts, &y};
+  auto f = [](unsigned, const double *x, double *, void *raw) {
+    const auto *d = static_cast<const Data *>(raw);
+    Ar1Hyperparameters h(KernelType::Rbf, 1, 2);
+    h.unpack(x);
+    return static_cast<double>(dense_lml(h, *d->pts, *d->y).value);
+  };
+  const unsigned n = static_cast<unsigned>(lower.size());
+  nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, n);
+  nlopt_set_lower_bounds(opt, lower.data());
+  nlopt_set_upper_bounds(opt, upper.data());
+  nlopt_set_max_objective(opt, f, &data);
+  nlopt_set_ftol_abs(opt, 1e-9);
+  nlopt_set_maxeval(opt, 3000);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double best = -HUGE_VAL;
+  for (int s = 0; s < 12; ++s) {
+    Eigen::VectorXd x(n);
+    for (unsigned j = 0; j < n; ++j) x[j] = lower[j] + u(rng) * (upper[j] - lower[j]);
+    double value = -HUGE_VAL;
+    nlopt_optimize(opt, x.data(), &value);
+    best = std::max(best, value);
+  }
+  nlopt_destroy(opt);
+  return best;
+}
+
+// Plain maximum likelihood reaches the likelihood's maximum over the box
+// (the independent search's, to 1e-3 nats), and the fit does not depend on
+// the output unit: the same normalised hyperparameters (to 1e-5 in the log
+// parameters: the gap's variance lies on a flat ridge, and the fit stops at
+// a relative tolerance of 1e-4 on the likelihood) and predictions that scale
+// with the data to 1e-6, at every scale from 1e-6 to 1e6.
+TEST(FitEdges, MaximumLikelihoodReachesTheDenseMaximumAtEveryScale) {
+  const Eigen::VectorXd width = Eigen::VectorXd::Ones(1);
+  FitOptions options;
+  options.priors = false;
+  Eigen::VectorXd lower, upper;
+  hyperparameter_bounds(width, 2, options, lower, upper);
+  const ForresterDesign unit(1.0);
+  MultiFidelityGp reference(1, 2);
+  reference.set_data(unit.x, unit.levels, unit.y);
+  const double maximum = dense_maximum(unit.points, reference.normalised_targets(), lower, upper);
+  fit_hyperparameters(reference, width, options);
+  std::vector<double> packed_unit(reference.hyperparameters().packed_size());
+  reference.hyperparameters().pack(packed_unit.data());
+  for (double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
+    const ForresterDesign design(scale);
+    MultiFidelityGp gp(1, 2);
+    gp.set_data(design.x, design.levels, design.y);
+    const FitResult r = fit_hyperparameters(gp, width, options);
+    std::cout << "scale " << scale << ": ML fit " << r.log_marginal_likelihood << ", dense maximum " << maximum << "\n";
+    EXPECT_GE(r.log_marginal_likelihood, maximum - 1e-3) << "scale " << scale;
+    std::vector<double> packed(packed_unit.size());
+    gp.hyperparameters().pack(packed.data());
+    for (size_t j = 0; j < packed.size(); ++j) EXPECT_NEAR(packed[j], packed_unit[j], 1e-5) << "scale " << scale << ", param " << j;
+    for (double x : {0.0, 0.05, 0.5, 0.95, 1.0}) {
+      double mean, var, mean_unit, var_unit;
+      gp.predict(&x, 1, mean, var, nullptr, nullptr);
+      reference.predict(&x, 1, mean_unit, var_unit, nullptr, nullptr);
+      EXPECT_NEAR(mean / scale, mean_unit, 1e-6 * (1 + std::abs(mean_unit))) << "scale " << scale << ", x " << x;
+      EXPECT_NEAR(var / (scale * scale), var_unit, 1e-6 * (1 + var_unit)) << "scale " << scale << ", x " << x;
+    }
   }
 }
 
