@@ -8,5 +8,6 @@ add_library(mfal_model STATIC
   multifidelity_gp.cpp
   model_api.cpp
   likelihood.cpp
+  box_lbfgs.cpp
   fit.cpp)
 target_link_libraries(mfal_model PUBLIC mfal_common mfal::sdk Eigen3::Eigen NLopt::nlopt)

@@ -1,10 +1,9 @@
 #include "model/fit.hpp"
 
+#include "model/box_lbfgs.hpp"
 #include "model/likelihood.hpp"
 
 #include <mfal/cpp/errors.hpp>
-
-#include <nlopt.h>
 
 #include <algorithm>
 #include <cmath>
@@ -44,28 +43,14 @@ std::vector<GaussianPrior> make_priors(const Eigen::VectorXd &width, uint32_t q)
   return priors;
 }
 
-struct Objective {
-  Ar1Likelihood *likelihood;
-  const std::vector<GaussianPrior> *priors;  // null: maximum likelihood
-  unsigned evaluations = 0;
-  bool failed = false;
-  nlopt_opt opt = nullptr;
-};
-
-double objective(unsigned n, const double *x, double *grad, void *data) {
-  auto *obj = static_cast<Objective *>(data);
-  ++obj->evaluations;
-  double value;
-  try {
-    value = obj->likelihood->evaluate(x, grad);
-  } catch (const std::exception &) {
-    obj->failed = true;
-    nlopt_force_stop(obj->opt);
-    return -HUGE_VAL;
-  }
-  if (obj->priors) {
-    for (unsigned i = 0; i < n; ++i) {
-      const GaussianPrior &p = (*obj->priors)[i];
+// The fit's objective: the log marginal likelihood plus the log prior
+// (none for plain maximum likelihood), in the packed coordinates.
+double log_posterior(Ar1Likelihood &likelihood, const std::vector<GaussianPrior> *priors, const double *x,
+                     double *grad) {
+  double value = likelihood.evaluate(x, grad);
+  if (priors) {
+    for (size_t i = 0; i < priors->size(); ++i) {
+      const GaussianPrior &p = (*priors)[i];
       const double z = p.z(x[i]);
       value -= 0.5 * z * z;
       if (grad) grad[i] -= z / p.sd;
@@ -95,12 +80,6 @@ Eigen::VectorXd random_start(const Eigen::VectorXd &width, uint32_t q, const Fit
   for (uint32_t l = 1; l < q; ++l) x[static_cast<Eigen::Index>(q * (d + 2) + l - 1)] = 2.0 * u(rng);
   return x;
 }
-
-struct NloptHandle {
-  explicit NloptHandle(unsigned n) : opt(nlopt_create(NLOPT_LD_LBFGS, n)) {}
-  ~NloptHandle() { nlopt_destroy(opt); }
-  nlopt_opt opt;
-};
 
 }  // namespace
 
@@ -142,17 +121,13 @@ FitResult fit_hyperparameters(MultiFidelityGp &gp, const Eigen::VectorXd &box_wi
   gp.renormalise();
   Ar1Likelihood likelihood(gp.inputs(), gp.levels(), gp.normalised_targets(), gp.kernel_type(), q);
   const std::vector<GaussianPrior> priors = make_priors(box_width, q);
+  const std::vector<GaussianPrior> *used_priors = options.priors ? &priors : nullptr;
+  const BoxObjective objective = [&](const double *x, double *grad) {
+    return log_posterior(likelihood, used_priors, x, grad);
+  };
   Eigen::VectorXd lower, upper;
   hyperparameter_bounds(box_width, q, options, lower, upper);
-  const unsigned n = static_cast<unsigned>(lower.size());
-
-  NloptHandle handle(n);
-  nlopt_set_lower_bounds(handle.opt, lower.data());
-  nlopt_set_upper_bounds(handle.opt, upper.data());
-  nlopt_set_ftol_rel(handle.opt, options.relative_tolerance);
-  Objective obj{&likelihood, options.priors ? &priors : nullptr};
-  obj.opt = handle.opt;
-  nlopt_set_max_objective(handle.opt, objective, &obj);
+  const Eigen::Index n = lower.size();
 
   // Starts: the current hyperparameters (clamped into the bounds), then the
   // best few of the random candidates, screened by their objective value
@@ -164,50 +139,51 @@ FitResult fit_hyperparameters(MultiFidelityGp &gp, const Eigen::VectorXd &box_wi
   std::mt19937_64 rng(options.seed);
   for (unsigned s = 0; s < options.random_starts; ++s) {
     Eigen::VectorXd x = random_start(box_width, q, options, rng).cwiseMax(lower).cwiseMin(upper);
-    obj.failed = false;
-    const double value = objective(n, x.data(), nullptr, &obj);
-    if (!obj.failed && std::isfinite(value)) candidates.emplace_back(value, std::move(x));
+    ++result.evaluations;
+    try {
+      const double value = objective(x.data(), nullptr);
+      if (std::isfinite(value)) candidates.emplace_back(value, std::move(x));
+    } catch (const sdk::NumericalError &) {
+      // not a candidate
+    }
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const auto &a, const auto &b) { return a.first > b.first; });
   for (size_t s = 0; s < candidates.size() && s < options.optimised_starts; ++s) starts.push_back(candidates[s].second);
 
-  // Successive halving: every start runs a short probe; only the most
-  // promising one continues to convergence.
-  auto run = [&](Eigen::VectorXd &x, unsigned max_evaluations, double &value) {
-    obj.failed = false;
-    nlopt_set_force_stop(handle.opt, 0);
-    nlopt_set_maxeval(handle.opt, static_cast<int>(max_evaluations));
-    value = -HUGE_VAL;
-    nlopt_optimize(handle.opt, x.data(), &value);  // x ← the best point seen
-    // A start that hit a non-factorisable covariance is dropped; any other
-    // stop (tolerance, evaluation limit, roundoff) leaves a usable point.
-    return !obj.failed && std::isfinite(value);
-  };
+  // Successive halving: every start runs up to the probe budget; only the
+  // most promising one continues. A failed Cholesky steps back inside the
+  // run (box_lbfgs.hpp); a start is dropped only when nothing it tried
+  // could be evaluated.
+  BoxLbfgsSettings settings;
+  settings.relative_tolerance = options.relative_tolerance;
+  settings.max_evaluations = std::min(options.probe_evaluations, options.max_evaluations);
   Eigen::VectorXd best;
   double best_value = -HUGE_VAL;
   bool best_converged = false;
-  const unsigned probe = std::min(options.probe_evaluations, options.max_evaluations);
   for (Eigen::VectorXd &x : starts) {
-    double value;
-    const unsigned before = obj.evaluations;
-    if (!run(x, probe, value)) continue;
+    const BoxLbfgsOutcome o = maximise_in_box(objective, x, lower, upper, settings);
+    result.evaluations += o.evaluations;
+    result.backtracks += o.backtracks;
+    if (!o.found) continue;
     ++result.starts;
-    if (value > best_value) {
-      best_value = value;
+    if (o.value > best_value) {
+      best_value = o.value;
       best = x;
-      best_converged = obj.evaluations - before < probe;
+      best_converged = !o.hit_limit;
     }
   }
-  if (best.size() > 0 && !best_converged) {
+  if (best.size() > 0 && !best_converged && options.max_evaluations > settings.max_evaluations) {
     Eigen::VectorXd x = best;
-    double value;
-    if (run(x, options.max_evaluations - probe, value) && value > best_value) {
-      best_value = value;
+    settings.max_evaluations = options.max_evaluations - settings.max_evaluations;
+    const BoxLbfgsOutcome o = maximise_in_box(objective, x, lower, upper, settings);
+    result.evaluations += o.evaluations;
+    result.backtracks += o.backtracks;
+    if (o.found && o.value > best_value) {
+      best_value = o.value;
       best = x;
     }
   }
-  result.evaluations = obj.evaluations;
   if (best.size() == 0) throw sdk::NumericalError("fit: every start failed to factorise the covariance");
 
   Ar1Hyperparameters h = gp.hyperparameters();

@@ -45,11 +45,13 @@ struct FitResult {
   double log_marginal_likelihood = 0.0;  // normalised units, without the priors
   unsigned evaluations = 0;              // likelihood evaluations, screening included
   unsigned starts = 0;                   // optimised starts that finished
+  unsigned backtracks = 0;               // step-backs after a failed Cholesky (box_lbfgs.hpp)
 };
 
 // Refits gp's hyperparameters to its data: renormalises the outputs, runs
-// every start and keeps the best. A start whose likelihood fails numerically
-// is dropped; when all fail, throws sdk::NumericalError and gp keeps its old
+// every start and keeps the best. A trial point whose covariance cannot be
+// factorised makes its start step back (box_lbfgs.hpp); a start none of whose
+// points could be evaluated is dropped; when all are, throws sdk::NumericalError and gp keeps its old
 // hyperparameters. With no data, returns without changing anything.
 FitResult fit_hyperparameters(MultiFidelityGp &gp, const Eigen::VectorXd &box_width, const FitOptions &options = {});
 
