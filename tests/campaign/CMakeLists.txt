@@ -28,3 +28,8 @@ mfal_add_test(test_failure_search_campaign
   SOURCES test_failure_search_campaign.cpp helpers.cpp
   LINK mfal_campaign
   DEPENDS mfal_plugin_benchmarks mfal_plugin_stl mfal_plugin_failure-search)
+mfal_add_test(test_campaign_rescale
+  SOURCES test_rescale.cpp helpers.cpp
+  LINK mfal_campaign Boost::headers
+  DEPENDS mfal_plugin_benchmarks mfal_plugin_stl mfal_plugin_entropy-search mfal_plugin_mes mfal_plugin_ei
+          mfal_plugin_lcb mfal_plugin_random mfal_plugin_failure-search)
