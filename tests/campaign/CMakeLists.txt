@@ -33,3 +33,13 @@ mfal_add_test(test_campaign_rescale
   LINK mfal_campaign Boost::headers
   DEPENDS mfal_plugin_benchmarks mfal_plugin_stl mfal_plugin_entropy-search mfal_plugin_mes mfal_plugin_ei
           mfal_plugin_lcb mfal_plugin_random mfal_plugin_failure-search)
+
+# A flat fixture acquisition (never installed) for the BO step's wiring.
+set(MFAL_CAMPAIGN_FIXTURE_DIR "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+mfal_add_plugin(fx_flat_acquisition SOURCES plugins/fx_flat_acquisition.cpp LINK nlohmann_json::nlohmann_json
+  OUTPUT_DIR "${MFAL_CAMPAIGN_FIXTURE_DIR}" MANIFESTS plugins/fx-flat.plugin.json)
+mfal_add_test(test_campaign_model_step
+  SOURCES test_model_step.cpp helpers.cpp
+  LINK mfal_campaign
+  DEPENDS mfal_plugin_fx_flat_acquisition)
+target_compile_definitions(test_campaign_model_step PRIVATE MFAL_CAMPAIGN_FIXTURE_DIR="${MFAL_CAMPAIGN_FIXTURE_DIR}")
