@@ -142,6 +142,8 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     c.model.kernel = m.value("kernel", c.model.kernel);
     c.model.refit_every = m.value("refit_every", c.model.refit_every);
     c.model.restarts = m.value("restarts", c.model.restarts);
+    if (m.contains("fit"))  // the schema admits "map" and "ml" only
+      c.model.fit = m.at("fit") == "ml" ? HyperparameterFit::maximum_likelihood : HyperparameterFit::map;
   }
 
   const json initial = doc.value("initial", json::object());
@@ -245,7 +247,8 @@ json system_json(const Campaign &c) {
            {{"type", c.model.type},
             {"kernel", c.model.kernel},
             {"refit_every", c.model.refit_every},
-            {"restarts", c.model.restarts}}},
+            {"restarts", c.model.restarts},
+            {"fit", c.model.fit == HyperparameterFit::maximum_likelihood ? "ml" : "map"}}},
           {"initial", {{"points", c.initial.points}, {"nested", c.initial.nested}, {"design", c.initial.design}}},
           {"budget", {{"iterations", c.budget.iterations}, {"cost", c.budget.cost ? json(*c.budget.cost) : json()}}},
           {"confirm", c.confirm},

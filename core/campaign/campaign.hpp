@@ -47,11 +47,18 @@ struct MethodSpec {
   std::string pointer = "/method";  // where it is in the campaign file ("/methods/N")
 };
 
+// How the hyperparameters are estimated (campaign key "model.fit").
+enum class HyperparameterFit {
+  map,                 // "map": maximum a posteriori under the weak priors of model/fit.hpp
+  maximum_likelihood,  // "ml": plain maximum likelihood, no priors
+};
+
 struct ModelSpec {
   std::string type = "whole";  // "whole" | "per-predicate"
   std::string kernel = "rbf";  // "rbf" | "matern52"
   int refit_every = 1;
   int restarts = 2;
+  HyperparameterFit fit = HyperparameterFit::map;
 };
 
 struct InitialSpec {

@@ -52,7 +52,8 @@ class BoProposer final : public Proposer {
       : multi_(m.name == "mfbo"), top_(static_cast<uint32_t>(space.costs.size() - 1)), seed_(seed),
         lower_(space.lower), upper_(space.upper),
         kernel_(c.model.kernel == "matern52" ? model::KernelType::Matern52 : model::KernelType::Rbf),
-        refit_every_(c.model.refit_every), restarts_(c.model.restarts), per_predicate_(c.model.type == "per-predicate"),
+        refit_every_(c.model.refit_every), restarts_(c.model.restarts),
+        priors_(c.model.fit == HyperparameterFit::map), per_predicate_(c.model.type == "per-predicate"),
         tree_(space.tree), num_predicates_(space.num_predicates), acquisition_(std::move(acquisition)),
         optimizer_(m.optimizer), fallback_kappa_(configured_kappa(m)) {
     distinct_rule_.lower = lower_;
@@ -104,6 +105,7 @@ class BoProposer final : public Proposer {
         fit_gp.set_data(x.topRows(static_cast<long>(prefix)), std::vector<uint32_t>(lv.begin(), lv.begin() + static_cast<long>(prefix)), y);
         model::FitOptions fo;
         fo.optimised_starts = static_cast<unsigned>(restarts_);
+        fo.priors = priors_;
         fo.seed = derive_seed(seed_, Stream::Fit, static_cast<uint64_t>(refit_at) * 1024 + comp);
         model::fit_hyperparameters(fit_gp, width_, fo);
         hypers_.erase(hypers_.begin(), hypers_.lower_bound(std::make_pair(refit_at, size_t{0})));
@@ -163,6 +165,7 @@ class BoProposer final : public Proposer {
   Eigen::VectorXd width_;
   model::KernelType kernel_;
   int refit_every_, restarts_;
+  bool priors_;  // MAP; false: plain maximum likelihood
   bool per_predicate_;
   std::vector<sdk::SpecNode> tree_;
   size_t num_predicates_;

@@ -40,6 +40,8 @@ TEST(CampaignLoader, DefaultsAreFilledIn) {
   EXPECT_EQ(c.model.type, "whole");
   EXPECT_EQ(c.model.kernel, "rbf");
   EXPECT_EQ(c.model.refit_every, 1);
+  EXPECT_EQ(c.model.fit, HyperparameterFit::map);
+  EXPECT_EQ(to_json(c).at("model").at("fit"), "map");
   EXPECT_EQ(c.initial.points, (std::vector<int>{6, 3}));
   EXPECT_TRUE(c.initial.nested);
   EXPECT_EQ(c.initial.design, "lhs");
@@ -82,6 +84,12 @@ TEST(CampaignLoader, BadValuesNameTheirPointer) {
   doc = minimal();
   doc["method"] = {{"name", "annealing"}};
   EXPECT_NE(error_of(doc).find("/method/name"), std::string::npos) << error_of(doc);
+  doc = minimal();
+  doc["model"] = {{"fit", "bayes"}};
+  EXPECT_NE(error_of(doc).find("/model/fit"), std::string::npos) << error_of(doc);
+  doc["model"] = {{"fit", "ml"}};
+  EXPECT_EQ(parse_campaign(doc, "c.json").model.fit, HyperparameterFit::maximum_likelihood);
+  EXPECT_EQ(to_json(parse_campaign(doc, "c.json")).at("model").at("fit"), "ml");
   doc = minimal();
   doc["confirm"] = "later";
   EXPECT_NE(error_of(doc).find("/confirm"), std::string::npos) << error_of(doc);

@@ -22,11 +22,12 @@ const plugin::Registry &fixtures() {
   return r;
 }
 
-Campaign flat_campaign(const json &acquisition_config) {
+Campaign flat_campaign(const json &acquisition_config, const std::string &fit = "map") {
   json doc = json::parse(R"J({"system": {"levels": ["forrester-high"],
                                         "specification": {"formula": "always (y >= 0)"}},
                              "method": {"name": "bo", "acquisition": "fx-flat"}})J");
   doc["method"]["acquisition_config"] = acquisition_config;
+  doc["model"] = {{"fit", fit}};
   return parse_campaign(doc, "flat.json");
 }
 
@@ -48,8 +49,8 @@ Observations bowl_data(size_t n) {
   return d;
 }
 
-double fallback_x(double kappa) {
-  const Campaign c = flat_campaign({{"kappa", kappa}});
+double fallback_x(double kappa, const std::string &fit = "map") {
+  const Campaign c = flat_campaign({{"kappa", kappa}}, fit);
   auto proposer = make_proposer(c, c.methods[0], kUnitBox, fixtures(), 3);
   return proposer->propose(bowl_data(5), 1, 17).x.at(0);
 }
@@ -62,6 +63,17 @@ TEST(ModelStep, TheConfiguredKappaReachesTheFlatFallback) {
   std::cout << "flat fallback: kappa 0 -> x " << exploit << ", kappa 100 -> " << explore << "\n";
   EXPECT_NEAR(exploit, 0.3, 0.02);
   EXPECT_GT(explore, 0.95);
+}
+
+// model.fit reaches the fit: on these five points the MAP model's
+// uncertainty is largest at the far end, while plain maximum likelihood
+// (no lengthscale or noise prior) fits a model whose largest-uncertainty
+// point (kappa 100) stays inside the data's range.
+TEST(ModelStep, TheConfiguredFitReachesTheModel) {
+  const double map = fallback_x(100.0, "map"), ml = fallback_x(100.0, "ml");
+  std::cout << "flat fallback, kappa 100: MAP -> x " << map << ", ML -> " << ml << "\n";
+  EXPECT_GT(map, 0.95);
+  EXPECT_LT(ml, 0.5);
 }
 
 // The fixture reads the previous table at every prepare and the last one in
