@@ -1,0 +1,183 @@
+// The AR1 fit at the edges of its hyperparameter box: the log marginal
+// likelihood against an independent dense reference on a grid that holds
+// every corner of the box, with the data at output scales 1e-6 … 1e6.
+#include "dense_reference.hpp"
+#include "model/fit.hpp"
+#include "model/likelihood.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+#include <nlopt.h>
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <random>
+
+namespace mfal::model::test {
+namespace {
+
+double forrester_high(double x) { return std::pow(6 * x - 2, 2) * std::sin(12 * x - 4); }
+double forrester_low(double x) { return 0.5 * forrester_high(x) + 10 * (x - 0.5) + 5; }
+
+// Twelve low and six high points of the two-level Forrester function.
+struct ForresterDesign {
+  RowMatrix x{18, 1};
+  std::vector<uint32_t> levels;
+  std::vector<Point> points;
+  Eigen::VectorXd y{18};
+  explicit ForresterDesign(double scale) {
+    for (int i = 0; i < 18; ++i) {
+      const bool high = i >= 12;
+      const double xi = high ? 0.1 + 0.16 * (i - 12) : (i + 0.5) / 12.0;
+      x(i, 0) = xi;
+      levels.push_back(high ? 1 : 0);
+      points.push_back({{xi}, levels.back()});
+      y[i] = scale * (high ? forrester_high(xi) : forrester_low(xi));
+    }
+  }
+};
+
+// log N(y | 0, K) by an eigendecomposition in long double, and K's condition number.
+struct DenseLml {
+  long double value;
+  double condition;
+};
+DenseLml dense_lml(const Ar1Hyperparameters &h, const std::vector<Point> &pts, const Eigen::VectorXd &y) {
+  using MatrixL = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  using VectorL = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
+  const size_t n = pts.size();
+  MatrixL k(n, n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) k(i, j) = ref_cov(h, pts[i], pts[j]) + (i == j ? h.noise[pts[i].level] : 0.0);
+  Eigen::SelfAdjointEigenSolver<MatrixL> eig(k);
+  const VectorL lambda = eig.eigenvalues();
+  const VectorL z = eig.eigenvectors().transpose() * y.cast<long double>();
+  long double quad = 0, logdet = 0;
+  for (Eigen::Index i = 0; i < lambda.size(); ++i) {
+    quad += z[i] * z[i] / lambda[i];
+    logdet += std::log(lambda[i]);
+  }
+  const long double value = -0.5L * quad - 0.5L * logdet - 0.5L * static_cast<long double>(n) * std::log(2.0L * M_PIl);
+  return {value, static_cast<double>(lambda.maxCoeff() / lambda.minCoeff())};
+}
+
+// Every packed coordinate at its lower bound, its upper bound and the middle:
+// 3^7 points for two levels in one dimension, the 128 corners among them.
+TEST(FitEdges, LikelihoodMatchesTheDenseReferenceOnTheWholeBox) {
+  const Eigen::VectorXd width = Eigen::VectorXd::Ones(1);
+  Eigen::VectorXd lower, upper;
+  hyperparameter_bounds(width, 2, FitOptions{}, lower, upper);
+  const Eigen::Index p = lower.size();
+  ASSERT_EQ(p, 7);
+  for (double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
+    const ForresterDesign design(scale);
+    MultiFidelityGp gp(1, 2);
+    gp.set_data(design.x, design.levels, design.y);
+    // The normalised targets the fit sees do not depend on the output unit.
+    const ForresterDesign unit(1.0);
+    MultiFidelityGp gp_unit(1, 2);
+    gp_unit.set_data(unit.x, unit.levels, unit.y);
+    ASSERT_LT((gp.normalised_targets() - gp_unit.normalised_targets()).cwiseAbs().maxCoeff(), 1e-12) << scale;
+
+    Ar1Likelihood likelihood(design.x, design.levels, gp.normalised_targets(), KernelType::Rbf, 2);
+    double worst = 0.0, worst_condition = 0.0;  // largest error in units of its allowance
+    std::vector<double> packed(static_cast<size_t>(p));
+    for (int code = 0; code < 2187; ++code) {
+      for (Eigen::Index j = 0, c = code; j < p; ++j, c /= 3)
+        packed[static_cast<size_t>(j)] = c % 3 == 0 ? lower[j] : c % 3 == 1 ? upper[j] : 0.5 * (lower[j] + upper[j]);
+      Ar1Hyperparameters h(KernelType::Rbf, 1, 2);
+      h.unpack(packed.data());
+      const DenseLml ref = dense_lml(h, design.points, gp.normalised_targets());
+      const double value = likelihood.evaluate(packed.data(), nullptr);
+      // A Cholesky in double loses about cond(K)·eps of the quadratic form;
+      // a jitter (robust_cholesky) would change the value by far more.
+      const double allowance =
+          16.0 * std::numeric_limits<double>::epsilon() * ref.condition * (1.0 + std::abs(static_cast<double>(ref.value)));
+      const double error = std::abs(value - static_cast<double>(ref.value));
+      worst = std::max(worst, error / allowance);
+      worst_condition = std::max(worst_condition, ref.condition);
+      ASSERT_LE(error, allowance) << "scale " << scale << ", grid point " << code << ", cond " << ref.condition;
+    }
+    std::cout << "scale " << scale << ": 2187 grid points, worst error " << worst << " of its allowance, largest cond(K) "
+              << worst_condition << "\n";
+  }
+}
+
+// The largest log likelihood an independent search finds: derivative-free
+// BOBYQA on the dense reference, inside the fit's box, from 12 seeded
+// starts spread over the whole box.
+double dense_maximum(const std::vector<Point> &pts, const Eigen::VectorXd &y, const Eigen::VectorXd &lower,
+                     const Eigen::VectorXd &upper) {
+  struct Data {
+    const std::vector<Point> *pts;
+    const Eigen::VectorXd *y;
+  } data{&pts, &y};
+  auto f = [](unsigned, const double *x, double *, void *raw) {
+    const auto *d = static_cast<const Data *>(raw);
+    Ar1Hyperparameters h(KernelType::Rbf, 1, 2);
+    h.unpack(x);
+    return static_cast<double>(dense_lml(h, *d->pts, *d->y).value);
+  };
+  const unsigned n = static_cast<unsigned>(lower.size());
+  nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, n);
+  nlopt_set_lower_bounds(opt, lower.data());
+  nlopt_set_upper_bounds(opt, upper.data());
+  nlopt_set_max_objective(opt, f, &data);
+  nlopt_set_ftol_abs(opt, 1e-9);
+  nlopt_set_maxeval(opt, 3000);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double best = -HUGE_VAL;
+  for (int s = 0; s < 12; ++s) {
+    Eigen::VectorXd x(n);
+    for (unsigned j = 0; j < n; ++j) x[j] = lower[j] + u(rng) * (upper[j] - lower[j]);
+    double value = -HUGE_VAL;
+    nlopt_optimize(opt, x.data(), &value);
+    best = std::max(best, value);
+  }
+  nlopt_destroy(opt);
+  return best;
+}
+
+// Plain maximum likelihood reaches the likelihood's maximum over the box
+// (the independent search's, to 1e-3 nats), and the fit does not depend on
+// the output unit: the same normalised hyperparameters (to 1e-5 in the log
+// parameters: the gap's variance lies on a flat ridge, and the fit stops at
+// a relative tolerance of 1e-4 on the likelihood) and predictions that scale
+// with the data to 1e-6, at every scale from 1e-6 to 1e6.
+TEST(FitEdges, MaximumLikelihoodReachesTheDenseMaximumAtEveryScale) {
+  const Eigen::VectorXd width = Eigen::VectorXd::Ones(1);
+  FitOptions options;
+  options.priors = false;
+  Eigen::VectorXd lower, upper;
+  hyperparameter_bounds(width, 2, options, lower, upper);
+  const ForresterDesign unit(1.0);
+  MultiFidelityGp reference(1, 2);
+  reference.set_data(unit.x, unit.levels, unit.y);
+  const double maximum = dense_maximum(unit.points, reference.normalised_targets(), lower, upper);
+  fit_hyperparameters(reference, width, options);
+  std::vector<double> packed_unit(reference.hyperparameters().packed_size());
+  reference.hyperparameters().pack(packed_unit.data());
+  for (double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
+    const ForresterDesign design(scale);
+    MultiFidelityGp gp(1, 2);
+    gp.set_data(design.x, design.levels, design.y);
+    const FitResult r = fit_hyperparameters(gp, width, options);
+    std::cout << "scale " << scale << ": ML fit " << r.log_marginal_likelihood << ", dense maximum " << maximum << "\n";
+    EXPECT_GE(r.log_marginal_likelihood, maximum - 1e-3) << "scale " << scale;
+    std::vector<double> packed(packed_unit.size());
+    gp.hyperparameters().pack(packed.data());
+    for (size_t j = 0; j < packed.size(); ++j) EXPECT_NEAR(packed[j], packed_unit[j], 1e-5) << "scale " << scale << ", param " << j;
+    for (double x : {0.0, 0.05, 0.5, 0.95, 1.0}) {
+      double mean, var, mean_unit, var_unit;
+      gp.predict(&x, 1, mean, var, nullptr, nullptr);
+      reference.predict(&x, 1, mean_unit, var_unit, nullptr, nullptr);
+      EXPECT_NEAR(mean / scale, mean_unit, 1e-6 * (1 + std::abs(mean_unit))) << "scale " << scale << ", x " << x;
+      EXPECT_NEAR(var / (scale * scale), var_unit, 1e-6 * (1 + var_unit)) << "scale " << scale << ", x " << x;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mfal::model::test
