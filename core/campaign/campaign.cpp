@@ -201,10 +201,14 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
   c.output = doc.contains("output") ? std::filesystem::path(doc.at("output").get<std::string>())
                                     : std::filesystem::path("results") / c.name;
   if (doc.contains("plugins"))
-    for (const json &folder : doc.at("plugins"))
-      c.plugin_folders.push_back(
-          std::filesystem::absolute(file.parent_path() / folder.get<std::string>()).lexically_normal());
+    for (const json &folder : doc.at("plugins")) c.plugin_folders.push_back(campaign_path(c, folder.get<std::string>()));
   return c;
+}
+
+std::filesystem::path campaign_path(const Campaign &c, const std::filesystem::path &path) {
+  if (path.is_absolute()) return path.lexically_normal();
+  const auto base = c.file.empty() ? std::filesystem::current_path() : std::filesystem::absolute(c.file).parent_path();
+  return (base / path).lexically_normal();
 }
 
 json to_json(const MethodSpec &m) {

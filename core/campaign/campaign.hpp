@@ -94,7 +94,7 @@ struct Campaign {
   std::optional<size_t> confirm_limit;  // confirmation runs per run; none = no limit
   EvaluationSpec evaluation;
   std::filesystem::path output;
-  std::vector<std::filesystem::path> plugin_folders;  // "plugins", made absolute against the file's folder
+  std::vector<std::filesystem::path> plugin_folders;  // "plugins", through campaign_path
 
   uint32_t num_levels() const { return static_cast<uint32_t>(levels.size()); }
 };
@@ -109,6 +109,11 @@ Campaign load_campaign(const std::filesystem::path &file);
 Campaign parse_campaign(const nlohmann::json &doc, const std::filesystem::path &file);
 // Puts c.params in `order` (names not in it keep their place at the end).
 void order_params(Campaign &c, const std::vector<std::string> &order);
+
+// A path the campaign writes (a plugin folder, a policy file) as the file
+// system sees it: relative paths start from the campaign file's folder, or
+// from the working directory for a campaign given as data (no file).
+std::filesystem::path campaign_path(const Campaign &c, const std::filesystem::path &path);
 
 // The campaign with every default written out (what summary.json records).
 nlohmann::json to_json(const Campaign &c);

@@ -31,13 +31,11 @@ nlohmann::json with_campaign_paths(const Campaign &c, const plugin::Registry &re
                                    const nlohmann::json &overrides) {
   if (!overrides.is_object()) return overrides;
   nlohmann::json out = overrides;
-  // A campaign given as data (no file) resolves relative paths from the working directory.
-  const auto base = c.file.empty() ? std::filesystem::current_path() : std::filesystem::absolute(c.file).parent_path();
   for (const auto &key : registry.find(id).config_paths) {
     const auto it = out.find(key);
     if (it == out.end() || !it->is_string()) continue;  // the plugin reports a wrong type
     const std::filesystem::path path = it->get<std::string>();
-    if (path.is_relative()) *it = (base / path).lexically_normal().string();
+    if (path.is_relative()) *it = campaign_path(c, path).string();
   }
   return out;
 }

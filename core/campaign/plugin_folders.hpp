@@ -26,9 +26,9 @@ plugin::Registry campaign_registry(const std::vector<Campaign> &campaigns);
 // first).
 nlohmann::json resolved_manifests(const Campaign &campaign, const plugin::Registry &registry);
 
-// A campaign's config override for plugin `id` with the values at the
-// manifest's "config_paths" keys made absolute against the campaign file's
-// folder (a user writes paths relative to the campaign).
+// A campaign's config override for plugin `id` with the relative values at
+// the manifest's "config_paths" keys resolved by campaign_path (a user
+// writes paths relative to the campaign).
 nlohmann::json with_campaign_paths(const Campaign &campaign, const plugin::Registry &registry, const std::string &id,
                                    const nlohmann::json &overrides);
 

@@ -118,6 +118,22 @@ TEST(CampaignLoader, RulesBeyondTheSchema) {
   EXPECT_NE(error_of(doc).find("/space/params/x"), std::string::npos);
 }
 
+// Relative paths start from the campaign file's folder, or from the working
+// directory when the campaign is data with no file; absolute ones stay.
+TEST(CampaignLoader, PathsResolveFromTheCampaignsFolder) {
+  json doc = minimal();
+  doc["plugins"] = {"plugins/../mine", "/opt/theirs"};
+  const Campaign in_file = parse_campaign(doc, "/data/study/c.json");
+  ASSERT_EQ(in_file.plugin_folders.size(), 2u);
+  EXPECT_EQ(in_file.plugin_folders[0], std::filesystem::path("/data/study/mine"));
+  EXPECT_EQ(in_file.plugin_folders[1], std::filesystem::path("/opt/theirs"));
+  EXPECT_EQ(campaign_path(in_file, "policy.json"), std::filesystem::path("/data/study/policy.json"));
+  const Campaign as_data = parse_campaign(doc, "");
+  EXPECT_EQ(as_data.plugin_folders[0], (std::filesystem::current_path() / "mine").lexically_normal());
+  EXPECT_EQ(campaign_path(as_data, "p/policy.json"), std::filesystem::current_path() / "p" / "policy.json");
+  EXPECT_EQ(campaign_path(as_data, "/abs/policy.json"), std::filesystem::path("/abs/policy.json"));
+}
+
 TEST(CampaignLoader, EveryShippedCampaignLoads) {
   std::vector<std::filesystem::path> files{test::campaign_file("default.json")};
   for (const char *folder : {"paper", "test"})
