@@ -315,11 +315,14 @@ static bool limit_reached(const RunRecord &run, const CampaignRecord &rec) {
   return n >= *rec.campaign.confirm_limit;
 }
 
-static json counterexamples_json(const CampaignRecord &rec, const std::filesystem::path &out) {
-  json list = json::array();
+// An ordered document: "params" lists the parameters in the campaign's
+// order, as the tables and evaluations.csv do (a json object sorts them).
+static nlohmann::ordered_json counterexamples_json(const CampaignRecord &rec, const std::filesystem::path &out) {
+  using ordered = nlohmann::ordered_json;
+  ordered list = ordered::array();
   for (const auto &r : rec.runs)
     for (const auto &c : counterexamples(r, rec)) {
-      json params = json::object();
+      ordered params = ordered::object();
       for (size_t i = 0; i < c.x.size(); ++i) params[rec.system.param_names[i]] = c.x[i];
       const std::string how =
           c.status == "top-level" ? "found on the top level"
@@ -330,18 +333,18 @@ static json counterexamples_json(const CampaignRecord &rec, const std::filesyste
               ? "skipped: within distinct_tolerance of counterexample at evaluation " + std::to_string(*c.duplicate_of) +
                     ", whose top-level evaluation " + std::to_string(*c.confirmation) + " gave robustness " + number(*c.top_robustness)
               : "top-level evaluation " + std::to_string(*c.confirmation) + " gave robustness " + number(*c.top_robustness);
-      json j{{"id", list.size()},
-             {"label", r.label},
-             {"seed", r.seed},
-             {"evaluation", c.index},
-             {"level", c.level},
-             {"simulator", rec.system.simulators.at(c.level)},
-             {"params", params},
-             {"robustness", c.robustness},
-             {"status", c.status},
-             {"how", how},
-             {"distinct_top_level", c.distinct_top},
-             {"replay", "mfal replay " + shell_quote(out.string()) + " --counterexample " + std::to_string(list.size())}};
+      ordered j{{"id", list.size()},
+                {"label", r.label},
+                {"seed", r.seed},
+                {"evaluation", c.index},
+                {"level", c.level},
+                {"simulator", rec.system.simulators.at(c.level)},
+                {"params", params},
+                {"robustness", c.robustness},
+                {"status", c.status},
+                {"how", how},
+                {"distinct_top_level", c.distinct_top},
+                {"replay", "mfal replay " + shell_quote(out.string()) + " --counterexample " + std::to_string(list.size())}};
       if (c.confirmation) {
         j["confirmation"] = {{"evaluation", *c.confirmation}, {"robustness", *c.top_robustness}};
       }

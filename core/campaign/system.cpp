@@ -227,6 +227,7 @@ nlohmann::json to_json(const Trace &t) {
                    {"signals", t.signal_names},
                    {"signal_values", t.signals},
                    {"params", nlohmann::json::object()},
+                   {"param_names", t.param_names},  // the campaign's order ("params" sorts them)
                    {"time_step", t.time_step}};
   for (size_t i = 0; i < t.param_names.size(); ++i) j["params"][t.param_names[i]] = t.params[i];
   return j;

@@ -153,6 +153,14 @@ TEST_F(CampaignPaths, ParametersKeepTheUsersOrder) {
   std::getline(csv, header);
   EXPECT_NE(header.find(",x2,x1"), std::string::npos) << header;
   EXPECT_EQ(config::load_json_file(dir / "out" / "campaign.json").at("system").at("params"), json({"x2", "x1"}));
+  // counterexamples.json lists each one's parameters in that order too.
+  const std::string cx = test::read_text(dir / "out" / "counterexamples.json");
+  ASSERT_FALSE(config::load_json_file(dir / "out" / "counterexamples.json").at("counterexamples").empty());
+  for (size_t at = cx.find("\"params\""); at != std::string::npos; at = cx.find("\"params\"", at + 1))
+    EXPECT_LT(cx.find("\"x2\"", at), cx.find("\"x1\"", at)) << cx.substr(at, 80);
+  // And the worst trace records its parameter order ("params" is an object).
+  EXPECT_EQ(config::load_json_file(dir / "out" / "worst_trace.json").at("trace").at("param_names"), json({"x1", "x2"}))
+      << "the simulator's order: the report puts the searched ones first";
   // The journal's x is in that order: x[0] is x2 (its lower bound is 0.1).
   std::ifstream journal(dir / "out" / "runs" / "random" / "seed-4" / "journal.jsonl");
   std::string line;
