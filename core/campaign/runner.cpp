@@ -41,6 +41,7 @@ struct Job {
   uint64_t seed;
   std::filesystem::path out;  // the campaign's output folder
   RunRecord *record;
+  size_t run;  // in the whole set of jobs (for the progress line)
 };
 
 SystemInfo system_info(const System &system) {
@@ -53,15 +54,6 @@ SystemInfo system_info(const System &system) {
   s.formula = system.specification().formula;
   s.predicate_texts = system.specification().predicate_texts;
   return s;
-}
-
-size_t planned_evaluations(const Campaign &c, const MethodSpec &m) {
-  size_t n = static_cast<size_t>(c.budget.iterations);
-  if (m.name == "mfbo")
-    for (int p : c.initial.points) n += static_cast<size_t>(p);
-  else
-    n += static_cast<size_t>(c.initial.points.back());
-  return n;
 }
 
 // "MF-BO seed 3: evaluation 12 failed (level 0, x = [...], seed ...): crash: ...".
@@ -94,6 +86,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
 
   const uint32_t top = system->top_level();
   ProgressUpdate u;
+  u.run = job.run;
   u.label = m.label;
   u.seed = job.seed;
   u.iterations = c.budget.iterations;
@@ -107,6 +100,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     }
   };
   for (const auto &e : engine.evaluations()) account(e);
+  progress.start(job.run, budget_spent(engine));
   const std::unique_ptr<evaluation::Evaluator> evaluator = evaluation::make_evaluator(c.evaluation, *system);
   while (auto req = engine.ask()) {
     const EvalResult r = evaluation::evaluate(*evaluator, {engine.evaluations().size(), req->x, req->level, req->seed});
@@ -118,6 +112,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     u.phase = req->phase;
     u.iteration = req->iteration;
     u.level = req->level;
+    u.spent = budget_spent(engine);
     progress.update(u);
   }
   u.finished = true;
@@ -225,7 +220,7 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
   std::vector<std::unique_ptr<FolderLock>> locks;
   for (const auto &out : outs) locks.push_back(std::make_unique<FolderLock>(out));
   std::vector<Prepared> prepared(campaigns.size());
-  size_t total = 0, runs = 0;
+  size_t runs = 0;
   for (size_t i = 0; i < campaigns.size(); ++i) {
     const Campaign &c = campaigns[i];
     prepared[i].campaign = &c;
@@ -233,16 +228,16 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
     prepared[i].record.campaign = c;
     prepared[i].record.system = prepare_output(c, registry, outs[i], options.resume);
     prepared[i].record.runs.resize(c.methods.size() * c.seeds.size());
-    for (const auto &m : c.methods) total += planned_evaluations(c, m) * c.seeds.size();
     runs += prepared[i].record.runs.size();
   }
   std::vector<Job> jobs;
   for (auto &p : prepared) {
     size_t k = 0;
     for (const auto &m : p.campaign->methods)
-      for (uint64_t seed : p.campaign->seeds) jobs.push_back({p.campaign, &m, seed, p.out, &p.record.runs[k++]});
+      for (uint64_t seed : p.campaign->seeds)
+        jobs.push_back({p.campaign, &m, seed, p.out, &p.record.runs[k++], jobs.size()});
   }
-  Progress progress(runs, total, options.quiet);
+  Progress progress(runs, options.quiet);
   run_jobs(jobs, registry, options, progress);
   std::vector<CampaignRecord> out;
   for (auto &p : prepared) {
