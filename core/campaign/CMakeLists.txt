@@ -12,6 +12,7 @@ add_library(mfal_campaign STATIC
   check.cpp
   journal.cpp
   run_journal.cpp
+  run_changes.cpp
   engine.cpp
   model_step.cpp
   tree_surrogate.cpp

@@ -280,12 +280,16 @@ json to_json(const Campaign &c) {
   return j;
 }
 
-std::string run_hash(const Campaign &c, const MethodSpec &m, uint64_t seed) {
+json run_inputs(const Campaign &c, const MethodSpec &m, uint64_t seed) {
   json j = system_json(c);
   j["method"] = to_json(m);
   j["method"].erase("label");
   j["seed"] = seed;
-  return hex64(fnv1a64(j.dump()));
+  return j;
+}
+
+std::string run_hash(const Campaign &c, const MethodSpec &m, uint64_t seed) {
+  return hex64(fnv1a64(run_inputs(c, m, seed).dump()));
 }
 
 }  // namespace mfal::campaign

@@ -119,9 +119,11 @@ std::filesystem::path campaign_path(const Campaign &c, const std::filesystem::pa
 nlohmann::json to_json(const Campaign &c);
 nlohmann::json to_json(const MethodSpec &m);
 
-// Identifies the inputs that determine one run (method + seed): every field
-// but the output folder, the other methods and the other seeds. A journal
-// written under another hash cannot be resumed.
+// The inputs that determine one run (method + seed): every field but the
+// output folder, the other methods, the other seeds and the method's label.
+nlohmann::json run_inputs(const Campaign &c, const MethodSpec &m, uint64_t seed);
+// Identifies them: a journal written under another hash is another run
+// (run_journal.hpp says when it can still be resumed).
 std::string run_hash(const Campaign &c, const MethodSpec &m, uint64_t seed);
 
 }  // namespace mfal::campaign

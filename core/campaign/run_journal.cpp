@@ -1,11 +1,78 @@
 #include "campaign/run_journal.hpp"
 
+#include "campaign/results.hpp"
+#include "campaign/run_changes.hpp"
 #include "common/errors.hpp"
+
+#include <fstream>
+#include <sstream>
 
 namespace mfal::campaign {
 
-std::unique_ptr<JournalWriter> open_run_journal(const std::filesystem::path &file, const nlohmann::json &header,
-                                                bool resume, Engine &engine) {
+using nlohmann::json;
+
+json run_header(const Campaign &c, const MethodSpec &m, uint64_t seed) {
+  return {{"hash", run_hash(c, m, seed)},
+          {"inputs", run_inputs(c, m, seed)},
+          {"seed", seed},
+          {"campaign", c.name},
+          {"method", to_json(m)},
+          {"method_pointer", m.pointer}};
+}
+
+namespace {
+
+enum class Resume { same_run, larger_budget, refused };
+
+struct ResumeCheck {
+  Resume kind;
+  std::string problem;  // refused: "<journal>: cannot resume: ..." and what changed
+};
+
+const char *kHowToProceed =
+    "--resume continues a run only under the campaign that started it: restore these values, or run this campaign "
+    "into another --out. A budget may grow (budget.iterations, budget.cost or budget.total_cost raised, or "
+    "removed): --resume then continues the run where it stopped.";
+
+// How the journal `file`, whose header is `recorded`, continues as the run
+// of (c, m, seed), or what changed when it cannot.
+ResumeCheck check_run(const std::filesystem::path &file, const json &recorded, const Campaign &c, const MethodSpec &m,
+                      uint64_t seed) {
+  const std::string hash = run_hash(c, m, seed);
+  if (recorded.value("hash", std::string()) == hash) return {Resume::same_run, ""};
+  const std::string what = file.string() + ": cannot resume: the journal belongs to another campaign";
+  if (!recorded.contains("inputs"))
+    return {Resume::refused, what + " (hash " + recorded.value("hash", std::string("?")) + ", this campaign's run is " +
+                                 hash + "); the journal predates recorded inputs, so what changed cannot be named.\n"};
+  const auto changes = input_changes(recorded.at("inputs"), run_inputs(c, m, seed), m.pointer);
+  if (only_budgets_grew(changes)) return {Resume::larger_budget, ""};
+  return {Resume::refused, what + "; what changed since this run was recorded:\n" +
+                               describe(changes, c.file.empty() ? std::string("campaign") : c.file.string())};
+}
+
+// The journal under the larger budget's header. With confirm "end" the
+// confirmations came after the whole (shorter) search: they are dropped and
+// run again after the longer one. A torn last line is dropped too.
+void rewrite_for_larger_budget(const std::filesystem::path &file, const json &header, bool drop_end_confirmations) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  json h = header;
+  h["type"] = "header";
+  std::string out = h.dump() + "\n", line;
+  std::getline(text, line);  // the old header
+  while (std::getline(text, line) && !text.eof()) {
+    if (drop_end_confirmations && json::parse(line).value("phase", std::string()) == "confirm") break;
+    out += line + "\n";
+  }
+  write_file_atomic(file, out);
+}
+
+}  // namespace
+
+std::unique_ptr<JournalWriter> open_run_journal(const std::filesystem::path &file, const Campaign &c,
+                                                const MethodSpec &m, uint64_t seed, bool resume, Engine &engine) {
+  const json header = run_header(c, m, seed);
   // A journal without its header holds nothing: start it again.
   if (resume && std::filesystem::exists(file) && read_journal(file).valid_bytes == 0) std::filesystem::remove(file);
   if (!std::filesystem::exists(file)) {
@@ -14,13 +81,31 @@ std::unique_ptr<JournalWriter> open_run_journal(const std::filesystem::path &fil
   }
   if (!resume)
     throw InputError(file.string() + ": a journal exists already; pass --resume to continue it or choose another --out");
-  const std::string hash = header.value("hash", std::string());
   JournalContents j = read_journal(file);
-  if (j.header.value("hash", std::string()) != hash)
-    throw InputError(file.string() + ": the journal belongs to another campaign (hash " +
-                     j.header.value("hash", std::string("?")) + ", this campaign's run is " + hash + ")");
+  const ResumeCheck check = check_run(file, j.header, c, m, seed);
+  if (check.kind == Resume::refused) throw InputError(check.problem + kHowToProceed);
+  if (check.kind == Resume::larger_budget) {
+    rewrite_for_larger_budget(file, header, c.confirm == "end");
+    j = read_journal(file);
+  }
   for (const auto &e : j.evaluations) engine.tell(e.request, e.result);
   return std::make_unique<JournalWriter>(file, j.valid_bytes);
+}
+
+void check_resumable(const Campaign &c, const std::filesystem::path &out) {
+  std::string problems;  // the first refused run of each method (its seeds' changes differ only in the seed)
+  for (const auto &m : c.methods)
+    for (uint64_t seed : c.seeds) {
+      const auto file = run_dir(out, m.label, seed) / "journal.jsonl";
+      if (!std::filesystem::exists(file)) continue;
+      const JournalContents j = read_journal(file);
+      if (j.valid_bytes == 0) continue;
+      const ResumeCheck check = check_run(file, j.header, c, m, seed);
+      if (check.kind != Resume::refused) continue;
+      problems += check.problem;
+      break;
+    }
+  if (!problems.empty()) throw InputError(problems + kHowToProceed);
 }
 
 }  // namespace mfal::campaign

@@ -2,6 +2,7 @@
 // Python ask/tell engine share, so a run resumes the same from either.
 #pragma once
 
+#include "campaign/campaign.hpp"
 #include "campaign/engine.hpp"
 #include "campaign/journal.hpp"
 
@@ -12,12 +13,26 @@
 
 namespace mfal::campaign {
 
-// Creates `file` (and its folder) with `header`, or — when it exists and
+// The journal header of a run: its hash (run_hash), the inputs it hashes (so
+// that a later campaign can be told what changed), seed, campaign name,
+// method and where the method is in the campaign file.
+nlohmann::json run_header(const Campaign &c, const MethodSpec &m, uint64_t seed);
+
+// Creates `file` (and its folder) with run_header, or — when it exists and
 // `resume` is set — tells `engine` every evaluation it holds and continues
 // it (a journal torn before its header ends holds nothing: it starts again).
-// header["hash"] identifies the run (run_hash). Throws InputError when the
-// file exists without resume, or holds another run's journal.
-std::unique_ptr<JournalWriter> open_run_journal(const std::filesystem::path &file, const nlohmann::json &header,
-                                                bool resume, Engine &engine);
+// A journal of the same run under a smaller budget is continued under the
+// larger one: its header is rewritten, and with confirm "end" its
+// confirmations are dropped, to run again after the longer search, so the
+// run is the one the larger budget makes from the start. Throws InputError
+// when the file exists without resume, or holds another run's journal
+// (naming what changed, as check_resumable does).
+std::unique_ptr<JournalWriter> open_run_journal(const std::filesystem::path &file, const Campaign &c,
+                                                const MethodSpec &m, uint64_t seed, bool resume, Engine &engine);
+
+// Throws the InputError open_run_journal would for any run of `c` whose
+// journal in the results folder `out` another campaign wrote: checked before
+// anything in the folder is rewritten.
+void check_resumable(const Campaign &c, const std::filesystem::path &out);
 
 }  // namespace mfal::campaign

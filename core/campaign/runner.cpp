@@ -81,8 +81,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
                 std::move(proposer));
 
   const std::filesystem::path file = run_dir(job.out, m.label, job.seed) / "journal.jsonl";
-  const json header{{"hash", run_hash(c, m, job.seed)}, {"seed", job.seed}, {"campaign", c.name}, {"method", to_json(m)}};
-  const auto writer = open_run_journal(file, header, options.resume, engine);
+  const auto writer = open_run_journal(file, c, m, job.seed, options.resume, engine);
 
   const uint32_t top = system->top_level();
   ProgressUpdate u;
@@ -161,6 +160,7 @@ SystemInfo prepare_output(const Campaign &c, const plugin::Registry &registry, c
   const auto file = out / "campaign.json";
   if (std::filesystem::exists(file) && !resume)
     throw InputError(out.string() + ": holds results already; pass --resume to continue them or choose another --out");
+  if (resume) check_resumable(c, out);  // before campaign.json is replaced
   std::filesystem::create_directories(out);
   write_file_atomic(file, json{{"file", c.file.string()},
                                {"source", c.source},

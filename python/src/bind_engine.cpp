@@ -154,11 +154,7 @@ class PyEngine {
         campaign::engine_config(campaign_, *method_, seed_, space.lower, space.upper, space.costs), std::move(proposer));
     if (!out) return;
     journal_file_ = campaign::run_dir(*out, method_->label, seed_) / "journal.jsonl";
-    const nlohmann::json header{{"hash", campaign::run_hash(campaign_, *method_, seed_)},
-                                {"seed", seed_},
-                                {"campaign", campaign_.name},
-                                {"method", campaign::to_json(*method_)}};
-    journal_ = campaign::open_run_journal(*journal_file_, header, resume, *engine_);
+    journal_ = campaign::open_run_journal(*journal_file_, campaign_, *method_, seed_, resume, *engine_);
   }
 
   plugin::Registry registry_;

@@ -1,7 +1,10 @@
 #include "helpers.hpp"
 
+#include "config/json_file.hpp"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -68,6 +71,27 @@ std::vector<nlohmann::json> journal_without_times(const std::filesystem::path &f
     lines.push_back(j);
   }
   return lines;
+}
+
+std::vector<std::filesystem::path> journals(const std::filesystem::path &dir) {
+  std::vector<std::filesystem::path> out;
+  for (const auto &e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.path().filename() == "journal.jsonl") out.push_back(std::filesystem::relative(e.path(), dir));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void expect_same_runs(const std::filesystem::path &a, const std::filesystem::path &b) {
+  const auto ja = journals(a), jb = journals(b);
+  ASSERT_EQ(ja, jb);
+  ASSERT_FALSE(ja.empty());
+  for (const auto &j : ja) EXPECT_EQ(journal_without_times(a / j), journal_without_times(b / j)) << j;
+  auto cx = [](const std::filesystem::path &d) {
+    nlohmann::json list = config::load_json_file(d / "counterexamples.json").at("counterexamples");
+    for (auto &c : list) c.erase("replay");
+    return list;
+  };
+  EXPECT_EQ(cx(a), cx(b));
 }
 
 }  // namespace mfal::campaign::test

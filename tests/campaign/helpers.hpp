@@ -29,5 +29,10 @@ CommandResult run_mfal(const std::vector<std::string> &args);
 // The journal's lines as JSON without wall_time / fit_time / acq_time
 // (the only fields that differ between identical runs).
 std::vector<nlohmann::json> journal_without_times(const std::filesystem::path &file);
+// The journals under a results folder, relative to it, sorted.
+std::vector<std::filesystem::path> journals(const std::filesystem::path &dir);
+// Two results folders hold the same runs: the same journals (times aside)
+// and counterexamples (replay commands aside).
+void expect_same_runs(const std::filesystem::path &a, const std::filesystem::path &b);
 
 }  // namespace mfal::campaign::test

@@ -21,29 +21,9 @@ namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
+using test::expect_same_runs;
+using test::journals;
 using test::run_mfal;
-
-std::vector<fs::path> journals(const fs::path &dir) {
-  std::vector<fs::path> out;
-  for (const auto &e : fs::recursive_directory_iterator(dir))
-    if (e.path().filename() == "journal.jsonl") out.push_back(fs::relative(e.path(), dir));
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-void expect_same_runs(const fs::path &a, const fs::path &b) {
-  const auto ja = journals(a), jb = journals(b);
-  ASSERT_EQ(ja, jb);
-  ASSERT_FALSE(ja.empty());
-  for (const auto &j : ja)
-    EXPECT_EQ(test::journal_without_times(a / j), test::journal_without_times(b / j)) << j;
-  auto cx = [](const fs::path &d) {
-    json list = config::load_json_file(d / "counterexamples.json").at("counterexamples");
-    for (auto &c : list) c.erase("replay");
-    return list;
-  };
-  EXPECT_EQ(cx(a), cx(b));
-}
 
 TEST(CampaignCli, EveryMethodRunsAndRepeatsBitForBit) {
   const auto dir = test::scratch_dir("cli-repeat");
@@ -138,6 +118,10 @@ TEST(CampaignCli, ResumeRefusesAnotherCampaignsJournal) {
   const auto r = run_mfal({"run", (dir / "c.json").string(), "--out", (dir / "out").string(), "--resume", "-q"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("belongs to another campaign"), std::string::npos) << r.err;
+  // What changed, as pointers into the campaign file.
+  const std::string file = (dir / "c.json").string();
+  EXPECT_NE(r.err.find(file + ":/initial/points/0: was 4, now 5\n"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(file + ":/budget/iterations: was 2, now 3 (a larger budget)\n"), std::string::npos) << r.err;
 }
 
 TEST(CampaignCli, EvaluatePrintsOneEvaluation) {
