@@ -4,6 +4,7 @@
 
 #include "campaign/stats.hpp"
 #include "campaign/svg_plot.hpp"
+#include "campaign/worst_trace_chart.hpp"
 #include "common/errors.hpp"
 #include "config/json_file.hpp"
 
@@ -11,7 +12,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -54,7 +54,9 @@ svg .line{fill:none;stroke-width:2}
 svg .dashed{stroke-dasharray:5 3}
 svg .band{opacity:.15;stroke:none}
 svg .rule{stroke-width:1.2;stroke-dasharray:6 4}
-svg .rulelabel{font-size:10px}
+svg .rulelabel,svg .windowlabel,svg .markerlabel{font-size:10px}
+svg .window{opacity:.12;stroke:none}
+svg .marker{stroke-width:1.5;stroke-dasharray:2 2}
 p.note{font-size:12px;color:#6b7280;margin:6px 0}
 footer{font-size:12px;color:#6b7280;padding:0 36px 30px 36px;max-width:1180px}
 )css";
@@ -67,18 +69,9 @@ struct Group {
   std::string colour;
 };
 
-std::string fmt(double v, int prec) {
-  if (!std::isfinite(v)) return "-";
-  std::ostringstream os;
-  os.setf(std::ios::fixed);
-  os.precision(prec);
-  os << v;
-  return os.str();
-}
-
 std::string fmt_ms(const MeanStd &m, int prec) {
   if (std::isnan(m.mean)) return "-";
-  return fmt(m.mean, prec) + " &#177; " + fmt(m.std, prec);
+  return fixed_number(m.mean, prec) + " &#177; " + fixed_number(m.std, prec);
 }
 
 // Mean and std over runs of f(run) evaluated on a grid.
@@ -210,74 +203,10 @@ std::string level_strip(const Group &g, int iterations, const std::vector<std::s
   return os.str();
 }
 
-// Thresholds of the predicates that mention `signal`: numbers compared with
-// it ("x < 2.4", "abs(theta) <= 0.2" also gives -0.2).
-std::vector<double> thresholds(const std::vector<std::string> &predicates, const std::string &signal) {
-  std::vector<double> out;
-  const std::regex number(R"((?:[<>]=?)\s*(-?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)|(-?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(?:[<>]=?))");
-  const std::regex word("\\b" + std::regex_replace(signal, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") + "\\b");
-  for (const auto &p : predicates) {
-    if (!std::regex_search(p, word)) continue;
-    const bool absolute = p.find("abs(") != std::string::npos;
-    for (auto it = std::sregex_iterator(p.begin(), p.end(), number); it != std::sregex_iterator(); ++it) {
-      const double v = std::stod((*it)[1].matched ? (*it)[1].str() : (*it)[2].str());
-      out.push_back(v);
-      if (absolute && v != 0) out.push_back(-v);
-    }
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
-std::string worst_section(const json &w) {
-  std::ostringstream os;
-  const json &t = w.at("trace");
-  const auto names = t.at("signals").get<std::vector<std::string>>();
-  const auto rows = t.at("signal_values").get<std::vector<std::vector<double>>>();
-  const auto predicates = w.at("predicates").get<std::vector<std::string>>();
-  const double dt = t.value("time_step", 0.0);
-  os << "<h3>The worst counterexample (lowest top-level robustness)</h3>\n";
-  os << "<p class=\"sys\">" << xml_escape(w.at("label").get<std::string>()) << ", seed " << w.at("seed")
-     << ", evaluation " << w.at("evaluation") << ": robustness <b>" << fmt(w.at("robustness").get<double>(), 4)
-     << "</b> (replayed: " << fmt(w.at("replayed_robustness").get<double>(), 4) << "). Parameters: ";
-  bool first = true;
-  for (const auto &[k, v] : t.at("params").items()) {
-    os << (first ? "" : ", ") << "<code>" << xml_escape(k) << " = " << fmt(v.get<double>(), 4) << "</code>";
-    first = false;
-  }
-  os << "</p>\n<div class=\"grid\">\n";
-  std::vector<size_t> shown;
-  for (size_t i = 0; i < names.size(); ++i)
-    for (const auto &p : predicates)
-      if (std::regex_search(p, std::regex("\\b" + names[i] + "\\b"))) {
-        shown.push_back(i);
-        break;
-      }
-  if (shown.empty())
-    for (size_t i = 0; i < std::min<size_t>(4, names.size()); ++i) shown.push_back(i);
-  size_t colour = 0;
-  for (size_t i : shown) {
-    LineChart chart(names[i], dt > 0 ? "time (s)" : "step", names[i], 370, 220);
-    Series s;
-    s.colour = palette(colour++);
-    for (size_t k = 0; k < rows.size(); ++k) {
-      s.x.push_back(dt > 0 ? static_cast<double>(k) * dt : static_cast<double>(k));
-      s.y.push_back(rows[k].at(i));
-    }
-    chart.add(s);
-    for (double th : thresholds(predicates, names[i])) chart.add_rule({th, "threshold " + short_number(th), "#dc2626"});
-    os << chart.svg();
-  }
-  os << "</div>\n<p class=\"note\">Dashed red lines: constants the specification's predicates compare these signals "
-        "with.</p>\n";
-  return os.str();
-}
-
 std::string ci_html(const json &j, int prec) {
   if (j.at("mean").is_null()) return "-";
-  std::string s = fmt(j.at("mean").get<double>(), prec);
-  if (!j.at("ci95").is_null()) s += " &#177; " + fmt(j.at("ci95").get<double>(), prec);
+  std::string s = fixed_number(j.at("mean").get<double>(), prec);
+  if (!j.at("ci95").is_null()) s += " &#177; " + fixed_number(j.at("ci95").get<double>(), prec);
   return s;
 }
 
@@ -299,7 +228,7 @@ std::string efficacy_html(const std::vector<Group> &groups) {
     os << "<tr><td class=\"l\"><span class=\"swatch\" style=\"background:" << g.colour << "\"></span>"
        << xml_escape(g.label) << "</td><td>" << ci_html(e.at("total_cost"), 1) << "</td><td>" << f.at("found").get<size_t>()
        << " of " << f.at("runs").get<size_t>() << "</td><td>"
-       << (f.at("median_cost").is_null() ? std::string("not reached") : fmt(f.at("median_cost").get<double>(), 1))
+       << (f.at("median_cost").is_null() ? std::string("not reached") : fixed_number(f.at("median_cost").get<double>(), 1))
        << "</td><td>" << ci_html(e.at("confirmed"), 1) << "</td><td>" << ci_html(e.at("confirmed_per_cost"), 4)
        << "</td><td>" << ci_html(e.at("regions_found"), 2) << "</td></tr>\n";
   }
@@ -334,9 +263,9 @@ std::string counterexample_table(const std::vector<const ReportInput *> &inputs)
         ++shown;
         os << "<tr><td class=\"l\">" << xml_escape(in->record.campaign.name) << "</td><td class=\"l\">"
            << xml_escape(r.label) << "</td><td>" << r.seed << "</td>";
-        for (double v : c.x) os << "<td>" << fmt(v, 4) << "</td>";
-        os << "<td>" << c.level << "</td><td>" << fmt(c.robustness, 4) << "</td><td>"
-           << (c.top_robustness ? fmt(*c.top_robustness, 4) : "-") << "</td><td class=\"l\">" << c.status
+        for (double v : c.x) os << "<td>" << fixed_number(v, 4) << "</td>";
+        os << "<td>" << c.level << "</td><td>" << fixed_number(c.robustness, 4) << "</td><td>"
+           << (c.top_robustness ? fixed_number(*c.top_robustness, 4) : "-") << "</td><td class=\"l\">" << c.status
            << "</td><td class=\"l\"><code>mfal replay DIR --counterexample " << this_id << "</code></td></tr>\n";
       }
   }
@@ -393,9 +322,9 @@ std::string experiment_section(const std::string &experiment, const std::vector<
     numbers.push_back({mean_std(paper), mean_std(conf), mean_std(top), mean_std(cost), mean_std(ccost), mean_std(rho)});
     const Numbers &n = numbers.back();
     os << "<div class=\"card\"><div class=\"name\"><span class=\"swatch\" style=\"background:" << g.colour
-       << "\"></span>" << xml_escape(g.label) << "</div><div class=\"big\">" << fmt(n.confirmed.mean, 1)
+       << "\"></span>" << xml_escape(g.label) << "</div><div class=\"big\">" << fixed_number(n.confirmed.mean, 1)
        << "</div><div class=\"small\">confirmed top-level counterexamples per seed<br/>paper count "
-       << fmt(n.paper.mean, 1) << ", min robustness " << fmt(n.min_rho.mean, 3) << "</div></div>\n";
+       << fixed_number(n.paper.mean, 1) << ", min robustness " << fixed_number(n.min_rho.mean, 3) << "</div></div>\n";
   }
   os << "</div>\n<table>\n<tr><th class=\"l\">method</th><th>seeds</th><th>paper count</th><th>confirmed</th>"
         "<th>top-level evals</th><th>search cost</th><th>confirmation cost</th><th>min top-level robustness</th></tr>\n";
@@ -461,12 +390,12 @@ std::string experiment_section(const std::string &experiment, const std::vector<
   if (strips) os << "</div>\n";
 
   // The worst counterexample across the experiment's campaigns.
-  const json *worst = nullptr;
+  const ReportInput *worst = nullptr;
   for (const ReportInput *in : inputs)
     if (in->worst_trace.is_object() &&
-        (!worst || in->worst_trace.at("robustness").get<double>() < worst->at("robustness").get<double>()))
-      worst = &in->worst_trace;
-  if (worst) os << worst_section(*worst);
+        (!worst || in->worst_trace.at("robustness").get<double>() < worst->worst_trace.at("robustness").get<double>()))
+      worst = in;
+  if (worst) os << worst_trace_section(worst->worst_trace, worst->record.system.param_names);
   os << "</section>\n";
   return os.str();
 }

@@ -1,10 +1,10 @@
 // The HTML report: one self-contained XHTML page (inline SVG and CSS, no
 // scripts, no network) over one results folder or a suite of them. Per
 // experiment: a summary table per method (mean ± std over seeds), the
-// counterexamples found over iterations and over cost, the minimum
-// top-level robustness over cost, the level each MF-BO iteration chose,
-// and the signals of the worst counterexample against the thresholds of
-// the specification's predicates.
+// confirmed counterexamples, the counterexamples found over
+// iterations and over cost, the minimum top-level robustness over cost, the
+// level each MF-BO iteration chose, and the signals of the worst
+// counterexample against its specification (worst_trace_chart.hpp).
 #pragma once
 
 #include "campaign/results.hpp"

@@ -47,10 +47,62 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
   return ticks;
 }
 
+double label_width(size_t chars, double font_px) { return 0.6 * font_px * static_cast<double>(chars); }
+
+namespace {
+
+// Labels inside the plot, each moved up or down a line at a time, as little
+// as it takes, until its box meets no label placed before it.
+class LabelLayout {
+ public:
+  LabelLayout(double top, double bottom) : top_(top), bottom_(bottom) {}
+  // x: the anchor ("start" or "end"); y: the wanted baseline. Returns the baseline.
+  double place(double x, bool anchor_end, double y, size_t chars) {
+    const double w = label_width(chars, kFont);
+    const double left = anchor_end ? x - w : x;
+    for (int k = 0; k < 64; ++k) {
+      const double step = (k + 1) / 2 * kLine * (k % 2 ? 1.0 : -1.0);  // 0, +1, -1, +2, -2 lines
+      const double at = y + step;
+      if (at - kFont < top_ || at > bottom_) continue;
+      if (free(left, left + w, at)) {
+        boxes_.push_back({left, left + w, at});
+        return at;
+      }
+    }
+    boxes_.push_back({left, left + w, y});  // no room: where it was wanted
+    return y;
+  }
+
+  static constexpr double kFont = 10, kLine = 11;
+
+ private:
+  struct Box {
+    double left, right, baseline;
+  };
+  bool free(double left, double right, double baseline) const {
+    for (const auto &b : boxes_)
+      if (left < b.right && b.left < right && std::abs(baseline - b.baseline) < kLine) return false;
+    return true;
+  }
+  double top_, bottom_;
+  std::vector<Box> boxes_;
+};
+
+}  // namespace
+
 std::string short_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
+}
+
+std::string fixed_number(double v, int prec) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(prec);
+  os << v;
+  return os.str();
 }
 
 LineChart::LineChart(std::string title, std::string x_label, std::string y_label, int width, int height)
@@ -80,6 +132,18 @@ std::string LineChart::svg() const {
   }
   for (const auto &r : rules_) see_y(r.y);
   for (double v : extra_y_) see_y(v);
+  auto see_x = [&](double v) {
+    if (std::isfinite(v)) {
+      x0 = std::min(x0, v);
+      x1 = std::max(x1, v);
+    }
+  };
+  for (const auto &sp : spans_) {
+    see_x(sp.from);
+    see_x(sp.to);
+  }
+  for (const auto &m : markers_) see_x(m.x);
+  for (double v : extra_x_) see_x(v);
   if (!std::isfinite(x0)) x0 = 0, x1 = 1;
   if (!std::isfinite(y0)) y0 = 0, y1 = 1;
   if (x1 <= x0) x1 = x0 + 1;
@@ -123,14 +187,17 @@ std::string LineChart::svg() const {
   const int clip = ++clip_ids;
   os << "<clipPath id=\"clip" << clip << "\"><rect x=\"" << ml << "\" y=\"" << mt << "\" width=\"" << pw
      << "\" height=\"" << ph << "\"/></clipPath>\n<g clip-path=\"url(#clip" << clip << ")\">\n";
-  for (const auto &r : rules_) {
-    os << "<line x1=\"" << ml << "\" x2=\"" << ml + pw << "\" y1=\"" << py(r.y) << "\" y2=\"" << py(r.y)
-       << "\" stroke=\"" << r.colour << "\" class=\"rule\"/>";
-    if (!r.label.empty())
-      os << "<text x=\"" << ml + pw - 4 << "\" y=\"" << (py(r.y) - mt < 14 ? py(r.y) + 12 : py(r.y) - 4) << "\" class=\"rulelabel\" fill=\"" << r.colour
-         << "\" text-anchor=\"end\">" << xml_escape(r.label) << "</text>";
-    os << "\n";
+  for (const auto &sp : spans_) {
+    const double a = px(std::max(sp.from, x0)), b = px(std::min(sp.to, x1));
+    os << "<rect x=\"" << a << "\" y=\"" << mt << "\" width=\"" << std::max(b - a, 1.5) << "\" height=\"" << ph
+       << "\" fill=\"" << sp.colour << "\" class=\"window\"/>\n";
   }
+  for (const auto &m : markers_)
+    os << "<line x1=\"" << px(m.x) << "\" x2=\"" << px(m.x) << "\" y1=\"" << mt << "\" y2=\"" << mt + ph
+       << "\" stroke=\"" << m.colour << "\" class=\"marker\"/>\n";
+  for (const auto &r : rules_)
+    os << "<line x1=\"" << ml << "\" x2=\"" << ml + pw << "\" y1=\"" << py(r.y) << "\" y2=\"" << py(r.y)
+       << "\" stroke=\"" << r.colour << "\" class=\"rule\"/>\n";
   auto path = [&](const std::vector<double> &xs, const std::vector<double> &ys, bool step) {
     std::ostringstream p;
     p.setf(std::ios::fixed);
@@ -171,6 +238,25 @@ std::string LineChart::svg() const {
        << "\"/>\n";
   }
   os << "</g>\n";
+  // Labels of spans (top), markers (bottom) and rules (right), kept apart.
+  LabelLayout layout(mt + 2, mt + ph - 2);
+  auto label = [&](double x, bool anchor_end, double y, const std::string &text, const char *cls,
+                   const std::string &colour) {
+    // Keep it inside the plot: flip the anchor where the text would run out.
+    const double w = label_width(text.size(), LabelLayout::kFont);
+    if (!anchor_end && x + w > ml + pw) x -= 6, anchor_end = true;
+    else if (anchor_end && x - w < ml) x += 6, anchor_end = false;
+    const double at = layout.place(x, anchor_end, y, text.size());
+    os << "<text x=\"" << x << "\" y=\"" << at << "\" class=\"" << cls << "\" fill=\"" << colour
+       << "\" text-anchor=\"" << (anchor_end ? "end" : "start") << "\">" << xml_escape(text) << "</text>\n";
+  };
+  for (const auto &sp : spans_)
+    if (!sp.label.empty()) label(px(std::max(sp.from, x0)) + 3, false, mt + 12, sp.label, "windowlabel", sp.colour);
+  for (const auto &m : markers_)
+    if (!m.label.empty()) label(px(m.x) - 3, true, mt + ph - 5, m.label, "markerlabel", m.colour);
+  for (const auto &r : rules_)
+    if (!r.label.empty())
+      label(ml + pw - 4, true, py(r.y) - mt < 14 ? py(r.y) + 12 : py(r.y) - 4, r.label, "rulelabel", r.colour);
   // Legend, top-left inside the plot, on a white box.
   double ly = mt + 14;
   size_t named = 0, longest = 0;

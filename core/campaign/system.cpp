@@ -187,6 +187,7 @@ EvalResult System::evaluate(const std::vector<double> &x, uint32_t level, uint64
   }
   uint64_t steps = 0;
   const uint64_t limit = std::min<uint64_t>(max_steps_, desc.max_steps ? desc.max_steps : max_steps_);
+  if (trace) trace->step_limit = limit;
   while (steps < limit) {
     if (lv.controller) lv.controller->act(obs.data(), action.data());
     const sdk::StepOutcome o = lv.simulator.step(action.data(), obs.data());
@@ -228,7 +229,8 @@ nlohmann::json to_json(const Trace &t) {
                    {"signal_values", t.signals},
                    {"params", nlohmann::json::object()},
                    {"param_names", t.param_names},  // the campaign's order ("params" sorts them)
-                   {"time_step", t.time_step}};
+                   {"time_step", t.time_step},
+                   {"step_limit", t.step_limit}};
   for (size_t i = 0; i < t.param_names.size(); ++i) j["params"][t.param_names[i]] = t.params[i];
   return j;
 }

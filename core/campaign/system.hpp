@@ -61,6 +61,7 @@ struct Trace {
   std::optional<uint64_t> terminated_at;  // step index at which it terminated
   bool truncated = false;
   double time_step = 0.0;
+  uint64_t step_limit = 0;  // the most steps the episode could have run (0: unknown)
 };
 nlohmann::json to_json(const Trace &t);
 

@@ -1,0 +1,40 @@
+// The report's section on the worst counterexample (worst_trace.json): its
+// parameters in the campaign's order, and for each signal the
+// specification's predicates mention, its values over the episode against
+// the constants they compare it with, the windows of their bounded temporal
+// operators (always[a,b], eventually[a,b]) and, when the episode ended early
+// (terminated), where it ended.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mfal::campaign {
+
+// searched: the campaign's searched parameters in its order (listed first).
+std::string worst_trace_section(const nlohmann::json &worst, const std::vector<std::string> &searched);
+
+// Whether `predicate` names `signal` as a whole name ("x" is not in "max").
+bool mentions(const std::string &predicate, const std::string &signal);
+
+// Constants a predicate that mentions `signal` compares with ("x < 2.4";
+// "abs(theta) <= 0.2" also gives -0.2), sorted, once each.
+std::vector<double> thresholds(const std::vector<std::string> &predicates, const std::string &signal);
+
+// The rows a predicate reads, from its leading temporal operators in the
+// STL plugin's normalised text: "always[20,60] ..." reads rows 20..60, and
+// nested ones add up ("always[0,10] eventually[0,5] p": 0..15). Nothing for
+// a predicate read over the whole trace (no bounds), one that starts with
+// anything else, or an `until` (its window is not one stretch).
+struct Window {
+  size_t from = 0;
+  std::optional<size_t> to;  // none: to the end of the trace
+  std::string operators;     // "always[20,60]"
+};
+std::optional<Window> predicate_window(const std::string &predicate);
+
+}  // namespace mfal::campaign

@@ -1,0 +1,191 @@
+// The worst-trace chart of the report, checked on its SVG: threshold,
+// window and end labels never overlap; the window of a bounded temporal
+// operator is shaded over exactly the rows it reads (also past the end of
+// the trace); an episode that terminated early is marked where it ended
+// and one that ran its course is not; the parameters keep the campaign's
+// order. And the text helpers it rests on.
+#include "campaign/svg_plot.hpp"
+#include "campaign/worst_trace_chart.hpp"
+
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace mfal::campaign {
+namespace {
+
+using nlohmann::json;
+using boost::property_tree::ptree;
+
+// 100 rows at 0.02 s of at most 150 steps (3 s): x from -1.5 to 1.5, theta
+// from 0 to 0.99. The predicates put thresholds 1 and 1.02 on x a hair
+// apart.
+json worst(bool truncated) {
+  json rows = json::array();
+  for (int k = 0; k < 100; ++k) rows.push_back({-1.5 + 3.0 * k / 99.0, k / 100.0});
+  return {{"label", "MF-BO"},
+          {"seed", 3},
+          {"evaluation", 7},
+          {"level", 1},
+          {"robustness", -0.5},
+          {"replayed_robustness", -0.5},
+          {"formula", "f"},
+          {"predicates", {"always[20,60] abs(x) <= 1", "always x < 1.02", "eventually[10,200] theta > 0.5"}},
+          {"trace",
+           {{"signals", {"x", "theta"}},
+            {"signal_values", rows},
+            {"time_step", 0.02},
+            {"terminated_at", truncated ? json() : json(99)},
+            {"truncated", truncated},
+            {"step_limit", 150},
+            {"params", {{"a", 2.0}, {"b", 1.0}, {"fixed", 3.0}}},
+            {"param_names", {"fixed", "a", "b"}}}}};
+}
+
+struct Element {
+  std::string name;
+  ptree node;
+  std::string attr(const std::string &a) const { return node.get<std::string>("<xmlattr>." + a, ""); }
+  double num(const std::string &a) const { return std::stod(attr(a)); }
+};
+
+void collect(const ptree &tree, std::vector<Element> &out) {
+  for (const auto &[name, child] : tree) {
+    if (name == "<xmlattr>" || name == "<xmlcomment>") continue;
+    out.push_back({name, child});
+    collect(child, out);
+  }
+}
+
+// Every <svg> of the section, each as its elements in document order.
+std::vector<std::vector<Element>> charts(const std::string &html) {
+  std::istringstream in("<root>" + html + "</root>");
+  ptree tree;
+  boost::property_tree::read_xml(in, tree);
+  std::vector<Element> all;
+  collect(tree, all);
+  std::vector<std::vector<Element>> out;
+  for (const auto &e : all)
+    if (e.name == "svg") {
+      out.emplace_back();
+      collect(e.node, out.back());
+    }
+  return out;
+}
+
+std::vector<Element> of_class(const std::vector<Element> &chart, const std::string &cls) {
+  std::vector<Element> out;
+  for (const auto &e : chart)
+    if (e.attr("class") == cls) out.push_back(e);
+  return out;
+}
+
+// Where the chart puts x: from its plot rectangle and the x range [x0, x1].
+double px(const std::vector<Element> &chart, double x, double x0, double x1) {
+  const Element plot = of_class(chart, "plot").at(0);
+  return plot.num("x") + (x - x0) / (x1 - x0) * plot.num("width");
+}
+
+TEST(WorstTraceChart, LabelsNeverOverlap) {
+  const auto svgs = charts(worst_trace_section(worst(false), {"a", "b"}));
+  ASSERT_EQ(svgs.size(), 2u);  // x and theta
+  for (const auto &chart : svgs) {
+    std::vector<Element> labels;
+    for (const char *cls : {"rulelabel", "windowlabel", "markerlabel"})
+      for (const auto &e : of_class(chart, cls)) labels.push_back(e);
+    auto extent = [](const Element &e) {
+      const double w = label_width(e.node.data().size(), 10), x = e.num("x");
+      return e.attr("text-anchor") == "end" ? std::make_pair(x - w, x) : std::make_pair(x, x + w);
+    };
+    for (size_t i = 0; i < labels.size(); ++i)
+      for (size_t j = i + 1; j < labels.size(); ++j) {
+        const auto a = extent(labels[i]), b = extent(labels[j]);
+        const bool apart_x = a.second <= b.first || b.second <= a.first;
+        const bool apart_y = std::abs(labels[i].num("y") - labels[j].num("y")) >= 10;
+        EXPECT_TRUE(apart_x || apart_y) << "'" << labels[i].node.data() << "' overlaps '" << labels[j].node.data() << "'";
+      }
+  }
+  // The x chart has all three thresholds (abs gives -1 too).
+  EXPECT_EQ(of_class(svgs[0], "rulelabel").size(), 3u);
+}
+
+TEST(WorstTraceChart, BoundedWindowsAreShadedOverTheirRows) {
+  const auto svgs = charts(worst_trace_section(worst(false), {"a", "b"}));
+  ASSERT_EQ(svgs.size(), 2u);
+  // x: always[20,60] reads rows 20..60 = 0.4..1.2 s of an axis that runs to
+  // the step limit, 3 s; "always x < 1.02" is the whole trace: no window.
+  const auto xw = of_class(svgs[0], "window");
+  ASSERT_EQ(xw.size(), 1u);
+  EXPECT_NEAR(xw[0].num("x"), px(svgs[0], 0.4, 0, 3.0), 0.06);
+  EXPECT_NEAR(xw[0].num("x") + xw[0].num("width"), px(svgs[0], 1.2, 0, 3.0), 0.11);
+  EXPECT_NE(of_class(svgs[0], "windowlabel").at(0).node.data().find("always[20,60] = 0.4\u20131.2 s"),
+            std::string::npos);
+  // theta: eventually[10,200] runs past the end (row 99): the axis reaches 4 s.
+  const auto tw = of_class(svgs[1], "window");
+  ASSERT_EQ(tw.size(), 1u);
+  EXPECT_NEAR(tw[0].num("x"), px(svgs[1], 0.2, 0, 4.0), 0.06);
+  const Element plot = of_class(svgs[1], "plot").at(0);
+  EXPECT_NEAR(tw[0].num("x") + tw[0].num("width"), plot.num("x") + plot.num("width"), 0.11);
+}
+
+TEST(WorstTraceChart, AnEarlyEndIsMarkedWhereItEnded) {
+  const auto early = charts(worst_trace_section(worst(false), {"a", "b"}));
+  const auto x_marker = of_class(early[0], "marker");
+  ASSERT_EQ(x_marker.size(), 1u);
+  // The axis runs on to the step limit (3 s), so the steps it never ran show.
+  EXPECT_NEAR(x_marker[0].num("x1"), px(early[0], 1.98, 0, 3.0), 0.06);
+  EXPECT_EQ(of_class(early[0], "markerlabel").at(0).node.data(), "episode ended at step 99 (1.98 s) of 150");
+  // On the theta chart the window runs on to 4 s.
+  EXPECT_NEAR(of_class(early[1], "marker").at(0).num("x1"), px(early[1], 1.98, 0, 4.0), 0.06);
+  // An episode cut at its step limit ran its course: no marker, and the x
+  // axis ends with the trace (the x window's end is where it was).
+  const auto full = charts(worst_trace_section(worst(true), {"a", "b"}));
+  for (const auto &chart : full) EXPECT_TRUE(of_class(chart, "marker").empty());
+  const auto xw = of_class(full[0], "window").at(0);
+  EXPECT_NEAR(xw.num("x") + xw.num("width"), px(full[0], 1.2, 0, 1.98), 0.11);
+}
+
+TEST(WorstTraceChart, ParametersInTheCampaignsOrder) {
+  const std::string a_first = worst_trace_section(worst(false), {"a", "b"});
+  EXPECT_NE(a_first.find("<code>a = 2.0000</code>, <code>b = 1.0000</code>, <code>fixed = 3.0000</code>"),
+            std::string::npos)
+      << a_first;
+  const std::string b_first = worst_trace_section(worst(false), {"b"});
+  EXPECT_NE(b_first.find("<code>b = 1.0000</code>, <code>fixed = 3.0000</code>, <code>a = 2.0000</code>"),
+            std::string::npos)
+      << b_first;
+}
+
+TEST(WorstTraceChart, PredicateWindows) {
+  const auto nested = predicate_window("always[0,10] eventually[2,5] abs(x) <= 1");
+  ASSERT_TRUE(nested);
+  EXPECT_EQ(nested->from, 2u);
+  EXPECT_EQ(nested->to, std::optional<size_t>(15));
+  EXPECT_EQ(nested->operators, "always[0,10] eventually[2,5]");
+  const auto open = predicate_window("not eventually[3,inf] (x > 1)");
+  ASSERT_TRUE(open);
+  EXPECT_EQ(open->from, 3u);
+  EXPECT_FALSE(open->to);
+  const auto late = predicate_window("always[1000,1000] (abs(x) <= 0.1 and abs(angle) <= 0.78)");
+  ASSERT_TRUE(late);
+  EXPECT_EQ(late->from, 1000u);
+  EXPECT_EQ(late->to, std::optional<size_t>(1000));
+  EXPECT_FALSE(predicate_window("always abs(x) <= 1"));        // the whole trace
+  EXPECT_FALSE(predicate_window("always eventually[0,5] x > 0"));  // slides over the whole trace
+  EXPECT_FALSE(predicate_window("x until[1,2] y > 0"));
+  EXPECT_FALSE(predicate_window("x > 0"));
+}
+
+TEST(WorstTraceChart, MentionsWholeNamesOnly) {
+  EXPECT_TRUE(mentions("abs(x) <= 1", "x"));
+  EXPECT_FALSE(mentions("max_x < 1", "x"));
+  EXPECT_FALSE(mentions("x2 < 1", "x"));
+  EXPECT_TRUE(mentions("\"leg 0\" < 1", "leg 0"));
+  EXPECT_EQ(thresholds({"abs(x) <= 1", "x < 1.02", "x2 > 7"}, "x"), (std::vector<double>{-1, 1, 1.02}));
+}
+
+}  // namespace
+}  // namespace mfal::campaign
