@@ -24,6 +24,7 @@ add_library(mfal_campaign STATIC
   folder_lock.cpp
   svg_plot.cpp
   worst_trace_chart.cpp
+  pair_plot.cpp
   report.cpp)
 target_link_libraries(mfal_campaign PUBLIC mfal_campaign_system mfal_evaluation mfal_common mfal_config mfal_plugin_host mfal_model mfal_acquisition_opt)
 find_package(Threads REQUIRED)

@@ -1,6 +1,7 @@
 #include "campaign/report.hpp"
 
 #include "campaign/efficacy.hpp"
+#include "campaign/pair_plot.hpp"
 
 #include "campaign/stats.hpp"
 #include "campaign/svg_plot.hpp"
@@ -57,6 +58,11 @@ svg .rule{stroke-width:1.2;stroke-dasharray:6 4}
 svg .rulelabel,svg .windowlabel,svg .markerlabel{font-size:10px}
 svg .window{opacity:.12;stroke:none}
 svg .marker{stroke-width:1.5;stroke-dasharray:2 2}
+svg .n0{fill:#fca5a5;stroke:#fca5a5}svg .n1{fill:#f87171;stroke:#f87171}svg .n2{fill:#dc2626;stroke:#dc2626}svg .n3{fill:#991b1b;stroke:#991b1b}
+svg .p0{fill:#bfdbfe;stroke:#bfdbfe}svg .p1{fill:#93c5fd;stroke:#93c5fd}svg .p2{fill:#3b82f6;stroke:#3b82f6}svg .p3{fill:#1e3a8a;stroke:#1e3a8a}
+svg .pt{fill-opacity:.85}
+svg .low{fill:none;stroke-width:1.1}
+svg .ring{fill:none;stroke:#111827;stroke-width:1.4}
 p.note{font-size:12px;color:#6b7280;margin:6px 0}
 footer{font-size:12px;color:#6b7280;padding:0 36px 30px 36px;max-width:1180px}
 )css";
@@ -340,6 +346,9 @@ std::string experiment_section(const std::string &experiment, const std::vector<
         "counterexamples (found on the top level or confirmed there).</p>\n";
 
   os << efficacy_html(groups) << counterexample_table(inputs);
+  std::vector<const CampaignRecord *> records;
+  for (const ReportInput *in : inputs) records.push_back(&in->record);
+  os << parameter_space_view(records);
 
   // Charts.
   int iterations = 0;

@@ -1,7 +1,8 @@
 // The HTML report: one self-contained XHTML page (inline SVG and CSS, no
 // scripts, no network) over one results folder or a suite of them. Per
 // experiment: a summary table per method (mean ± std over seeds), the
-// confirmed counterexamples, the counterexamples found over
+// confirmed counterexamples, where the evaluations and failures are in
+// parameter space (pair_plot.hpp), the counterexamples found over
 // iterations and over cost, the minimum top-level robustness over cost, the
 // level each MF-BO iteration chose, and the signals of the worst
 // counterexample against its specification (worst_trace_chart.hpp).
