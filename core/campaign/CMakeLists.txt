@@ -12,6 +12,7 @@ add_library(mfal_campaign STATIC
   check.cpp
   journal.cpp
   run_journal.cpp
+  run_changes.cpp
   engine.cpp
   model_step.cpp
   tree_surrogate.cpp
@@ -23,6 +24,8 @@ add_library(mfal_campaign STATIC
   folder_lock.cpp
   svg_plot.cpp
   failures_html.cpp
+  worst_trace_chart.cpp
+  pair_plot.cpp
   report.cpp)
 target_link_libraries(mfal_campaign PUBLIC mfal_campaign_system mfal_evaluation mfal_common mfal_config mfal_plugin_host mfal_model mfal_acquisition_opt)
 find_package(Threads REQUIRED)

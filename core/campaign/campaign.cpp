@@ -205,10 +205,14 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
   c.output = doc.contains("output") ? std::filesystem::path(doc.at("output").get<std::string>())
                                     : std::filesystem::path("results") / c.name;
   if (doc.contains("plugins"))
-    for (const json &folder : doc.at("plugins"))
-      c.plugin_folders.push_back(
-          std::filesystem::absolute(file.parent_path() / folder.get<std::string>()).lexically_normal());
+    for (const json &folder : doc.at("plugins")) c.plugin_folders.push_back(campaign_path(c, folder.get<std::string>()));
   return c;
+}
+
+std::filesystem::path campaign_path(const Campaign &c, const std::filesystem::path &path) {
+  if (path.is_absolute()) return path.lexically_normal();
+  const auto base = c.file.empty() ? std::filesystem::current_path() : std::filesystem::absolute(c.file).parent_path();
+  return (base / path).lexically_normal();
 }
 
 json to_json(const MethodSpec &m) {
@@ -282,7 +286,7 @@ json to_json(const Campaign &c) {
   return j;
 }
 
-std::string run_hash(const Campaign &c, const MethodSpec &m, uint64_t seed) {
+json run_inputs(const Campaign &c, const MethodSpec &m, uint64_t seed) {
   json j = system_json(c);
   j["method"] = to_json(m);
   j["method"].erase("label");
@@ -290,7 +294,11 @@ std::string run_hash(const Campaign &c, const MethodSpec &m, uint64_t seed) {
   // hash stays as it was, so those journals still resume.
   if (m.batch == 1) j["method"].erase("batch");
   j["seed"] = seed;
-  return hex64(fnv1a64(j.dump()));
+  return j;
+}
+
+std::string run_hash(const Campaign &c, const MethodSpec &m, uint64_t seed) {
+  return hex64(fnv1a64(run_inputs(c, m, seed).dump()));
 }
 
 }  // namespace mfal::campaign

@@ -42,6 +42,7 @@ struct Job {
   uint64_t seed;
   std::filesystem::path out;  // the campaign's output folder
   RunRecord *record;
+  size_t run;  // in the whole set of jobs (for the progress line)
   size_t campaign_index;      // in the suite
 };
 
@@ -55,15 +56,6 @@ SystemInfo system_info(const System &system) {
   s.formula = system.specification().formula;
   s.predicate_texts = system.specification().predicate_texts;
   return s;
-}
-
-size_t planned_evaluations(const Campaign &c, const MethodSpec &m) {
-  size_t n = static_cast<size_t>(c.budget.iterations);
-  if (m.name == "mfbo")
-    for (int p : c.initial.points) n += static_cast<size_t>(p);
-  else
-    n += static_cast<size_t>(c.initial.points.back());
-  return n;
 }
 
 // "MF-BO seed 3: evaluation 12 failed (level 0, x = [...], seed ...): crash: ...".
@@ -112,14 +104,14 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
                 std::move(proposer));
 
   const std::filesystem::path file = run_dir(job.out, m.label, job.seed) / "journal.jsonl";
-  const json header{{"hash", run_hash(c, m, job.seed)}, {"seed", job.seed}, {"campaign", c.name}, {"method", to_json(m)}};
   JournalRest rest;
-  const auto writer = open_run_journal(file, header, options.resume, engine, &rest);
+  const auto writer = open_run_journal(file, c, m, job.seed, options.resume, engine, &rest);
   std::map<size_t, Evaluation> &recorded = rest.recorded;
   const std::map<size_t, Request> &requested = rest.requested;
 
   const uint32_t top = system->top_level();
   ProgressUpdate u;
+  u.run = job.run;
   u.label = m.label;
   u.seed = job.seed;
   u.iterations = c.budget.iterations;
@@ -133,6 +125,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     }
   };
   for (const auto &e : engine.evaluations()) account(e);
+  progress.start(job.run, budget_spent(engine));
   const Space space = system->space();
   auto told = [&](const Evaluation &e) {
     engine.tell(e.request, e.result);
@@ -142,6 +135,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     u.phase = e.request.phase;
     u.iteration = e.request.iteration;
     u.level = e.request.level;
+    u.spent = budget_spent(engine);
     progress.update(u);
   };
   const auto evaluator = options.evaluators ? options.evaluators(job.campaign_index)
@@ -228,6 +222,7 @@ void prepare_output(const Campaign &c, const SystemInfo &info, const plugin::Reg
   const auto file = out / "campaign.json";
   if (std::filesystem::exists(file) && !resume)
     throw InputError(out.string() + ": holds results already; pass --resume to continue them or choose another --out");
+  if (resume) check_resumable(c, out);  // before campaign.json is replaced
   std::filesystem::create_directories(out);
   write_file_atomic(file, json{{"file", c.file.string()},
                                {"source", c.source},
@@ -287,7 +282,7 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
   std::vector<std::unique_ptr<FolderLock>> locks;
   for (const auto &out : outs) locks.push_back(std::make_unique<FolderLock>(out));
   std::vector<Prepared> prepared(campaigns.size());
-  size_t total = 0, runs = 0;
+  size_t runs = 0;
   for (size_t i = 0; i < campaigns.size(); ++i) {
     const Campaign &c = campaigns[i];
     prepared[i].campaign = &c;
@@ -296,7 +291,6 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
     prepared[i].record.system = checked[i];
     prepare_output(c, checked[i], registry, outs[i], options.resume);
     prepared[i].record.runs.resize(c.methods.size() * c.seeds.size());
-    for (const auto &m : c.methods) total += planned_evaluations(c, m) * c.seeds.size();
     runs += prepared[i].record.runs.size();
   }
   std::vector<Job> jobs;
@@ -304,9 +298,10 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
     Prepared &p = prepared[i];
     size_t k = 0;
     for (const auto &m : p.campaign->methods)
-      for (uint64_t seed : p.campaign->seeds) jobs.push_back({p.campaign, &m, seed, p.out, &p.record.runs[k++], i});
+      for (uint64_t seed : p.campaign->seeds)
+        jobs.push_back({p.campaign, &m, seed, p.out, &p.record.runs[k++], jobs.size(), i});
   }
-  Progress progress(runs, total, options.quiet);
+  Progress progress(runs, options.quiet);
   run_jobs(jobs, registry, options, progress);
   std::vector<CampaignRecord> out;
   for (auto &p : prepared) {
