@@ -122,7 +122,7 @@ TEST(Benchmarks, UnknownConfigKeysAreRefused) {
     } catch (const mfal::InputError &e) {
       EXPECT_NE(std::string(e.what()).find("plugin 'forrester-high' ("), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("create: invalid argument: config /" + std::string(key) +
-                                           ": unknown key (known: problem, level)"),
+                                           ": unknown key (known: problem, level, delay_ms)"),
                 std::string::npos)
           << e.what();
     }

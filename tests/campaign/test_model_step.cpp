@@ -45,7 +45,9 @@ Observations bowl_data(size_t n) {
     d.predicates.push_back({d.y.back()});
     d.phase.push_back("initial");
     d.iteration.push_back(0);
+    d.index.push_back(i);
   }
+  d.asking = n;
   return d;
 }
 
