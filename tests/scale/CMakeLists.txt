@@ -15,14 +15,14 @@ mfal_add_test(test_scale_batch
   DEPENDS ${scale_plugins})
 target_compile_definitions(test_scale_batch PRIVATE MFAL_SCALE_FIXTURES="${scale_fixtures}")
 mfal_add_test(test_scale_workers CLI
-  SOURCES test_workers.cpp ../campaign/helpers.cpp
+  SOURCES test_workers.cpp journal_lines.cpp ../campaign/helpers.cpp
   LINK mfal_campaign
   DEPENDS ${scale_plugins})
 
 # mpirun against the single-process results (only with MPI; CI installs it).
 if(TARGET mfal_evaluation_mpi)
   mfal_add_test(test_scale_mpi CLI
-    SOURCES test_mpi.cpp ../campaign/helpers.cpp
+    SOURCES test_mpi.cpp journal_lines.cpp ../campaign/helpers.cpp
     LINK mfal_campaign
     DEPENDS ${scale_plugins})
   target_compile_definitions(test_scale_mpi PRIVATE MFAL_MPIRUN="${MPIEXEC_EXECUTABLE}")

@@ -7,6 +7,7 @@
 #include "config/json_file.hpp"
 #include "process.hpp"
 #include "../campaign/helpers.hpp"
+#include "journal_lines.hpp"
 
 #include <gtest/gtest.h>
 
@@ -27,23 +28,8 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-std::vector<json> lines_of(const fs::path &journal) {
-  std::vector<json> out;
-  std::ifstream in(journal);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line.back() == '}') out.push_back(json::parse(line));
-  return out;
-}
-
-std::map<size_t, json> evaluations_of(const fs::path &journal) {
-  std::map<size_t, json> out;
-  for (json &j : lines_of(journal)) {
-    if (j.at("type") != "evaluation") continue;
-    for (const char *k : {"wall_time", "fit_time", "acq_time"}) j.erase(k);
-    EXPECT_TRUE(out.emplace(j.at("index").get<size_t>(), j).second) << journal;
-  }
-  return out;
-}
+using test::evaluations_of;
+using test::lines_of;
 
 std::vector<std::string> mpirun(const std::string &ranks) {
   return {MFAL_MPIRUN, "-n", ranks, "--oversubscribe", "--allow-run-as-root"};

@@ -5,6 +5,7 @@
 // nothing lost, nothing run or counted twice.
 #include "config/json_file.hpp"
 #include "../campaign/helpers.hpp"
+#include "journal_lines.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,27 +27,8 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 using test::run_mfal;
 
-std::vector<json> lines_of(const fs::path &journal) {
-  std::vector<json> out;
-  std::ifstream in(journal);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line.back() == '}') out.push_back(json::parse(line));
-  return out;
-}
-
-// The evaluation lines by index, without their timing fields; every index
-// at most once.
-std::map<size_t, json> evaluations_of(const fs::path &journal) {
-  std::map<size_t, json> out;
-  for (auto &j : lines_of(journal)) {
-    if (j.at("type") != "evaluation") continue;
-    for (const char *k : {"wall_time", "fit_time", "acq_time"}) j.erase(k);
-    if (j.value("status", "ok") == "ok") j.erase("status");  // journals before statuses had none
-    const size_t index = j.at("index").get<size_t>();
-    EXPECT_TRUE(out.emplace(index, j).second) << journal << ": evaluation " << index << " recorded twice";
-  }
-  return out;
-}
+using test::evaluations_of;
+using test::lines_of;
 
 fs::path journal_of(const fs::path &out, const std::string &label, int seed) {
   return out / "runs" / label / ("seed-" + std::to_string(seed)) / "journal.jsonl";
