@@ -1,5 +1,6 @@
 #include "campaign/check.hpp"
 
+#include "campaign/engine.hpp"
 #include "campaign/model_step.hpp"
 #include "common/errors.hpp"
 
@@ -23,11 +24,33 @@ void check_isolation(const Campaign &c, const System &system) {
     throw InputError(file + ": /evaluation/timeout: " + why + ", where an evaluation cannot be stopped; remove the timeout");
 }
 
+// budget.total_cost pays for every evaluation, the initial design's too:
+// the engine never cuts a design short, so a total the design alone exceeds
+// would be overspent before the search starts.
+void check_design_budget(const Campaign &c, const System &system) {
+  if (!c.budget.total_cost) return;
+  const double total = *c.budget.total_cost;
+  for (const MethodSpec &m : c.methods) {
+    const EngineConfig cfg =
+        engine_config(c, m, c.seeds.front(), system.space().lower, system.space().upper, system.costs());
+    const auto design = initial_design(cfg);
+    double cost = 0.0;
+    for (const auto &point : design) cost += cfg.costs.at(point.first);
+    if (cost > total * (1.0 + 1e-12))
+      throw InputError((c.file.empty() ? std::string("campaign") : c.file.string()) +
+                       ": /budget/total_cost: " + nlohmann::json(total).dump() +
+                       " cannot pay for the initial design of method '" + m.label + "' (" +
+                       std::to_string(design.size()) + " evaluations costing " + nlohmann::json(cost).dump() +
+                       "); raise it or use fewer /initial/points");
+  }
+}
+
 }  // namespace
 
 System check_campaign(const Campaign &c, const plugin::Registry &registry) {
   System system(c, registry);
   check_isolation(c, system);
+  check_design_budget(c, system);
   for (const MethodSpec &m : c.methods)
     if (m.name != "random") make_proposer(c, m, system, registry, c.seeds.front());
   return system;

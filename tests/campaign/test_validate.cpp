@@ -67,6 +67,8 @@ const std::vector<Mistake> &mistakes() {
       {"unknown acquisition in a method list",
        R"P({"method": null, "methods": [{"name": "random"}, {"name": "bo", "acquisition": "eii"}]})P",
        "/methods/1/acquisition: unknown acquisition 'eii'"},
+      {"a total cost the initial design alone exceeds", R"P({"budget": {"total_cost": 2}})P",
+       "/budget/total_cost: 2.0 cannot pay for the initial design of method"},
       {"a simulator as the acquisition", R"P({"method": {"acquisition": "forrester-low"}})P",
        "/method/acquisition: plugin 'forrester-low' is a simulator, not an acquisition"},
   };
