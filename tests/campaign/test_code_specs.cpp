@@ -87,15 +87,15 @@ TEST(FailureRates, CartpoleCodeSpecFailsOnAboutFivePercent) {
 }
 
 // The rare-failure specifications (campaigns/efficacy/README.md: 5.95 % of
-// mountain car's box, 10.6 % of the lander's, 2,000 samples of seed 0).
+// mountain car's box, 7.95 % of the lander's, 2,000 samples of seed 0).
 TEST(FailureRates, MountaincarRareSpecFailsOnAboutSixPercent) {
   System s = system_for("mountaincar", "policy-mountaincar", "spec-mountaincar-rare");
   expect_documented(s, 0.0595, 400, 7);
 }
 
-TEST(FailureRates, LunarlanderRareSpecFailsOnAboutTenPercent) {
+TEST(FailureRates, LunarlanderRareSpecFailsOnAboutEightPercent) {
   System s = system_for("lunarlander", "policy-lunarlander", "spec-lunarlander-rare");
-  expect_documented(s, 0.106, 300, 7);
+  expect_documented(s, 0.0795, 300, 7);
 }
 
 // The analytic benchmarks' Monte Carlo figures against a dense reference:
