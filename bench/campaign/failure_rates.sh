@@ -1,7 +1,7 @@
 #!/bin/sh
 # failure_rates.sh BUILD_DIR [SAMPLES]: the failure fraction per level (95 %
 # Wilson interval) and each lower level's spurious / missed counterexamples
-# for every system of campaigns/efficacy and campaigns/efficacy/environments,
+# for every system of campaigns/efficacy (analytic benchmarks and environments),
 # over SAMPLES (default 2000) uniform points of its box (seed 0). These are
 # the figures of campaigns/efficacy/README.md. The *-fs campaigns are skipped:
 # they share their system with the campaign of the same benchmark.
@@ -9,7 +9,7 @@ set -eu
 build=${1:?usage: failure_rates.sh BUILD_DIR [SAMPLES]}
 samples=${2:-2000}
 root=$(cd "$(dirname "$0")/../.." && pwd)
-for c in "$root"/campaigns/efficacy/*.json "$root"/campaigns/efficacy/environments/*.json; do
+for c in "$root"/campaigns/efficacy/*.json; do
   case "$c" in *-fs.json) continue ;; esac
   MFAL_PLUGIN_PATH="$build/plugins" "$build/bench/campaign/failure_rates" "$c" "$samples" 0
 done
