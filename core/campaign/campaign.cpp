@@ -16,7 +16,7 @@ namespace {
 using nlohmann::json;
 
 [[noreturn]] void fail(const std::filesystem::path &file, const std::string &pointer, const std::string &what) {
-  throw InputError((file.empty() ? std::string("campaign") : file.string()) + ": " + pointer + ": " + what);
+  throw InputError(file_label(file) + ": " + pointer + ": " + what);
 }
 
 PluginRef plugin_ref(const json &v, const char *default_id) {
@@ -76,7 +76,7 @@ void order_params(Campaign &c, const std::vector<std::string> &order) {
 }
 
 Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
-  config::schema("campaign").check(doc, file.empty() ? std::string("campaign") : file.string());
+  config::schema("campaign").check(doc, file_label(file));
 
   Campaign c;
   c.file = file;
@@ -208,6 +208,10 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     for (const json &folder : doc.at("plugins")) c.plugin_folders.push_back(campaign_path(c, folder.get<std::string>()));
   return c;
 }
+
+std::string file_label(const std::filesystem::path &file) { return file.empty() ? "campaign" : file.string(); }
+
+std::string where(const Campaign &c, const std::string &pointer) { return file_label(c.file) + ": " + pointer + ": "; }
 
 std::filesystem::path campaign_path(const Campaign &c, const std::filesystem::path &path) {
   if (path.is_absolute()) return path.lexically_normal();

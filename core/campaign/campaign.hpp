@@ -126,6 +126,12 @@ void order_params(Campaign &c, const std::vector<std::string> &order);
 // from the working directory for a campaign given as data (no file).
 std::filesystem::path campaign_path(const Campaign &c, const std::filesystem::path &path);
 
+// How messages name a campaign file: its path, or "campaign" for one given
+// as data (no file).
+std::string file_label(const std::filesystem::path &file);
+// The "file: /json/pointer: " prefix of a message about the campaign.
+std::string where(const Campaign &c, const std::string &pointer);
+
 // The campaign with every default written out (what summary.json records).
 nlohmann::json to_json(const Campaign &c);
 nlohmann::json to_json(const MethodSpec &m);

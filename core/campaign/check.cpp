@@ -14,14 +14,13 @@ namespace {
 void check_isolation(const Campaign &c, const System &system) {
   const auto unsafe = system.fork_unsafe_plugins();
   if (unsafe.empty() || c.evaluation.isolation != Isolation::process) return;
-  const std::string file = c.file.empty() ? std::string("campaign") : c.file.string();
   const std::string why = "plugin " + unsafe.front() +
                           " cannot run in a forked worker process (its manifest says \"fork_safe\": false), so "
                           "evaluations run in this process";
   if (c.evaluation.isolation_given)
-    throw InputError(file + ": /evaluation/isolation: " + why + "; write \"in-process\" (or leave it out)");
+    throw InputError(where(c, "/evaluation/isolation") + why + "; write \"in-process\" (or leave it out)");
   if (c.evaluation.timeout)
-    throw InputError(file + ": /evaluation/timeout: " + why + ", where an evaluation cannot be stopped; remove the timeout");
+    throw InputError(where(c, "/evaluation/timeout") + why + ", where an evaluation cannot be stopped; remove the timeout");
 }
 
 // budget.total_cost pays for every evaluation, the initial design's too:
@@ -33,14 +32,12 @@ void check_design_budget(const Campaign &c, const System &system) {
   for (const MethodSpec &m : c.methods) {
     const EngineConfig cfg =
         engine_config(c, m, c.seeds.front(), system.space().lower, system.space().upper, system.costs());
-    const auto design = initial_design(cfg);
-    double cost = 0.0;
-    for (const auto &point : design) cost += cfg.costs.at(point.first);
+    const double cost = initial_design_cost(cfg);
     if (cost > total * (1.0 + 1e-12))
-      throw InputError((c.file.empty() ? std::string("campaign") : c.file.string()) +
-                       ": /budget/total_cost: " + nlohmann::json(total).dump() +
+      throw InputError(where(c, "/budget/total_cost") + nlohmann::json(total).dump() +
                        " cannot pay for the initial design of method '" + m.label + "' (" +
-                       std::to_string(design.size()) + " evaluations costing " + nlohmann::json(cost).dump() +
+                       std::to_string(initial_design(cfg).size()) + " evaluations costing " +
+                       nlohmann::json(cost).dump() +
                        "); raise it or use fewer /initial/points");
   }
 }

@@ -85,6 +85,12 @@ std::vector<std::pair<uint32_t, std::vector<double>>> initial_design(const Engin
   return out;
 }
 
+double initial_design_cost(const EngineConfig &cfg) {
+  double cost = 0.0;
+  for (const auto &point : initial_design(cfg)) cost += cfg.costs.at(point.first);
+  return cost;
+}
+
 bool same_point(const std::vector<double> &a, const std::vector<double> &b, const EngineConfig &cfg) {
   for (size_t i = 0; i < a.size(); ++i)
     if (std::abs(a[i] - b[i]) > cfg.distinct_tolerance * (cfg.upper[i] - cfg.lower[i])) return false;

@@ -114,6 +114,8 @@ bool is_counterexample(const EvalResult &result, evaluation::OnFailure rule);
 
 // The initial design as (level, x) pairs in evaluation order.
 std::vector<std::pair<uint32_t, std::vector<double>>> initial_design(const EngineConfig &config);
+// What that design costs in total (its levels' costs summed).
+double initial_design_cost(const EngineConfig &config);
 
 // Whether two searched points are the same within the tolerance (a fraction
 // of each parameter's range).

@@ -47,7 +47,7 @@ ResumeCheck check_run(const std::filesystem::path &file, const json &recorded, c
   const auto changes = input_changes(recorded.at("inputs"), run_inputs(c, m, seed), m.pointer);
   if (only_budgets_grew(changes)) return {Resume::larger_budget, ""};
   return {Resume::refused, what + "; what changed since this run was recorded:\n" +
-                               describe(changes, c.file.empty() ? std::string("campaign") : c.file.string())};
+                               describe(changes, file_label(c.file))};
 }
 
 // The journal under the larger budget's header. With confirm "end" the

@@ -34,10 +34,6 @@ struct System::Level {
 
 namespace {
 
-std::string where(const Campaign &c, const std::string &pointer) {
-  return (c.file.empty() ? std::string("campaign") : c.file.string()) + ": " + pointer + ": ";
-}
-
 // Runs `make` (a registry lookup or a plugin create); an InputError it
 // throws is the campaign's mistake, so it is reported at `pointer`.
 template <class Make>
