@@ -2,7 +2,9 @@
 // counterexamples in several failure regions inside their total-cost
 // budget, with no separate confirmation phase: the Forrester pair (two
 // failure intervals on the top level, a cheap level that never fails) and
-// the four-branch series system (four regions, a biased cheap level).
+// the four-branch series system (four regions, a biased cheap level), also
+// with the efficacy suite's design of cheap points only.
+#include "campaign/efficacy.hpp"
 #include "campaign/runner.hpp"
 #include "helpers.hpp"
 
@@ -15,12 +17,12 @@
 namespace mfal::campaign {
 namespace {
 
-// campaigns/failure-search/test/<name>.json run into a scratch folder (2 seeds).
-CampaignRecord run_test_campaign(const std::string &name) {
+// campaigns/failure-search/test/<name>.json run into a scratch folder (2 seeds per method).
+CampaignRecord run_test_campaign(const std::string &name, size_t methods = 1) {
   const auto dir = test::scratch_dir("failure-search-" + name);  // one per test: ctest runs them in parallel
   const Campaign c = load_campaign(test::campaign_file("failure-search/test/" + name + ".json"));
   CampaignRecord record = run_campaign(c, test::registry(), dir, RunOptions{false, 2, true});
-  EXPECT_EQ(record.runs.size(), 2u);
+  EXPECT_EQ(record.runs.size(), 2u * methods);
   return record;
 }
 
@@ -54,20 +56,49 @@ std::vector<double> four_branches(double x1, double x2) {
   return {3 + d * d / 10 - (x1 + x2) / s, 3 + d * d / 10 + (x1 + x2) / s, d + 7 / s, -d + 7 / s};
 }
 
+// The branches that fail at the run's top-level counterexamples (each one
+// checked against the independent limit state).
+std::set<long> four_branch_regions(const RunRecord &run) {
+  std::set<long> regions;
+  for (const Evaluation &e : run.evaluations) {
+    if (e.request.level != 1 || !(e.result.robustness < 0.0)) continue;
+    const auto g = four_branches(e.request.x[0], e.request.x[1]);
+    EXPECT_LT(*std::min_element(g.begin(), g.end()), 0.0);
+    regions.insert(std::min_element(g.begin(), g.end()) - g.begin());
+  }
+  return regions;
+}
+
+double run_cost(const RunRecord &run) {
+  double cost = 0.0;
+  for (const Evaluation &e : run.evaluations) cost += e.result.cost;
+  return cost;
+}
+
 TEST(FailureSearchCampaign, FindsSeveralFourBranchRegions) {
   const CampaignRecord record = run_test_campaign("four-branch-failure-search");
   for (const RunRecord &run : record.runs) {
-    std::set<long> regions;
-    double cost = 0.0;
-    for (const Evaluation &e : run.evaluations) {
-      cost += e.result.cost;
-      if (e.request.level != 1 || !(e.result.robustness < 0.0)) continue;
-      const auto g = four_branches(e.request.x[0], e.request.x[1]);
-      EXPECT_LT(*std::min_element(g.begin(), g.end()), 0.0);
-      regions.insert(std::min_element(g.begin(), g.end()) - g.begin());
-    }
-    EXPECT_LE(cost, 100.0 + 1e-9);
-    EXPECT_GE(regions.size(), 3u) << "seed " << run.seed;
+    EXPECT_LE(run_cost(run), 100.0 + 1e-9);
+    EXPECT_GE(four_branch_regions(run).size(), 3u) << "seed " << run.seed;
+  }
+}
+
+// The efficacy suite's failure-search design: cheap points only. The AR1
+// model then starts without a top-level observation, every top-level run is
+// the acquisition's choice, and the first confirmation comes after the
+// cheap design plus a few top-level runs, not after a top-level design.
+TEST(FailureSearchCampaign, CheapOnlyDesignConfirmsEarlyInSeveralRegions) {
+  const CampaignRecord record = run_test_campaign("four-branch-cheap-design", 2);
+  for (const RunRecord &run : record.runs) {
+    for (const Evaluation &e : run.evaluations)
+      if (e.request.level == 1) EXPECT_EQ(e.request.phase, "search");
+    EXPECT_LE(run_cost(run), 60.0 + 1e-9);
+    EXPECT_GE(four_branch_regions(run).size(), 3u) << run.label << " seed " << run.seed;
+    const RunEfficacy eff = run_efficacy(run, record);
+    ASSERT_TRUE(eff.first_confirmed_cost.has_value()) << run.label << " seed " << run.seed;
+    // At most the cheap design (4, MF only) and three top-level runs of cost
+    // 5: less than a top-level design of 3 (15) plus a first search run.
+    EXPECT_LE(*eff.first_confirmed_cost, (run.method == "mfbo" ? 4.0 : 0.0) + 3 * 5.0) << run.label << " seed " << run.seed;
   }
 }
 
