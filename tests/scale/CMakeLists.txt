@@ -17,7 +17,10 @@ target_compile_definitions(test_scale_batch PRIVATE MFAL_SCALE_FIXTURES="${scale
 mfal_add_test(test_scale_workers CLI
   SOURCES test_workers.cpp journal_lines.cpp ../campaign/helpers.cpp
   LINK mfal_campaign
-  DEPENDS ${scale_plugins})
+  DEPENDS ${scale_plugins} mfal_plugin_fx_bad_acquisition)
+# The failing-acquisition fixture of the foundation tests: a failed proposal under q > 1.
+target_compile_definitions(test_scale_workers PRIVATE
+  MFAL_FAILING_ACQUISITION_DIR="$<TARGET_FILE_DIR:mfal_plugin_fx_bad_acquisition>")
 
 # mpirun against the single-process results (only with MPI; CI installs it).
 if(TARGET mfal_evaluation_mpi)

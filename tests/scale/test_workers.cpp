@@ -2,7 +2,8 @@
 // evaluations the sequential engine gave before batches existed (a journal
 // recorded then); the results depend on q, not on W; a slow simulator keeps
 // every worker busy; SIGKILL with evaluations in flight, then --resume:
-// nothing lost, nothing run or counted twice.
+// nothing lost, nothing run or counted twice; a proposal that fails under
+// q > 1 costs its iteration only, the same with any W and after --resume.
 #include "config/json_file.hpp"
 #include "../campaign/helpers.hpp"
 #include "journal_lines.hpp"
@@ -169,6 +170,100 @@ TEST(Workers, SigkillWithEvaluationsInFlightThenResume) {
   for (const auto &j : lines_of(journal))
     if (j.at("type") == "request") EXPECT_TRUE(asked.insert(j.at("index").get<size_t>()).second);
   EXPECT_EQ(asked.size(), whole.size());
+}
+
+
+// A failed proposal under q > 1 (the fixture acquisition fails wherever
+// x > 0.6, so every MF-BO proposal fails): each iteration evaluates the
+// random method's point of that iteration on the top level, so the points
+// of one window never collide; the run goes on to its last iteration with
+// requests in flight, and neither the number of workers nor a resume with
+// evaluations in flight changes a decision.
+TEST(Workers, AFailedProposalUnderABatchCostsItsIterationOnly) {
+  const auto dir = test::scratch_dir("scale-failed-proposal");
+  json doc = config::load_json_file(test::campaign_file("test/forrester.json"));
+  doc["name"] = "failing";
+  doc["methods"] = json::array(
+      {json{{"name", "mfbo"}, {"label", "mf"}, {"acquisition", "fx-acq-fail-above"}, {"acquisition_config", {{"at", 0.6}}},
+            {"batch", 3}},
+       json{{"name", "random"}, {"label", "random"}, {"batch", 3}}});
+  doc["budget"]["iterations"] = 7;
+  doc["seeds"] = json::array({4});
+  doc["confirm"] = "never";
+  doc["plugins"] = json::array({MFAL_FAILING_ACQUISITION_DIR});
+  doc["system"]["levels"] = json::array({json{{"simulator", "forrester-low"}, {"config", {{"delay_ms", 20.0}}}},
+                                         json{{"simulator", "forrester-high"}, {"config", {{"delay_ms", 20.0}}}}});
+  const fs::path file = dir / "failing.json";
+  test::write_text(file, doc.dump(2));
+  std::map<size_t, json> first;
+  for (const char *workers : {"1", "3"}) {
+    const fs::path out = dir / (std::string("w") + workers);
+    const auto r = run_mfal({"run", file.string(), "--out", out.string(), "--workers", workers, "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto evals = evaluations_of(journal_of(out, "mf", 4));
+    ASSERT_EQ(evals.size(), 13u);  // 4 + 2 design + 7 iterations
+    if (first.empty()) first = evals;
+    EXPECT_EQ(evals, first) << workers << " workers";
+  }
+  const fs::path journal = journal_of(dir / "w3", "mf", 4);
+  std::map<int, json> random_x;
+  for (const auto &[index, e] : evaluations_of(journal_of(dir / "w3", "random", 4)))
+    if (e.at("phase") == "search") random_x[e.at("iteration").get<int>()] = e.at("x");
+  ASSERT_EQ(random_x.size(), 7u);
+  std::set<std::pair<int, std::vector<double>>> points;  // (level, x): the nested design repeats x across levels
+  int failed = 0;
+  for (const auto &[index, e] : first) {
+    EXPECT_TRUE(points.emplace(e.at("level").get<int>(), e.at("x").get<std::vector<double>>()).second)
+        << "evaluation " << index << " repeats a point";
+    if (e.at("phase") != "search") continue;
+    ++failed;
+    const std::string why = e.value("proposal_failure", "");
+    EXPECT_NE(why.find("fx-bad-acquisition: deliberate failure"), std::string::npos) << "evaluation " << index << ": " << why;
+    EXPECT_EQ(e.at("level"), 1);
+    EXPECT_EQ(e.at("x"), random_x.at(e.at("iteration").get<int>())) << "evaluation " << index;
+    EXPECT_FALSE(e.contains("status")) << "evaluation " << index << " did not evaluate";  // evaluations_of drops "ok"
+  }
+  EXPECT_EQ(failed, 7);
+  // The window was used: a search request was made while 3 were in flight.
+  std::set<size_t> in_flight;
+  size_t most = 0;
+  for (const auto &j : lines_of(journal)) {
+    if (j.at("type") == "request") in_flight.insert(j.at("index").get<size_t>());
+    if (j.at("type") == "evaluation") in_flight.erase(j.at("index").get<size_t>());
+    most = std::max(most, in_flight.size());
+  }
+  EXPECT_EQ(most, 3u);
+
+  // Cut the journal after the 5th search request (requests in flight, as a
+  // SIGKILL leaves it) and resume: the same decisions, each recorded once.
+  const fs::path cut = dir / "cut";
+  fs::copy(dir / "w3", cut, fs::copy_options::recursive);
+  std::string kept;
+  int requests = 0;
+  size_t unanswered = 0;
+  {
+    std::ifstream in(journal_of(cut, "mf", 4));
+    std::set<size_t> open;
+    for (std::string line; std::getline(in, line);) {
+      kept += line + "\n";
+      const json j = json::parse(line);
+      if (j.value("type", "") == "request") open.insert(j.at("index").get<size_t>());
+      if (j.value("type", "") == "evaluation") open.erase(j.at("index").get<size_t>());
+      if (j.value("type", "") == "request" && j.value("phase", "") == "search" && ++requests == 5) {
+        unanswered = open.size();
+        break;
+      }
+    }
+  }
+  ASSERT_EQ(requests, 5);
+  ASSERT_GT(unanswered, 1u) << "no evaluations in flight at the cut";
+  test::write_text(journal_of(cut, "mf", 4), kept);
+  const auto r = run_mfal({"run", file.string(), "--out", cut.string(), "--resume", "--workers", "3", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(evaluations_of(journal_of(cut, "mf", 4)), first);
+  std::set<size_t> asked;
+  for (const auto &j : lines_of(journal_of(cut, "mf", 4)))
+    if (j.at("type") == "request") EXPECT_TRUE(asked.insert(j.at("index").get<size_t>()).second);
 }
 
 }  // namespace
