@@ -1,9 +1,12 @@
-// MES's information formula against the definition, by brute force:
+// MES's information formula against the definition, by a dense reference:
 // I = H[N(0, 1)] - H[q] with q(s) = phi(s) Phi((gamma - rho s)/kappa) / Phi(gamma),
 // the density of the standardised observation given the truncation,
-// integrated on a fine grid.
+// integrated in long double by Simpson's rule, 20,000 intervals on each of
+// three pieces (the step of Phi at s = gamma/rho, width kappa/rho, has its
+// own piece, so rho² = 1 - 1e-7 is resolved too).
 #include "max_value_information.hpp"
 #include "min_value_gumbel.hpp"
+#include "quadrature.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,44 +19,92 @@ namespace acq = mfal::plugins::acquisition;
 
 namespace {
 
+using Long = long double;
+
+Long log_cdf(Long z) { return std::log(0.5L * std::erfc(-z / std::sqrt(2.0L))); }
+Long log_pdf(Long z) { return -0.5L * z * z - 0.5L * std::log(2.0L * static_cast<Long>(M_PI)); }
+
+Long dense_reference(double gamma_in, double rho2_in) {
+  const Long gamma = gamma_in, rho2 = rho2_in, rho = std::sqrt(rho2), kappa = std::sqrt(1.0L - rho2);
+  const Long log_z = log_cdf(gamma), hazard = std::exp(log_pdf(gamma) - log_z);
+  // q has mean -rho hazard and variance <= 1: ±12 around it holds all its mass.
+  const Long lo = -rho * hazard - 12.0L, hi = -rho * hazard + 12.0L, step = gamma / rho, width = 40.0L * kappa / rho;
+  const Long edges[4] = {lo, std::clamp(step - width, lo, hi), std::clamp(step + width, lo, hi), hi};
+  const int n = 20000;
+  Long neg_entropy = 0.0L;  // ∫ q log q
+  for (int piece = 0; piece < 3; ++piece) {
+    const Long a = edges[piece], h = (edges[piece + 1] - a) / n;
+    if (!(h > 0.0L)) continue;
+    for (int i = 0; i <= n; ++i) {
+      const Long s = a + h * i, log_q = log_pdf(s) + log_cdf((gamma - rho * s) / kappa) - log_z;
+      const Long q = std::exp(log_q);
+      if (q > 0.0L) neg_entropy += (i == 0 || i == n ? 1.0L : (i % 2 ? 4.0L : 2.0L)) * h / 3.0L * q * log_q;
+    }
+  }
+  return 0.5L * std::log(2.0L * static_cast<Long>(M_PI) * static_cast<Long>(M_E)) + neg_entropy;
+}
+
 double phi(double z) { return std::exp(-0.5 * z * z) / std::sqrt(2 * M_PI); }
 double cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
-double brute_force(double gamma, double rho2) {
-  const double rho = std::sqrt(rho2), kappa = std::sqrt(1 - rho2);
-  const int n = 400000;
-  const double lo = -14, hi = 14, h = (hi - lo) / n;
-  double neg_entropy = 0.0;  // ∫ q log q
-  for (int i = 0; i <= n; ++i) {
-    const double s = lo + i * h;
-    const double q = phi(s) * cdf((gamma - rho * s) / kappa) / cdf(gamma);
-    if (q > 0) neg_entropy += (i == 0 || i == n ? 0.5 : 1.0) * h * q * std::log(q);
-  }
-  return 0.5 * std::log(2 * M_PI * M_E) + neg_entropy;
-}
-
 }  // namespace
 
-TEST(MaxValueInformation, MatchesTheDefinition) {
-  for (double gamma : {-1.5, -0.3, 0.0, 0.8, 2.0}) {
-    for (double rho2 : {0.05, 0.3, 0.7, 0.95, 0.999}) {
-      const double exact = brute_force(gamma, rho2);
-      EXPECT_NEAR(mfal::plugins::acquisition::max_value_information(gamma, rho2, 32), exact, 2e-4 + 1e-3 * exact)
-          << "gamma " << gamma << " rho2 " << rho2;
+// The plugin's default rule (12 Gauss-Hermite nodes) over gamma in [-6, 8]
+// and rho² in [1e-6, 1 - 1e-7]: within 1e-9 relative, or 1e-13 absolute
+// where I ~ rho² is tiny (the rounding of R at |log Phi(gamma)| ~ 20 times
+// hazard; the old Simpson rule of the cancelling form was 4e-8 off there,
+// 8 % of I, and 4e-6 off at worst).
+TEST(MaxValueInformation, MatchesADenseReference) {
+  const acq::Quadrature rule = acq::gauss_hermite(12);
+  double worst = 0.0, worst_absolute = 0.0;
+  for (double gamma : {-6.0, -5.0, -4.0, -3.0, -2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0}) {
+    for (double rho2 : {1e-6, 1e-4, 1e-2, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99, 0.999, 1 - 1e-5, 1 - 1e-7}) {
+      const Long exact = dense_reference(gamma, rho2);
+      const double error = std::abs(acq::max_value_information(gamma, rho2, rule) - static_cast<double>(exact));
+      if (exact > 1e-6L) worst = std::max(worst, error / static_cast<double>(exact));
+      worst_absolute = std::max(worst_absolute, error);
+      EXPECT_LE(error, 1e-9 * static_cast<double>(exact) + 1e-13) << "gamma " << gamma << " rho2 " << rho2;
     }
+  }
+  std::printf("information, 12 nodes: worst relative error %.2g where I > 1e-6, worst absolute %.2g\n", worst, worst_absolute);
+}
+
+// Fewer nodes: still accurate, but visibly less so (so the test above would
+// catch a rule that does not converge).
+TEST(MaxValueInformation, FewNodesAreLessAccurate) {
+  const double exact = static_cast<double>(dense_reference(-3.0, 0.9));
+  const double err4 = std::abs(acq::max_value_information(-3.0, 0.9, acq::gauss_hermite(4)) - exact);
+  const double err12 = std::abs(acq::max_value_information(-3.0, 0.9, acq::gauss_hermite(12)) - exact);
+  EXPECT_GT(err4, 1e-7);
+  EXPECT_LT(err12, 1e-3 * err4);
+}
+
+// R(t) = Phi log Phi / phi against long double, both tails included.
+TEST(MaxValueInformation, CdfLogCdfOverPdfIsStable) {
+  for (double t = -60.0; t <= 60.0; t += 0.37) {
+    const Long lc = t > 0 ? std::log1p(-0.5L * std::erfc(static_cast<Long>(t) / std::sqrt(2.0L))) : log_cdf(t);
+    const Long exact = lc * std::exp(lc - log_pdf(t));
+    if (!std::isfinite(static_cast<double>(exact)) || exact == 0.0L) continue;  // long double's own range
+    EXPECT_NEAR(acq::cdf_log_cdf_over_pdf(t), static_cast<double>(exact), 2e-14 * std::abs(static_cast<double>(exact)))
+        << "t " << t;
   }
 }
 
 TEST(MaxValueInformation, Limits) {
   using mfal::plugins::acquisition::max_value_information;
-  EXPECT_EQ(max_value_information(0.7, 0.0, 32), 0.0);
-  // rho = 1: Wang & Jegelka's closed form gamma phi / (2 Phi) - log Phi.
+  const acq::Quadrature rule = acq::gauss_hermite(12);
+  EXPECT_EQ(max_value_information(0.7, 0.0, rule), 0.0);
+  // rho = 1: Wang & Jegelka's closed form gamma phi / (2 Phi) - log Phi,
+  // and rho² just below 1 reaches it continuously.
   for (double gamma : {-2.0, 0.0, 1.5}) {
     const double closed = gamma * phi(gamma) / (2 * cdf(gamma)) - std::log(cdf(gamma));
-    EXPECT_NEAR(max_value_information(gamma, 1.0, 32), closed, 1e-12);
+    EXPECT_NEAR(max_value_information(gamma, 1.0, rule), closed, 1e-12);
+    EXPECT_NEAR(max_value_information(gamma, 1.0 - 1e-14, rule), closed, 1e-6);
   }
-  // More correlation, more information.
-  EXPECT_LT(max_value_information(0.2, 0.3, 32), max_value_information(0.2, 0.6, 32));
+  // More correlation, more information; far above the sampled minimum, none.
+  EXPECT_LT(max_value_information(0.2, 0.3, rule), max_value_information(0.2, 0.6, rule));
+  EXPECT_EQ(max_value_information(45.0, 0.5, rule), 0.0);
+  EXPECT_TRUE(std::isfinite(max_value_information(-45.0, 0.5, rule)));
 }
 
 // The Gumbel approximation of the minimum value against brute force: draws

@@ -7,36 +7,104 @@
 
 namespace mfal::plugins::acquisition {
 
-double max_value_information(double gamma, double rho2, size_t points) {
-  if (rho2 < 1e-12) return 0.0;  // y independent of f_top(x): no information
-  const double log_cdf = normal_log_cdf(gamma);
-  const double hazard = normal_hazard(gamma);
-  const double value = 0.5 * rho2 * gamma * hazard - log_cdf;
-  if (rho2 >= 1.0 - 1e-8) return value;
-  const double rho = std::sqrt(rho2), kappa = std::sqrt(1.0 - rho2);
-  // q(s) has mean -rho hazard and variance <= 1, so ±8 around it holds its
-  // mass; below s = (gamma - 5 kappa)/rho, g > 5 and log Phi(g) ~ 0, so the
-  // integral starts there when that is inside. The step of Phi(g), of width
-  // kappa/rho, lies below s = (gamma + 9 kappa)/rho: it gets its own piece,
-  // so a steep step (rho near 1) is resolved as well as a gentle one.
-  const double centre = -rho * hazard;
-  const double lo = std::max(centre - 8.0, (gamma - 5.0 * kappa) / rho), hi = centre + 8.0;
-  if (!(hi > lo)) return value;
-  const double mid = std::clamp((gamma + 9.0 * kappa) / rho, lo, hi);
-  points += points % 2;
-  auto simpson = [&](double a, double b) {
-    if (!(b > a)) return 0.0;
-    const double h = (b - a) / static_cast<double>(points);
-    double sum = 0.0;
-    for (size_t j = 0; j <= points; ++j) {
-      const double s = a + h * static_cast<double>(j);
-      const double lg = normal_log_cdf((gamma - rho * s) / kappa);
-      const double f = std::exp(normal_log_pdf(s) + lg - log_cdf) * lg;
-      sum += (j == 0 || j == points ? 1.0 : (j % 2 ? 4.0 : 2.0)) * f;
+namespace {
+
+// The Mills ratio Phi(-u)/phi(u) for u > 30 by its asymptotic series
+// (A&S 26.2.12) to u^-14: the remainder is 5e-18 relative at u = 30.
+double mills_ratio_far(double u) {
+  const double v = 1.0 / (u * u);
+  double series = -135135.0;
+  for (double c : {10395.0, -945.0, 105.0, -15.0, 3.0, -1.0, 1.0}) series = c + v * series;
+  return series / u;
+}
+
+// log Phi(z) to full relative precision everywhere: by log1p on the right,
+// where Phi rounds to 1 (log Phi(8) = -6e-16 would come out 20 % off), and
+// by the Mills ratio far left, where erfc heads for underflow.
+double log_cdf_precise(double z) {
+  if (z > 0.0) return std::log1p(-normal_cdf(-z));
+  if (z >= -30.0) return std::log(normal_cdf(z));
+  return normal_log_pdf(z) + std::log(mills_ratio_far(-z));
+}
+
+}  // namespace
+
+namespace {
+
+// R on [-30, 30]: a Chebyshev interpolant of degree 11 on each unit piece,
+// built once from values computed in long double (the double formula
+// log Phi exp(log Phi - log phi) rounds to 1e-13 relative near t = -30,
+// where both logs are ~ -450). 60 x 12 coefficients, 5.8 KB; R is analytic
+// and the interpolant reaches long double's values to a few ulps.
+constexpr int kPieces = 60, kCoefficients = 12;
+constexpr double kTableEdge = 30.0;
+
+long double cdf_log_cdf_over_pdf_long(long double t) {
+  const long double root2 = std::sqrt(2.0L);
+  const long double log_cdf = t > 0.0L ? std::log1p(-0.5L * std::erfc(t / root2)) : std::log(0.5L * std::erfc(-t / root2));
+  const long double log_pdf = -0.5L * t * t - 0.5L * std::log(2.0L * 3.141592653589793238462643383279502884L);
+  return log_cdf * std::exp(log_cdf - log_pdf);
+}
+
+struct ChebyshevTable {
+  double c[kPieces][kCoefficients];
+  ChebyshevTable() {
+    const long double pi = 3.141592653589793238462643383279502884L;
+    long double f[kCoefficients];
+    for (int p = 0; p < kPieces; ++p) {
+      for (int k = 0; k < kCoefficients; ++k) {
+        const long double x = std::cos(pi * (k + 0.5L) / kCoefficients);
+        f[k] = cdf_log_cdf_over_pdf_long(-kTableEdge + p + 0.5L * (x + 1.0L));
+      }
+      for (int j = 0; j < kCoefficients; ++j) {
+        long double sum = 0.0L;
+        for (int k = 0; k < kCoefficients; ++k) sum += f[k] * std::cos(pi * j * (k + 0.5L) / kCoefficients);
+        c[p][j] = static_cast<double>((j == 0 ? 1.0L : 2.0L) * sum / kCoefficients);
+      }
     }
-    return sum * h / 3.0;
-  };
-  return value + simpson(lo, mid) + simpson(mid, hi);
+  }
+};
+
+const ChebyshevTable &chebyshev_table() {
+  static const ChebyshevTable table;
+  return table;
+}
+
+}  // namespace
+
+// Past |t| = 30 from the Mills ratio m = Phi(-|t|)/phi(t): on the right
+// Phi ~ 1 and log Phi ~ -Phi(-t), so R = -m; on the left R = m log(phi m).
+double cdf_log_cdf_over_pdf(double t) {
+  if (t > kTableEdge) return -mills_ratio_far(t);
+  if (t < -kTableEdge) {
+    const double m = mills_ratio_far(-t);
+    return m * (normal_log_pdf(t) + std::log(m));
+  }
+  const double shifted = t + kTableEdge;
+  const int piece = std::min(static_cast<int>(shifted), kPieces - 1);
+  const double x = 2.0 * (shifted - piece) - 1.0;
+  const double *c = chebyshev_table().c[piece];
+  double b1 = 0.0, b2 = 0.0;  // Clenshaw's recurrence
+  for (int j = kCoefficients - 1; j >= 1; --j) {
+    const double b = 2.0 * x * b1 - b2 + c[j];
+    b2 = b1;
+    b1 = b;
+  }
+  return x * b1 - b2 + c[0];
+}
+
+double max_value_information(double gamma, double rho2, const Quadrature &rule) {
+  if (rho2 < 1e-12) return 0.0;  // y independent of f_top(x): no information
+  const double log_cdf = log_cdf_precise(gamma);
+  const double hazard = std::exp(normal_log_pdf(gamma) - log_cdf);
+  const double closed = 0.5 * rho2 * gamma * hazard;
+  if (rho2 >= 1.0) return closed - log_cdf;
+  const double rho = std::sqrt(rho2), kappa = std::sqrt(1.0 - rho2);
+  const double r_gamma = cdf_log_cdf_over_pdf(gamma);  // log_cdf / hazard, finite where hazard underflows
+  double expectation = 0.0;
+  for (size_t j = 0; j < rule.nodes.size(); ++j)
+    expectation += rule.weights[j] * (cdf_log_cdf_over_pdf(gamma * kappa + rho * rule.nodes[j]) - r_gamma);
+  return closed - rho2 / (1.0 + kappa) * log_cdf + kappa * hazard * expectation;
 }
 
 }  // namespace mfal::plugins::acquisition

@@ -3,19 +3,32 @@
 // sec. 3 for an observation correlated with the top level).
 #pragma once
 
-#include <cstddef>
+#include "quadrature.hpp"
 
 namespace mfal::plugins::acquisition {
 
 // I = H[y] - H[y | f_top(x) >= f*] for y jointly Gaussian with f_top(x) with
-// correlation rho (rho2 = rho²) and gamma = (mean_top - f*)/sd_top:
-//   I = rho² gamma phi(gamma) / (2 Phi(gamma)) - log Phi(gamma)
-//       + E_q[log Phi((gamma - rho s)/sqrt(1 - rho²))],
-// q(s) = phi(s) Phi((gamma - rho s)/sqrt(1 - rho²)) / Phi(gamma) the density
-// of y's standardised value under the truncation. The last term (Takeno et
-// al.'s one-dimensional integral) is 0 at rho² = 1, giving Wang & Jegelka's
-// closed form, and cancels the rest at rho = 0. It is integrated by
-// Simpson's rule, `points` intervals (even) on each of two pieces.
-double max_value_information(double gamma, double rho2, size_t points);
+// correlation rho (rho2 = rho², kappa = sqrt(1 - rho²)) and
+// gamma = (mean_top - f*)/sd_top. Takeno et al. write it with the density
+// q(s) = phi(s) Phi(g(s)) / Phi(gamma), g(s) = (gamma - rho s)/kappa, of y's
+// standardised value under the truncation:
+//   I = rho² gamma h / 2 - log Phi(gamma) + E_q[log Phi(g(s))],  h = phi/Phi(gamma),
+// whose integral cancels log Phi(gamma) (both ~ -20 at gamma = -6 while I is
+// small) and has its mass where q is, a narrow bump far from s = 0. With
+// t = g(s), phi(s) phi(t) = phi(gamma) phi((t - gamma kappa)/rho), so
+//   E_q[log Phi(g)] = kappa h E_w[R(gamma kappa + rho w)],  w ~ N(0, 1),
+//   R(t) = Phi(t) log Phi(t) / phi(t) = log Phi(t) / (Mills ratio of -t)^-1,
+// a smooth function (slope 1/2 far left, -1/t far right), so Gauss-Hermite
+// with a dozen nodes reaches 1e-9. Subtracting R(gamma) = log Phi(gamma)/h
+// inside the expectation removes the cancellation: every term is O(rho²)
+// as rho -> 0,
+//   I = rho² gamma h / 2 - rho²/(1 + kappa) log Phi(gamma)
+//       + kappa h E_w[R(gamma kappa + rho w) - R(gamma)].
+// rho² = 1 gives Wang & Jegelka's closed form. `rule` is gauss_hermite(n).
+double max_value_information(double gamma, double rho2, const Quadrature &rule);
+
+// R(t) = Phi(t) log Phi(t) / phi(t) for every t, within 2e-14 relative:
+// a Chebyshev table on [-30, 30], the Mills ratio's series beyond.
+double cdf_log_cdf_over_pdf(double t);
 
 }  // namespace mfal::plugins::acquisition

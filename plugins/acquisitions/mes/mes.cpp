@@ -14,14 +14,16 @@
 // f_top(x) from the model's cross-covariance; divided by cost(i) when
 // cost_aware. Derivative-free.
 //
-// Config: samples (10), candidates (1000), integration_points (32, even),
-// cost_aware (true).
+// Config: samples (10), candidates (1000), integration_points (12: the
+// Gauss-Hermite nodes of the lower level's expectation, 1..200), cost_aware
+// (true).
 #include "candidates.hpp"
 #include "config.hpp"
 #include "gaussian.hpp"
 #include "max_value_information.hpp"
 #include "min_value_gumbel.hpp"
 #include "negligible_information.hpp"
+#include "quadrature.hpp"
 
 #include <mfal/plugin.hpp>
 
@@ -41,7 +43,7 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
     const Config c(ctx.config_json(), {"samples", "candidates", "integration_points", "cost_aware"});
     num_samples_ = c.count("samples", 10, 1, 10000);
     num_candidates_ = c.count("candidates", 1000, 1, 1000000);
-    points_ = c.count("integration_points", 32, 2, 10000);
+    rule_ = gauss_hermite(static_cast<int>(c.count("integration_points", 12, 1, 200)));
     cost_aware_ = c.flag("cost_aware", true);
   }
 
@@ -66,49 +68,75 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
   }
 
   double evaluate(const double *x, uint32_t level, double * /*gradient*/) override {
+    if (level != model_.top_level()) return lower_level_value(x, level);
     double mean_top, var_top;
-    model_.predict(x, model_.top_level(), mean_top, var_top);
-    return value_at(x, level, mean_top, var_top);
+    model_.predict(x, level, mean_top, var_top);
+    return top_level_value(mean_top, var_top);
   }
 
-  // The top-level predictions of the whole batch in one model call.
+  // The top-level points' predictions in one model call; a lower-level
+  // point takes one joint call of its own either way.
   void evaluate_batch(const double *xs, size_t n, const uint32_t *levels, double *values, double * /*gradients*/,
                       size_t dim) override {
-    top_.assign(n, model_.top_level());
-    mean_top_.resize(n);
-    var_top_.resize(n);
-    model_.predict_batch(xs, top_.data(), n, mean_top_.data(), var_top_.data());
-    for (size_t i = 0; i < n; ++i) values[i] = value_at(xs + i * dim, levels[i], mean_top_[i], var_top_[i]);
+    const uint32_t top = model_.top_level();
+    top_xs_.clear();
+    for (size_t i = 0; i < n; ++i)
+      if (levels[i] == top) top_xs_.insert(top_xs_.end(), xs + i * dim, xs + (i + 1) * dim);
+    const size_t m = top_xs_.size() / std::max<size_t>(dim, 1);
+    top_.assign(m, top);
+    mean_top_.resize(m);
+    var_top_.resize(m);
+    if (m > 0) model_.predict_batch(top_xs_.data(), top_.data(), m, mean_top_.data(), var_top_.data());
+    for (size_t i = 0, t = 0; i < n; ++i) {
+      if (levels[i] == top) {
+        values[i] = top_level_value(mean_top_[t], var_top_[t]);
+        ++t;
+      } else {
+        values[i] = lower_level_value(xs + i * dim, levels[i]);
+      }
+    }
   }
 
  private:
-  // The information gain per unit cost at (x, level), given f_top(x)'s posterior.
-  double value_at(const double *x, uint32_t level, double mean_top, double var_top) const {
+  // An observation of the top level itself: rho² = var / (var + noise).
+  double top_level_value(double mean_top, double var_top) const {
     const uint32_t top = model_.top_level();
+    return value_at(top, mean_top, var_top, var_top / (var_top + model_.noise_variance(top)));
+  }
+
+  // A lower level: f_top(x) and f_level(x) from one joint posterior (one
+  // pair of kernel vectors and one two-column solve, where predict twice
+  // plus cross_covariance took four of each).
+  double lower_level_value(const double *x, uint32_t level) {
+    const uint32_t levels[2] = {level, model_.top_level()};
+    const size_t d = model_.dim();
+    pair_.assign(x, x + d);
+    pair_.insert(pair_.end(), x, x + d);
+    double mean[2], cov[4];
+    model_.joint(pair_.data(), levels, 2, mean, cov);
+    const double var_top = cov[3], denom = var_top * (cov[0] + model_.noise_variance(level));
+    const double rho2 = denom > 0.0 ? std::min(cov[1] * cov[1] / denom, 1.0) : 0.0;
+    return value_at(level, mean[1], var_top, rho2);
+  }
+
+  // The information gain per unit cost at level, given f_top(x)'s posterior
+  // and the squared correlation of the observation with f_top(x).
+  double value_at(uint32_t level, double mean_top, double var_top, double rho2) const {
     if (!(var_top > 0.0)) return 0.0;
-    double rho2;
-    if (level == top) {
-      rho2 = var_top / (var_top + model_.noise_variance(top));
-    } else {
-      double mean_i, var_i, cov;
-      model_.predict(x, level, mean_i, var_i);
-      model_.cross_covariance(x, level, x, &top, 1, &cov);
-      const double denom = var_top * (var_i + model_.noise_variance(level));
-      rho2 = denom > 0.0 ? std::min(cov * cov / denom, 1.0) : 0.0;
-    }
     const double sd_top = std::sqrt(var_top);
     double total = 0.0;
-    for (double f_star : samples_) total += max_value_information((mean_top - f_star) / sd_top, rho2, points_);
+    for (double f_star : samples_) total += max_value_information((mean_top - f_star) / sd_top, rho2, rule_);
     const double gain = information_or_zero(total / static_cast<double>(samples_.size()));
     return cost_aware_ ? gain / model_.cost(level) : gain;
   }
 
-  size_t num_samples_ = 10, num_candidates_ = 1000, points_ = 32;
+  size_t num_samples_ = 10, num_candidates_ = 1000;
+  Quadrature rule_;
   bool cost_aware_ = true;
   mfal::sdk::ModelView model_;
   std::vector<double> samples_;
   std::vector<uint32_t> top_;
-  std::vector<double> mean_top_, var_top_;
+  std::vector<double> mean_top_, var_top_, top_xs_, pair_;
 };
 
 }  // namespace mfal::plugins::mes
