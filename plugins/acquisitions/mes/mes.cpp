@@ -11,7 +11,7 @@
 // evaluate(x, i): the information an observation y_i = f_i(x) + noise gives
 // about f*, I = H[y_i] - E_{f*} H[y_i | f_top(x) >= f*], averaged over the
 // samples (max_value_information.hpp), with rho the correlation of y_i and
-// f_top(x) from the model's cross-covariance; divided by cost(i) when
+// f_top(x) from the model's joint posterior of the two; divided by cost(i) when
 // cost_aware. Derivative-free.
 //
 // Config: samples (10), candidates (1000), integration_points (12: the
