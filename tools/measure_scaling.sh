@@ -1,9 +1,16 @@
 #!/bin/sh
-# Measures the speedup of 2 evaluation workers (threads, and MPI ranks when
-# the build has MPI) against 1 on an evaluation-dominated campaign: the
-# Forrester benchmark with a fixed wall time per evaluation ("delay_ms"),
-# BO with EI, batch q = 2. Prints one line per repeat and the load average,
-# so a figure on a shared machine says how loaded it was.
+# Measures the speedup of 2 evaluation workers against 1 on an
+# evaluation-dominated campaign: the Forrester benchmark with a fixed wall
+# time per evaluation ("delay_ms", a sleep, so the figure does not depend on
+# the CPU the machine's other users leave), BO with EI, batch q = 2. Setups:
+# 1 and 2 worker processes, and when the build has MPI, `mpirun -n 2` (one
+# evaluator rank) and `mpirun -n 3` (two). Per repeat it prints every
+# setup's wall time and CPU time (user + sys of the process and its
+# children; per rank under MPI) and the load average; at the end, per setup,
+# the mean wall time, its spread (min-max) and the efficiencies:
+#   workers:  T(1 worker) / (2 T(2 workers))
+#   MPI:      T(mpirun -n 2) / (2 T(mpirun -n 3))  (both pay the launcher and the driver rank)
+#   MPI end to end: T(1 worker) / (2 T(mpirun -n 3))
 #
 #   tools/measure_scaling.sh BUILD_DIR [DELAY_MS] [ITERATIONS] [REPEATS]
 set -eu
@@ -28,27 +35,50 @@ cat > "$work/scaling.json" <<JSON
   "seeds": [1]
 }
 JSON
-# seconds of wall time of one run
+mpi=0
+command -v mpirun > /dev/null 2>&1 && mpi=1
+# timed NAME COMMAND...: runs it, appends "NAME wall cpu" to $work/times;
+# the CPU time is the sum over the files $work/cpu-NAME.* that /usr/bin/time
+# wrote (one per process: one, or one per rank).
 timed() {
+  name=$1
+  shift
   start=$(date +%s.%N)
-  "$@" > /dev/null 2>&1
+  "$@" > /dev/null 2> "$work/err-$name" || { cat "$work/err-$name" >&2; exit 1; }
   end=$(date +%s.%N)
-  echo "$end - $start" | bc
+  cpu=$(cat "$work"/cpu-"$name".* | awk '{ s += $1 + $2 } END { printf "%.2f", s }')
+  per_rank=$(for f in "$work"/cpu-"$name".*; do awk '{ printf "%.2f ", $1 + $2 }' "$f"; done)
+  wall=$(echo "$end - $start" | bc)
+  echo "$name $wall $cpu" >> "$work/times"
+  printf '  %-14s wall %7.2f s  cpu %6.2f s (%s)\n' "$name" "$wall" "$cpu" "$per_rank"
 }
-echo "delay ${delay} ms x $((iterations + 2)) evaluations; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "delay ${delay} ms x $((iterations + 2)) evaluations, q = 2; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 for r in $(seq "$repeats"); do
-  t1=$(timed "$mfal" run "$work/scaling.json" --out "$work/w1-$r" --workers 1 -q)
-  t2=$(timed "$mfal" run "$work/scaling.json" --out "$work/w2-$r" --workers 2 -q)
-  line="repeat $r: 1 worker ${t1}s, 2 workers ${t2}s, speedup $(echo "scale=3; $t1 / $t2" | bc), efficiency $(echo "scale=3; $t1 / (2 * $t2)" | bc)"
-  if command -v mpirun > /dev/null 2>&1; then
-    tm=$(timed mpirun -n 3 --oversubscribe --allow-run-as-root "$mfal" run "$work/scaling.json" --out "$work/m2-$r" -q)
-    line="$line; mpirun -n 3 (2 evaluator ranks) ${tm}s, efficiency $(echo "scale=3; $t1 / (2 * $tm)" | bc)"
+  echo "repeat $r (load $(cut -d' ' -f1 /proc/loadavg)):"
+  timed w1 /usr/bin/time -f '%U %S' -o "$work/cpu-w1.0" "$mfal" run "$work/scaling.json" --out "$work/w1-$r" --workers 1 -q
+  timed w2 /usr/bin/time -f '%U %S' -o "$work/cpu-w2.0" "$mfal" run "$work/scaling.json" --out "$work/w2-$r" --workers 2 -q
+  if [ "$mpi" = 1 ]; then
+    for n in 2 3; do
+      # shellcheck disable=SC2016 # expanded by each rank's shell
+      timed "mpi$n" mpirun -n "$n" --oversubscribe --allow-run-as-root \
+        sh -c 'exec /usr/bin/time -f "%U %S" -o "$0.$OMPI_COMM_WORLD_RANK" "$@"' "$work/cpu-mpi$n" \
+        "$mfal" run "$work/scaling.json" --out "$work/m$n-$r" -q
+    done
   fi
-  echo "$line; load $(cut -d' ' -f1 /proc/loadavg)"
 done
-# Engine time per proposal (GP fit + acquisition optimisation) from the last
-# journal, by iteration: the input to the scaling model in docs/scale-out.md.
-echo "engine seconds per proposal (fit + acquisition), by iteration:"
-grep '"type":"evaluation"' "$work/w2-$repeats/runs/bo/seed-1/journal.jsonl" |
-  sed -n 's/.*"acq_time":\([^,]*\),.*"fit_time":\([^,]*\),.*"iteration":\([0-9]*\).*/\3 \1 \2/p' |
-  awk '$1 > 0 { printf "  %d: %.4f\n", $1, $2 + $3 }'
+echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
+# mean, min, max of the wall and the mean CPU per setup; efficiencies of the means.
+awk -v mpi="$mpi" '
+  { n[$1]++; s[$1] += $2; c[$1] += $3
+    if (!($1 in lo) || $2 < lo[$1]) lo[$1] = $2
+    if (!($1 in hi) || $2 > hi[$1]) hi[$1] = $2 }
+  END {
+    split("w1 w2 mpi2 mpi3", order, " ")
+    for (i = 1; i <= 4; i++) { k = order[i]; if (!(k in n)) continue
+      m[k] = s[k] / n[k]
+      printf "%-5s %d repeats: wall %.2f s (%.2f-%.2f), cpu %.2f s\n", k, n[k], m[k], lo[k], hi[k], c[k] / n[k] }
+    printf "efficiency, 2 workers vs 1: %.1f %%\n", 100 * m["w1"] / (2 * m["w2"])
+    if (mpi == 1) {
+      printf "efficiency, mpirun -n 3 vs -n 2 (2 evaluator ranks vs 1): %.1f %%\n", 100 * m["mpi2"] / (2 * m["mpi3"])
+      printf "efficiency, mpirun -n 3 vs 1 worker in one process: %.1f %%\n", 100 * m["w1"] / (2 * m["mpi3"]) } }
+' "$work/times"

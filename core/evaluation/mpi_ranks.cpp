@@ -8,6 +8,7 @@
 #include <mpi.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <iostream>
@@ -49,7 +50,22 @@ std::optional<Message> try_receive(int from) {
   return m;
 }
 
-constexpr auto kPoll = std::chrono::microseconds(200);
+// Polling interval while nothing arrives: from 200 us, doubling up to 2 ms.
+// A fixed 200 us cost rank 0 5-7 % of a core in MPI_Iprobe calls (CPU time
+// over an 85 s campaign, docs/scale-out.md), which the evaluations and the
+// engine need on a small machine; the back-off cut it to 2 % and adds at
+// most 2 ms to an evaluation's turnaround.
+class Poll {
+ public:
+  void wait() {
+    std::this_thread::sleep_for(interval_);
+    interval_ = std::min(2 * interval_, kLongest);
+  }
+
+ private:
+  static constexpr std::chrono::microseconds kLongest{2000};
+  std::chrono::microseconds interval_{200};
+};
 
 // A task as a journal request line.
 json task_json(const Task &t) {
@@ -95,6 +111,7 @@ class RankEvaluator final : public Evaluator {
 
   Outcome wait_any() override {
     if (in_flight_ == 0) throw RuntimeError("mpi: wait_any with nothing in flight");
+    Poll poll;
     for (;;) {
       {
         RankPool::Lock lock(pool_.mutex_);
@@ -111,7 +128,7 @@ class RankEvaluator final : public Evaluator {
           throw RuntimeError("mpi: every evaluator rank has fallen silent (taken for dead); the journals hold every "
                              "result that came back: run again with --resume");
       }
-      std::this_thread::sleep_for(kPoll);
+      poll.wait();
     }
   }
 
@@ -237,12 +254,12 @@ void serve(Session &session, const std::vector<campaign::Campaign> &campaigns, c
   } join{quit, heartbeat};
   for (;;) {
     std::optional<Message> m;
-    while (!m) {
+    for (Poll poll; !m;) {
       {
         std::lock_guard<std::mutex> lock(link);
         m = try_receive(0);
       }
-      if (!m) std::this_thread::sleep_for(kPoll);
+      if (!m) poll.wait();
     }
     if (m->tag == kStop) {
       if (!json::parse(m->text).value("finalize", true)) session.skip_finalize();
