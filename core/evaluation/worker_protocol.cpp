@@ -45,7 +45,7 @@ struct Reader {
       return {};
     }
     std::vector<double> v(n);
-    std::memcpy(v.data(), in.data() + pos, n * sizeof(double));
+    if (n > 0) std::memcpy(v.data(), in.data() + pos, n * sizeof(double));  // data() may be null when empty
     pos += n * sizeof(double);
     return v;
   }
