@@ -141,7 +141,12 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     const json &m = doc.at("model");
     c.model.type = m.value("type", c.model.type);
     c.model.kernel = m.value("kernel", c.model.kernel);
+    if (m.contains("refit") && m.at("refit") == "when-moved") {  // the schema admits "always" and "when-moved" only
+      c.model.refit = RefitPolicy::when_moved;
+      c.model.refit_every = 10;
+    }
     c.model.refit_every = m.value("refit_every", c.model.refit_every);
+    c.model.refit_gain = m.value("refit_gain", c.model.refit_gain);
     c.model.restarts = m.value("restarts", c.model.restarts);
     if (m.contains("fit"))  // the schema admits "map" and "ml" only
       c.model.fit = m.at("fit") == "ml" ? HyperparameterFit::maximum_likelihood : HyperparameterFit::map;
@@ -263,6 +268,10 @@ json system_json(const Campaign &c) {
   // Only when given, so the run hashes of campaigns without it stay as they were.
   if (c.confirm_limit) out["confirm_limit"] = *c.confirm_limit;
   if (c.budget.total_cost) out["budget"]["total_cost"] = *c.budget.total_cost;
+  if (c.model.refit == RefitPolicy::when_moved) {
+    out["model"]["refit"] = "when-moved";
+    out["model"]["refit_gain"] = c.model.refit_gain;
+  }
   // The failure rule changes the run's decisions; isolation and timeout do
   // not (a run may be resumed with another isolation).
   if (c.evaluation.on_failure != evaluation::OnFailure::skip) out["evaluation"] = {{"on_failure", "counterexample"}};

@@ -56,10 +56,18 @@ enum class HyperparameterFit {
   maximum_likelihood,  // "ml": plain maximum likelihood, no priors
 };
 
+// When the hyperparameters are refit (campaign key "model.refit").
+enum class RefitPolicy {
+  always,      // "always": every refit_every iterations
+  when_moved,  // "when-moved": when the new data move the optimum (model/refit_gain.hpp), at the latest every refit_every
+};
+
 struct ModelSpec {
   std::string type = "whole";  // "whole" | "per-predicate"
   std::string kernel = "rbf";  // "rbf" | "matern52"
-  int refit_every = 1;
+  RefitPolicy refit = RefitPolicy::always;
+  int refit_every = 1;  // when_moved: 10 unless given
+  double refit_gain = 0.5;  // when_moved: refit above this expected gain, in nats
   int restarts = 2;
   HyperparameterFit fit = HyperparameterFit::map;
 };

@@ -5,6 +5,9 @@
 #include "campaign/tree_surrogate.hpp"
 #include "common/errors.hpp"
 #include "model/fit.hpp"
+#include "model/refit_gain.hpp"
+
+#include <mfal/cpp/errors.hpp>
 #include "model/model_api.hpp"
 #include "model/multifidelity_gp.hpp"
 
@@ -53,7 +56,8 @@ class BoProposer final : public Proposer {
       : multi_(m.name == "mfbo"), top_(static_cast<uint32_t>(space.costs.size() - 1)), seed_(seed),
         lower_(space.lower), upper_(space.upper),
         kernel_(c.model.kernel == "matern52" ? model::KernelType::Matern52 : model::KernelType::Rbf),
-        refit_every_(c.model.refit_every), restarts_(c.model.restarts),
+        refit_(c.model.refit), refit_every_(c.model.refit_every), restarts_(c.model.restarts),
+        refit_gain_(c.model.refit_gain),
         priors_(c.model.fit == HyperparameterFit::map), per_predicate_(c.model.type == "per-predicate"),
         tree_(space.tree), num_predicates_(space.num_predicates), acquisition_(std::move(acquisition)),
         optimizer_(m.optimizer), fallback_kappa_(configured_kappa(m)), batch_(static_cast<size_t>(m.batch)) {
@@ -75,13 +79,9 @@ class BoProposer final : public Proposer {
       if (multi_ || data.level[i] == top_) rows.push_back(i);
     const uint32_t levels = multi_ ? top_ + 1 : 1;
     const size_t d = lower_.size();
-    // The iteration whose data the hyperparameters are fitted to, and how many
-    // of the rows its proposal saw (the evaluations q or more requests before
-    // it: every evaluation before it when q = 1).
+    // The last scheduled refit iteration (refit "always": the iteration whose
+    // data the hyperparameters are fitted to).
     const int refit_at = iteration - (iteration - 1) % refit_every_;
-    const size_t cut = visible_to(data, refit_at);
-    size_t prefix = 0;
-    while (prefix < rows.size() && data.index[rows[prefix]] < cut) ++prefix;
     model::RowMatrix x(static_cast<long>(rows.size()), static_cast<long>(d));
     std::vector<uint32_t> lv;
     for (size_t r = 0; r < rows.size(); ++r) {
@@ -95,28 +95,47 @@ class BoProposer final : public Proposer {
     const auto t_fit = Clock::now();
     const size_t num_components = per_predicate_ ? num_predicates_ : 1;
     std::vector<std::shared_ptr<const model::MultiFidelityGp>> gps;
+    // A model of the first `count` rows of component comp (hyperparameters
+    // first: each setter factorises, and the empty model's factorisation is
+    // free, so the data are factorised once).
+    auto model_of = [&](size_t comp, size_t count, const model::Ar1Hyperparameters *h) {
+      model::MultiFidelityGp gp(d, levels, kernel_);
+      if (h) gp.set_hyperparameters(*h);
+      Eigen::VectorXd y(static_cast<long>(count));
+      for (size_t r = 0; r < count; ++r) y[static_cast<long>(r)] = target(comp, r);
+      gp.set_data(x.topRows(static_cast<long>(count)),
+                  std::vector<uint32_t>(lv.begin(), lv.begin() + static_cast<long>(count)), y);
+      return gp;
+    };
+    // How many of the rows the proposal of iteration `it` saw (the
+    // evaluations q or more requests before it: every evaluation before it
+    // when q = 1).
+    auto rows_seen_at = [&](int it) {
+      const size_t cut = visible_to(data, it);
+      size_t count = 0;
+      while (count < rows.size() && data.index[rows[count]] < cut) ++count;
+      return count;
+    };
+    // The fit of iteration `at`: the data it saw, seeded by it.
+    auto fit_at = [&](int at, size_t comp) {
+      model::MultiFidelityGp fit_gp = model_of(comp, rows_seen_at(at), nullptr);
+      model::fit_hyperparameters(fit_gp, width_, fit_options(at, comp));
+      return fit_gp;
+    };
     for (size_t comp = 0; comp < num_components; ++comp) {
-      const auto key = std::make_pair(refit_at, comp);
-      if (!hypers_.count(key)) {
-        model::MultiFidelityGp fit_gp(d, levels, kernel_);
-        Eigen::VectorXd y(static_cast<long>(prefix));
-        for (size_t r = 0; r < prefix; ++r) y[static_cast<long>(r)] = target(comp, r);
-        fit_gp.set_data(x.topRows(static_cast<long>(prefix)), std::vector<uint32_t>(lv.begin(), lv.begin() + static_cast<long>(prefix)), y);
-        model::FitOptions fo;
-        fo.optimised_starts = static_cast<unsigned>(restarts_);
-        fo.priors = priors_;
-        fo.seed = derive_seed(seed_, Stream::Fit, static_cast<uint64_t>(refit_at) * 1024 + comp);
-        model::fit_hyperparameters(fit_gp, width_, fo);
-        hypers_.erase(hypers_.begin(), hypers_.lower_bound(std::make_pair(refit_at, size_t{0})));
-        hypers_.emplace(key, fit_gp.hyperparameters());
+      const model::Ar1Hyperparameters *h = nullptr;
+      if (refit_ == RefitPolicy::when_moved) {
+        h = &moved_hyperparameters(iteration, refit_at, comp, fit_at, model_of, rows_seen_at).h;
+      } else {
+        const auto key = std::make_pair(refit_at, comp);
+        if (!hypers_.count(key)) {
+          const model::MultiFidelityGp fitted = fit_at(refit_at, comp);
+          hypers_.erase(hypers_.begin(), hypers_.lower_bound(std::make_pair(refit_at, size_t{0})));
+          hypers_.emplace(key, fitted.hyperparameters());
+        }
+        h = &hypers_.at(key);
       }
-      auto gp = std::make_shared<model::MultiFidelityGp>(d, levels, kernel_);
-      Eigen::VectorXd y(static_cast<long>(rows.size()));
-      for (size_t r = 0; r < rows.size(); ++r) y[static_cast<long>(r)] = target(comp, r);
-      // Hyperparameters first: each setter factorises, and the empty model's
-      // factorisation is free, so the data are factorised once.
-      gp->set_hyperparameters(hypers_.at(key));
-      gp->set_data(x, lv, y);
+      auto gp = std::make_shared<model::MultiFidelityGp>(model_of(comp, rows.size(), h));
       gps.push_back(gp);
     }
     std::shared_ptr<const model::Surrogate> surrogate;
@@ -161,7 +180,9 @@ class BoProposer final : public Proposer {
   std::vector<double> lower_, upper_, costs_;
   Eigen::VectorXd width_;
   model::KernelType kernel_;
+  RefitPolicy refit_;
   int refit_every_, restarts_;
+  double refit_gain_;
   bool priors_;  // MAP; false: plain maximum likelihood
   bool per_predicate_;
   std::vector<sdk::SpecNode> tree_;
@@ -248,9 +269,58 @@ class BoProposer final : public Proposer {
     const Eigen::VectorXd w = fantasy(*real, whole);
     return std::make_shared<TreeSurrogate>(believed, tree_, xs, ls, std::vector<double>(w.data(), w.data() + w.size()));
   }
+  model::FitOptions fit_options(int at, size_t comp) const {
+    model::FitOptions fo;
+    fo.optimised_starts = static_cast<unsigned>(restarts_);
+    fo.priors = priors_;
+    fo.seed = derive_seed(seed_, Stream::Fit, static_cast<uint64_t>(at) * 1024 + comp);
+    return fo;
+  }
+
+  // Refit "when-moved": the hyperparameters of the last refit and the
+  // objective's curvature there (model/refit_gain.hpp), as of `iteration`.
+  struct MovedState {
+    int iteration;
+    model::Ar1Hyperparameters h;
+    Eigen::MatrixXd curvature;
+  };
+  // The state at `iteration`: from the state of the previous iteration when
+  // it is cached (the usual case: one gain evaluation), else replayed from
+  // the last scheduled refit (`scheduled`), so the result is a function of
+  // the data and the iteration alone, resumed or not.
+  template <class FitAt, class ModelOf, class RowsSeenAt>
+  const MovedState &moved_hyperparameters(int iteration, int scheduled, size_t comp, FitAt &fit_at,
+                                          ModelOf &model_of, RowsSeenAt &rows_seen_at) {
+    auto refit = [&](int at) {
+      const model::MultiFidelityGp fitted = fit_at(at, comp);
+      MovedState s{at, fitted.hyperparameters(), {}};
+      try {
+        s.curvature = model::objective_curvature(fitted, width_, fit_options(at, comp));
+      } catch (const sdk::NumericalError &) {
+        // Unknown curvature: the floor's (refit_gain.hpp), i.e. gain ½|g|².
+        const long p = static_cast<long>(s.h.packed_size());
+        s.curvature = Eigen::MatrixXd::Zero(p, p);
+      }
+      return s;
+    };
+    auto found = moved_.find(comp);
+    if (found == moved_.end() || found->second.iteration < scheduled || found->second.iteration > iteration)
+      found = moved_.insert_or_assign(comp, refit(scheduled)).first;
+    MovedState &s = found->second;
+    for (int it = s.iteration + 1; it <= iteration; ++it) {
+      const model::MultiFidelityGp now = model_of(comp, rows_seen_at(it), &s.h);
+      if (model::expected_refit_gain(now, width_, fit_options(it, comp), s.curvature) > refit_gain_)
+        s = refit(it);
+      else
+        s.iteration = it;
+    }
+    return s;
+  }
+
   // Hyperparameters by (refit iteration, component): a cache of a pure
   // function of the data, so dropping it changes nothing.
   std::map<std::pair<int, size_t>, model::Ar1Hyperparameters> hypers_;
+  std::map<size_t, MovedState> moved_;  // refit "when-moved", per component (a cache too)
 };
 
 }  // namespace

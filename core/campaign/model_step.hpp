@@ -2,8 +2,9 @@
 // acquisition plugin through the host model API, optimise the acquisition
 // over the box at every allowed level. A pure function of (data, iteration,
 // seed): hyperparameters are refit from the data alone (every refit_every
-// iterations, from the data of the last refit iteration), never warm-started
-// from a previous run's state.
+// iterations, from the data of the last refit iteration; refit "when-moved":
+// when the data moved the likelihood's optimum, model/refit_gain.hpp), never
+// warm-started from a previous run's state.
 #pragma once
 
 #include "campaign/campaign.hpp"

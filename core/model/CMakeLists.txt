@@ -9,5 +9,7 @@ add_library(mfal_model STATIC
   model_api.cpp
   likelihood.cpp
   box_lbfgs.cpp
-  fit.cpp)
+  fit_objective.cpp
+  fit.cpp
+  refit_gain.cpp)
 target_link_libraries(mfal_model PUBLIC mfal_common mfal::sdk Eigen3::Eigen NLopt::nlopt)

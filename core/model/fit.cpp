@@ -1,6 +1,7 @@
 #include "model/fit.hpp"
 
 #include "model/box_lbfgs.hpp"
+#include "model/fit_objective.hpp"
 #include "model/likelihood.hpp"
 
 #include <mfal/cpp/errors.hpp>
@@ -13,51 +14,6 @@
 namespace mfal::model {
 
 namespace {
-
-// Gaussian in the packed coordinate, optionally flat on one side of its
-// mean: short lengthscales and large noise are what degenerates, while long
-// lengthscales (a smooth trend such as a linear fidelity gap) and tiny noise
-// (deterministic simulators) are honest answers that must not be penalised.
-struct GaussianPrior {
-  enum Side { Both, Below, Above };  // which deviations are penalised
-  double mean, sd;
-  Side side = Both;
-  double z(double v) const {
-    const double t = (v - mean) / sd;
-    return side == Below ? std::min(0.0, t) : side == Above ? std::max(0.0, t) : t;
-  }
-};
-
-// Prior of every packed coordinate (see fit.hpp).
-std::vector<GaussianPrior> make_priors(const Eigen::VectorXd &width, uint32_t q) {
-  const size_t d = static_cast<size_t>(width.size());
-  std::vector<GaussianPrior> priors(Ar1Hyperparameters::packed_size(d, q));
-  for (uint32_t l = 0; l < q; ++l) {
-    const size_t base = l * (d + 2);
-    priors[base] = {0.0, 3.0};
-    for (size_t k = 0; k < d; ++k)
-      priors[base + 1 + k] = {std::log(0.5 * width[static_cast<Eigen::Index>(k)]), 1.0, GaussianPrior::Below};
-    priors[base + d + 1] = {std::log(1e-3), 2.0, GaussianPrior::Above};
-  }
-  for (uint32_t l = 1; l < q; ++l) priors[q * (d + 2) + l - 1] = {1.0, 2.0};
-  return priors;
-}
-
-// The fit's objective: the log marginal likelihood plus the log prior
-// (none for plain maximum likelihood), in the packed coordinates.
-double log_posterior(Ar1Likelihood &likelihood, const std::vector<GaussianPrior> *priors, const double *x,
-                     double *grad) {
-  double value = likelihood.evaluate(x, grad);
-  if (priors) {
-    for (size_t i = 0; i < priors->size(); ++i) {
-      const GaussianPrior &p = (*priors)[i];
-      const double z = p.z(x[i]);
-      value -= 0.5 * z * z;
-      if (grad) grad[i] -= z / p.sd;
-    }
-  }
-  return value;
-}
 
 // A random start in a plausible part of the bounds: σ² ∈ [0.1, 3],
 // ℓ ∈ [0.05, 2]·width, noise ∈ [max(floor, 1e-5), 0.1], eta ∈ [0, 2]

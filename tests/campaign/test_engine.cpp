@@ -261,13 +261,16 @@ TEST(Engine, AskIsIdempotentUntilTell) {
 
 // A real run on the Forrester plugins with entropy search; `stop_after`
 // evaluations are done by one engine, the rest by a fresh one told them.
+// model: the campaign's "model" keys besides the type (default refit_every 2).
 std::vector<Evaluation> forrester_run(const std::string &method, const std::string &acq, size_t stop_after,
-                                      const std::string &model_type = "whole") {
+                                      const std::string &model_type = "whole",
+                                      const json &model = {{"refit_every", 2}}, int iterations = 4) {
   json doc = json::parse(R"J({"system": {"levels": ["forrester-low", "forrester-high"],
                                         "specification": {"formula": "always (y >= 0)"}},
-                             "initial": {"points": [4, 2]}, "budget": {"iterations": 4},
-                             "model": {"refit_every": 2}})J");
+                             "initial": {"points": [4, 2]}})J");
+  doc["budget"] = {{"iterations", iterations}};
   doc["method"] = {{"name", method}, {"acquisition", acq}};
+  doc["model"] = model;
   doc["model"]["type"] = model_type;
   const Campaign c = parse_campaign(doc, "forrester.json");
   System system(c, test::registry());
@@ -321,6 +324,27 @@ TEST(EngineOnForrester, PerPredicateModelRuns) {
   for (const auto &e : full) search += e.request.phase == "search";
   EXPECT_EQ(search, 4);
   expect_same_decisions(full, forrester_run("mfbo", "ei", 7, "per-predicate"));
+}
+
+// Refit "when-moved" at its extremes is refit "always": a threshold no gain
+// reaches here (the largest allowed) refits only at the scheduled iterations (refit_every's), one every
+// gain passes refits at every iteration; in between it is pure (resumed
+// anywhere, the same decisions) and differs from both.
+TEST(EngineOnForrester, RefitWhenMovedAtItsExtremesIsRefitAlways) {
+  const json never = {{"refit", "when-moved"}, {"refit_every", 3}, {"refit_gain", 1e12}};
+  expect_same_decisions(forrester_run("mfbo", "ei", 1000, "whole", {{"refit_every", 3}}, 7),
+                        forrester_run("mfbo", "ei", 1000, "whole", never, 7));
+  const json every = {{"refit", "when-moved"}, {"refit_gain", 1e-300}};
+  expect_same_decisions(forrester_run("mfbo", "ei", 1000, "whole", {{"refit", "always"}}, 7),
+                        forrester_run("mfbo", "ei", 1000, "whole", every, 7));
+}
+
+TEST(EngineOnForrester, RefitWhenMovedResumedAnywhereDecidesAlike) {
+  const json moved = {{"refit", "when-moved"}, {"refit_every", 4}, {"refit_gain", 0.5}};
+  const auto full = forrester_run("mfbo", "ei", 1000, "whole", moved, 7);
+  for (size_t cut : {6u, 8u, 10u}) expect_same_decisions(full, forrester_run("mfbo", "ei", cut, "whole", moved, 7));
+  const auto per_predicate = forrester_run("mfbo", "ei", 1000, "per-predicate", moved, 7);
+  expect_same_decisions(per_predicate, forrester_run("mfbo", "ei", 9, "per-predicate", moved, 7));
 }
 
 // The combined prediction is the prediction of the component the tree

@@ -56,6 +56,24 @@ TEST(CampaignLoader, DefaultsAreFilledIn) {
   EXPECT_FALSE(c.controller.has_value());
 }
 
+TEST(CampaignLoader, RefitWhenMovedDefaultsAndHash) {
+  EXPECT_EQ(parse_campaign(minimal(), "c.json").model.refit, RefitPolicy::always);
+  EXPECT_FALSE(to_json(parse_campaign(minimal(), "c.json")).at("model").contains("refit"));  // run hashes unchanged
+  json doc = minimal();
+  doc["model"] = {{"refit", "when-moved"}};
+  const Campaign c = parse_campaign(doc, "c.json");
+  EXPECT_EQ(c.model.refit, RefitPolicy::when_moved);
+  EXPECT_EQ(c.model.refit_every, 10);
+  EXPECT_EQ(c.model.refit_gain, 0.5);
+  EXPECT_EQ(to_json(c).at("model").at("refit"), "when-moved");
+  doc["model"] = {{"refit", "when-moved"}, {"refit_every", 3}, {"refit_gain", 2.0}};
+  const Campaign d = parse_campaign(doc, "c.json");
+  EXPECT_EQ(d.model.refit_every, 3);
+  EXPECT_EQ(d.model.refit_gain, 2.0);
+  doc["model"] = {{"refit", "sometimes"}};
+  EXPECT_THROW(parse_campaign(doc, "c.json"), InputError);
+}
+
 TEST(CampaignLoader, ThreeLevelDefaultDesignHalvesUpwards) {
   json doc = minimal();
   doc["system"]["levels"] = {"a", "b", "c"};
