@@ -26,7 +26,7 @@ int main(int argc, char **argv) {
         int n = 0;
         for (const auto &e : r.evaluations) {
           all += e.result.wall_time + e.request.fit_time + e.request.acq_time;
-          if (e.request.phase != "search") continue;
+          if (e.request.phase != Phase::search) continue;
           ++n;
           s += e.result.wall_time;
           f += e.request.fit_time;

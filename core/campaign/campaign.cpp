@@ -32,9 +32,11 @@ PluginRef plugin_ref(const json &v, const char *default_id) {
 
 MethodSpec parse_method(const json &v) {
   MethodSpec m;
-  m.name = v.value("name", m.name);
-  static const std::map<std::string, std::string> labels{{"mfbo", "MF-BO"}, {"bo", "BO"}, {"random", "random"}};
-  m.label = v.value("label", labels.at(m.name));
+  // The schema allows only the three names.
+  if (v.contains("name")) m.kind = *parse_method_kind(v.at("name").get<std::string>());
+  static const std::map<MethodKind, std::string> labels{
+      {MethodKind::mfbo, "MF-BO"}, {MethodKind::bo, "BO"}, {MethodKind::random, "random"}};
+  m.label = v.value("label", labels.at(m.kind));
   m.acquisition = v.value("acquisition", m.acquisition);
   if (v.contains("acquisition_config")) m.acquisition_config = v.at("acquisition_config");
   m.batch = v.value("batch", m.batch);
@@ -186,7 +188,7 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
       if (!seen.insert(c.seeds[i]).second)
         fail(file, "/seeds/" + std::to_string(i), "seed " + std::to_string(c.seeds[i]) + " is listed twice");
   }
-  c.confirm = doc.value("confirm", c.confirm);
+  if (doc.contains("confirm")) c.confirm = *parse_confirm_when(doc.at("confirm").get<std::string>());  // schema: one of three
   c.distinct_tolerance = doc.value("distinct_tolerance", c.distinct_tolerance);
   if (doc.contains("confirm_limit") && !doc.at("confirm_limit").is_null())
     c.confirm_limit = doc.at("confirm_limit").get<size_t>();
@@ -216,7 +218,7 @@ std::filesystem::path campaign_path(const Campaign &c, const std::filesystem::pa
 }
 
 json to_json(const MethodSpec &m) {
-  return {{"name", m.name},
+  return {{"name", to_string(m.kind)},
           {"label", m.label},
           {"acquisition", m.acquisition},
           {"acquisition_config", m.acquisition_config},
@@ -258,7 +260,7 @@ json system_json(const Campaign &c) {
             {"fit", c.model.fit == HyperparameterFit::maximum_likelihood ? "ml" : "map"}}},
           {"initial", {{"points", c.initial.points}, {"nested", c.initial.nested}, {"design", c.initial.design}}},
           {"budget", {{"iterations", c.budget.iterations}, {"cost", c.budget.cost ? json(*c.budget.cost) : json()}}},
-          {"confirm", c.confirm},
+          {"confirm", to_string(c.confirm)},
           {"distinct_tolerance", c.distinct_tolerance}};
   // Only when given, so the run hashes of campaigns without it stay as they were.
   if (c.confirm_limit) out["confirm_limit"] = *c.confirm_limit;

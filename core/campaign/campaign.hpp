@@ -3,6 +3,7 @@
 // System (system.hpp) resolves the ids.
 #pragma once
 
+#include "campaign/kinds.hpp"
 #include "evaluation/failure.hpp"
 
 #include <nlohmann/json.hpp>
@@ -39,7 +40,7 @@ struct OptimizerSpec {
 };
 
 struct MethodSpec {
-  std::string name = "mfbo";  // "mfbo" | "bo" | "random"
+  MethodKind kind = MethodKind::mfbo;  // "name" in the file
   std::string label;          // default: "MF-BO", "BO", "random"
   std::string acquisition = "entropy-search";
   nlohmann::json acquisition_config = nlohmann::json::object();
@@ -100,7 +101,7 @@ struct Campaign {
   InitialSpec initial;
   BudgetSpec budget;
   std::vector<uint64_t> seeds;
-  std::string confirm = "end";  // "end" | "immediately" | "never"
+  ConfirmWhen confirm = ConfirmWhen::end;
   double distinct_tolerance = 0.01;
   std::optional<size_t> confirm_limit;  // confirmation runs per run; none = no limit
   EvaluationSpec evaluation;

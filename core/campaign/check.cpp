@@ -52,7 +52,7 @@ System check_campaign(const Campaign &c, const plugin::Registry &registry) {
   check_isolation(c, system);
   check_design_budget(c, system);
   for (const MethodSpec &m : c.methods)
-    if (m.name != "random") make_proposer(c, m, system, registry, c.seeds.front());
+    if (m.kind != MethodKind::random) make_proposer(c, m, system, registry, c.seeds.front());
   return system;
 }
 

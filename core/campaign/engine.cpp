@@ -13,7 +13,7 @@ namespace mfal::campaign {
 EngineConfig engine_config(const Campaign &c, const MethodSpec &m, uint64_t seed, const std::vector<double> &lower,
                            const std::vector<double> &upper, const std::vector<double> &costs) {
   EngineConfig e;
-  e.method = m.name;
+  e.method = m.kind;
   e.seed = seed;
   e.lower = lower;
   e.upper = upper;
@@ -68,7 +68,7 @@ std::vector<std::pair<uint32_t, std::vector<double>>> initial_design(const Engin
   const bool lhs = cfg.initial.design == "lhs";
   const uint32_t top = cfg.top_level();
   std::vector<std::pair<uint32_t, std::vector<double>>> out;
-  if (cfg.method != "mfbo") {
+  if (cfg.method != MethodKind::mfbo) {
     for (auto &x : design_points(cfg.initial.points.at(top), cfg, derive_seed(cfg.seed, Stream::Initial, top), lhs))
       out.emplace_back(top, std::move(x));
     return out;
@@ -93,7 +93,7 @@ bool same_point(const std::vector<double> &a, const std::vector<double> &b, cons
 
 Engine::Engine(EngineConfig config, std::unique_ptr<Proposer> proposer)
     : config_(std::move(config)), proposer_(std::move(proposer)) {
-  if (config_.method != "random" && !proposer_) throw RuntimeError("engine: method '" + config_.method + "' needs a proposer");
+  if (config_.method != MethodKind::random && !proposer_) throw RuntimeError(std::string("engine: method '") + to_string(config_.method) + "' needs a proposer");
   if (config_.costs.empty()) throw RuntimeError("engine: no levels");
   if (config_.batch == 0) throw RuntimeError("engine: batch must be at least 1");
   design_ = initial_design(config_);
@@ -104,7 +104,7 @@ Engine::~Engine() = default;
 double Engine::search_cost() const {
   double c = 0.0;
   for (const auto &e : evaluations_)
-    if (e.request.phase != "confirm") c += e.result.cost;
+    if (e.request.phase != Phase::confirm) c += e.result.cost;
   return c;
 }
 
@@ -123,7 +123,7 @@ bool Engine::affordable(double cost, bool search, size_t horizon) const {
 
 int Engine::iterations_done() const {
   int n = 0;
-  for (const auto &e : evaluations_) n += e.request.phase == "search";
+  for (const auto &e : evaluations_) n += e.request.phase == Phase::search;
   return n;
 }
 
@@ -131,7 +131,7 @@ Observations Engine::observations(size_t horizon) const {
   Observations o;
   o.asking = requests_.size();
   for (const auto &r : requests_)
-    if (r.phase == "search") o.search_index.push_back(r.index);
+    if (r.phase == Phase::search) o.search_index.push_back(r.index);
   for (size_t i = 0; i < horizon; ++i) {
     const Evaluation &e = evaluations_[i];  // every request before the horizon is told
     if (!e.result.ok()) continue;           // never a number for the model
@@ -150,7 +150,7 @@ Observations Engine::observations(size_t horizon) const {
 double Engine::committed_cost(size_t horizon, bool with_confirmations) const {
   double c = 0.0;
   for (size_t i = 0; i < requests_.size(); ++i)
-    if (with_confirmations || requests_[i].phase != "confirm")
+    if (with_confirmations || requests_[i].phase != Phase::confirm)
       c += i < horizon ? evaluations_[i].result.cost : config_.costs.at(requests_[i].level);
   return c;
 }
@@ -165,7 +165,7 @@ double Engine::committed_cost(size_t horizon, bool with_confirmations) const {
 std::optional<Request> Engine::next_confirmation(size_t horizon) const {
   const uint32_t top = config_.top_level();
   size_t done = 0;
-  for (const auto &r : requests_) done += r.phase == "confirm";
+  for (const auto &r : requests_) done += r.phase == Phase::confirm;
   if (config_.confirm_limit && done >= *config_.confirm_limit) return std::nullopt;
   if (!affordable(config_.costs.at(top), false, horizon)) return std::nullopt;
   // Failures that count as counterexamples come first (they are as bad as it gets).
@@ -173,7 +173,7 @@ std::optional<Request> Engine::next_confirmation(size_t horizon) const {
   const Evaluation *best = nullptr;
   for (size_t i = 0; i < horizon; ++i) {
     const Evaluation &e = evaluations_[i];
-    if (e.request.level == top || e.request.phase == "confirm" || !is_counterexample(e.result, config_.on_failure))
+    if (e.request.level == top || e.request.phase == Phase::confirm || !is_counterexample(e.result, config_.on_failure))
       continue;
     if (best && !(rank(e) < rank(*best))) continue;  // ties: the earlier one
     bool seen = false;
@@ -186,7 +186,7 @@ std::optional<Request> Engine::next_confirmation(size_t horizon) const {
   }
   if (!best) return std::nullopt;
   Request r;
-  r.phase = "confirm";
+  r.phase = Phase::confirm;
   r.iteration = best->request.iteration;
   r.level = top;
   r.x = best->request.x;
@@ -196,35 +196,35 @@ std::optional<Request> Engine::next_confirmation(size_t horizon) const {
 }
 
 std::optional<Request> Engine::decide(size_t index, size_t horizon) {
-  const bool confirming = config_.method == "mfbo" && config_.num_levels() > 1;
+  const bool confirming = config_.method == MethodKind::mfbo && config_.num_levels() > 1;
 
   // The initial design first (in design order).
   size_t initial_asked = 0, search_asked = 0;
   for (const auto &r : requests_) {
-    initial_asked += r.phase == "initial";
-    search_asked += r.phase == "search";
+    initial_asked += r.phase == Phase::initial;
+    search_asked += r.phase == Phase::search;
   }
   if (initial_asked < design_.size()) {
     Request r;
-    r.phase = "initial";
+    r.phase = Phase::initial;
     r.level = design_[initial_asked].first;
     r.x = design_[initial_asked].second;
     r.seed = derive_seed(config_.seed, Stream::Evaluation, index);
     return r;
   }
-  if (confirming && config_.confirm == "immediately")
+  if (confirming && config_.confirm == ConfirmWhen::immediately)
     if (auto r = next_confirmation(horizon)) return r;
 
   const int iteration = static_cast<int>(search_asked) + 1;
   if (!search_over_ && iteration <= config_.budget.iterations) {
-    const double cheapest = config_.method == "mfbo" ? *std::min_element(config_.costs.begin(), config_.costs.end())
+    const double cheapest = config_.method == MethodKind::mfbo ? *std::min_element(config_.costs.begin(), config_.costs.end())
                                                      : config_.costs.back();
     if (affordable(cheapest, true, horizon)) {
       Request r;
-      r.phase = "search";
+      r.phase = Phase::search;
       r.iteration = iteration;
       r.seed = derive_seed(config_.seed, Stream::Evaluation, index);
-      if (config_.method == "random") {
+      if (config_.method == MethodKind::random) {
         r.level = config_.top_level();
         r.x = uniform_point(config_, iteration);
       } else {
@@ -250,7 +250,7 @@ std::optional<Request> Engine::decide(size_t index, size_t horizon) {
     search_over_ = true;  // the cost budget cannot pay for the next evaluation
   }
   search_over_ = true;
-  if (confirming && config_.confirm != "never")
+  if (confirming && config_.confirm != ConfirmWhen::never)
     if (auto r = next_confirmation(horizon)) return r;
   return std::nullopt;
 }
@@ -306,7 +306,7 @@ void Engine::tell(const Request &request, const EvalResult &result) {
                                    [](size_t i, const Evaluation &x) { return i < x.index; });
   evaluations_.insert(at, std::move(e));
   // A confirmation after the search means the search had ended.
-  if (request.phase == "confirm" && config_.confirm == "end") search_over_ = true;
+  if (request.phase == Phase::confirm && config_.confirm == ConfirmWhen::end) search_over_ = true;
 }
 
 }  // namespace mfal::campaign

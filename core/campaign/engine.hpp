@@ -62,7 +62,7 @@ struct Observations {
   std::vector<uint32_t> level;
   std::vector<double> y;                        // robustness
   std::vector<std::vector<double>> predicates;  // per-predicate robustness
-  std::vector<std::string> phase;               // "initial" | "search" | "confirm"
+  std::vector<Phase> phase;
   std::vector<int> iteration;                   // the request's iteration
   std::vector<size_t> index;                    // the request's index in the run
   // Asked, not yet visible to this decision (batch q > 1: the requests
@@ -89,13 +89,13 @@ class Proposer {
 };
 
 struct EngineConfig {
-  std::string method = "mfbo";  // "mfbo" | "bo" | "random"
+  MethodKind method = MethodKind::mfbo;
   uint64_t seed = 0;
   std::vector<double> lower, upper;  // the searched box
   std::vector<double> costs;         // per level, lowest first
   InitialSpec initial;
   BudgetSpec budget;
-  std::string confirm = "end";
+  ConfirmWhen confirm = ConfirmWhen::end;
   double distinct_tolerance = 0.01;
   std::optional<size_t> confirm_limit;  // confirmations per run; none = no limit
   size_t batch = 1;                      // q: requests outstanding at once

@@ -63,7 +63,7 @@ std::string failures_html(const std::vector<const CampaignRecord *> &records) {
           ++shown;
           rows << "<tr><td class=\"l\">" << xml_escape(rec->campaign.name) << "</td><td class=\"l\">"
                << xml_escape(run.label) << "</td><td>" << run.seed << "</td><td>" << e.index << "</td><td>"
-               << xml_escape(e.request.phase) << "</td><td>" << e.request.level << "</td><td class=\"l\">"
+               << to_string(e.request.phase) << "</td><td>" << e.request.level << "</td><td class=\"l\">"
                << point(e.request.x) << "</td><td class=\"l\">"
                << (pass == 0 ? std::string("proposal (a random point was evaluated)")
                              : std::string("evaluation: ") + evaluation::to_string(e.result.failure->reason))

@@ -19,7 +19,7 @@ using nlohmann::json;
 json to_json(const Request &q) {
   json j{{"type", "request"},
          {"index", q.index},
-         {"phase", q.phase},
+         {"phase", to_string(q.phase)},
          {"iteration", q.iteration},
          {"level", q.level},
          {"x", q.x},
@@ -31,7 +31,10 @@ json to_json(const Request &q) {
 Request request_from_json(const json &j) {
   Request q;
   q.index = j.at("index").get<size_t>();
-  q.phase = j.at("phase").get<std::string>();
+  const std::string phase = j.at("phase").get<std::string>();
+  const auto p = parse_phase(phase);
+  if (!p) throw std::runtime_error("unknown phase '" + phase + "'");
+  q.phase = *p;
   q.iteration = j.at("iteration").get<int>();
   q.level = j.at("level").get<uint32_t>();
   q.x = j.at("x").get<std::vector<double>>();

@@ -24,7 +24,7 @@ namespace mfal::campaign {
 // What the engine asks for: serialisable, so that evaluations can run
 // anywhere.
 struct Request {
-  std::string phase;      // "initial" | "search" | "confirm"
+  Phase phase = Phase::initial;
   int iteration = 0;      // search iteration (1-based); 0 for the initial design
   uint32_t level = 0;
   std::vector<double> x;  // searched parameters

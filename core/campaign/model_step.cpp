@@ -50,7 +50,7 @@ class BoProposer final : public Proposer {
  public:
   BoProposer(const Campaign &c, const MethodSpec &m, const ProposerSpace &space,
              plugin::AcquisitionInstance acquisition, uint64_t seed)
-      : multi_(m.name == "mfbo"), top_(static_cast<uint32_t>(space.costs.size() - 1)), seed_(seed),
+      : multi_(m.kind == MethodKind::mfbo), top_(static_cast<uint32_t>(space.costs.size() - 1)), seed_(seed),
         lower_(space.lower), upper_(space.upper),
         kernel_(c.model.kernel == "matern52" ? model::KernelType::Matern52 : model::KernelType::Rbf),
         refit_every_(c.model.refit_every), restarts_(c.model.restarts),

@@ -23,7 +23,7 @@ nlohmann::json resolved_manifests(const Campaign &c, const plugin::Registry &reg
   if (c.controller) record(c.controller->id);
   record(c.specification.id);
   for (const auto &m : c.methods)
-    if (m.name != "random") record(m.acquisition);
+    if (m.kind != MethodKind::random) record(m.acquisition);
   return out;
 }
 

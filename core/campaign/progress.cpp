@@ -10,12 +10,12 @@ namespace mfal::campaign {
 double budget_spent(const Engine &engine) {
   const EngineConfig &c = engine.config();
   size_t planned = static_cast<size_t>(std::max(0, c.budget.iterations));
-  if (c.method == "mfbo")
+  if (c.method == MethodKind::mfbo)
     for (int p : c.initial.points) planned += static_cast<size_t>(p);
   else
     planned += static_cast<size_t>(c.initial.points.at(c.top_level()));
   size_t done = 0;
-  for (const auto &e : engine.evaluations()) done += e.request.phase != "confirm";
+  for (const auto &e : engine.evaluations()) done += e.request.phase != Phase::confirm;
   double spent = planned ? static_cast<double>(done) / static_cast<double>(planned) : 1.0;
   if (c.budget.cost && *c.budget.cost > 0) spent = std::max(spent, engine.search_cost() / *c.budget.cost);
   if (c.budget.total_cost && *c.budget.total_cost > 0)
@@ -88,7 +88,7 @@ void Progress::update(const ProgressUpdate &u) {
                   "[run %zu/%zu] %s seed %llu: %s %d/%d level %u | %.0f%% of its budget | best top rho %s | "
                   "counterexamples %d | cost %.1f | elapsed %s, remaining ~%s",
                   runs_done_ + 1 > runs_ ? runs_ : runs_done_ + 1, runs_, u.label.c_str(),
-                  static_cast<unsigned long long>(u.seed), u.phase.c_str(), u.iteration, u.iterations, u.level,
+                  static_cast<unsigned long long>(u.seed), to_string(u.phase), u.iteration, u.iterations, u.level,
                   100.0 * u.spent, best, u.counterexamples, u.cost, duration(elapsed).c_str(),
                   duration(remaining(elapsed)).c_str());
   if (tty_) {

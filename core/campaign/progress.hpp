@@ -27,7 +27,7 @@ struct ProgressUpdate {
   size_t run = 0;  // which run of the campaign (0 .. runs - 1)
   std::string label;
   uint64_t seed = 0;
-  std::string phase;
+  Phase phase = Phase::initial;
   int iteration = 0, iterations = 0;  // search iteration and budget
   uint32_t level = 0;
   double best = 0.0;       // lowest top-level robustness so far (NaN: none)

@@ -70,7 +70,8 @@ footer{font-size:12px;color:#6b7280;padding:0 36px 30px 36px;max-width:1180px}
 
 // One method of one campaign, with its runs.
 struct Group {
-  std::string label, method;
+  std::string label;
+  MethodKind method = MethodKind::mfbo;
   const CampaignRecord *record;
   std::vector<const RunRecord *> runs;
   std::string colour;
@@ -118,8 +119,8 @@ Series series(const std::string &name, const std::string &colour, const Curve &c
 std::vector<double> count_by_iteration(const RunRecord &r, int iterations) {
   std::vector<double> out(static_cast<size_t>(iterations) + 1, 0.0);
   for (const auto &e : r.evaluations) {
-    if (e.request.phase == "confirm" || !(e.result.robustness < 0.0)) continue;
-    for (int k = e.request.phase == "initial" ? 0 : e.request.iteration; k <= iterations; ++k) out[static_cast<size_t>(k)] += 1;
+    if (e.request.phase == Phase::confirm || !(e.result.robustness < 0.0)) continue;
+    for (int k = e.request.phase == Phase::initial ? 0 : e.request.iteration; k <= iterations; ++k) out[static_cast<size_t>(k)] += 1;
   }
   // Past the last iteration a run that stopped early (cost budget) keeps its count.
   return out;
@@ -159,7 +160,7 @@ void by_cost(const RunRecord &r, uint32_t top, const std::vector<double> &grid, 
       min_rho[k] = best;
       ++k;
     }
-    if (e.request.phase != "confirm" && e.result.robustness < 0.0) n += 1;
+    if (e.request.phase != Phase::confirm && e.result.robustness < 0.0) n += 1;
     if (e.request.level == top && (std::isnan(best) || e.result.robustness < best)) best = e.result.robustness;
   }
   for (; k < grid.size(); ++k) {
@@ -189,7 +190,7 @@ std::string level_strip(const Group &g, int iterations, const std::vector<std::s
     os << "<text x=\"" << ml - 6 << "\" y=\"" << mt + 12 * r + 9 << "\" class=\"tick\" text-anchor=\"end\">seed "
        << g.runs[static_cast<size_t>(r)]->seed << "</text>";
     for (const auto &e : g.runs[static_cast<size_t>(r)]->evaluations) {
-      if (e.request.phase != "search") continue;
+      if (e.request.phase != Phase::search) continue;
       os << "<rect x=\"" << ml + cell * (e.request.iteration - 1) << "\" y=\"" << mt + 12 * r << "\" width=\""
          << cell - 1 << "\" height=\"11\" fill=\"" << shade(e.request.level) << "\"/>";
     }
@@ -285,7 +286,7 @@ std::string experiment_section(const std::string &experiment, const std::vector<
   std::vector<Group> groups;
   for (const ReportInput *in : inputs)
     for (const auto &m : in->record.campaign.methods) {
-      Group g{m.label, m.name, &in->record, {}, palette(groups.size())};
+      Group g{m.label, m.kind, &in->record, {}, palette(groups.size())};
       for (const auto &r : in->record.runs)
         if (r.label == m.label) g.runs.push_back(&r);
       if (!g.runs.empty()) groups.push_back(std::move(g));
@@ -392,7 +393,7 @@ std::string experiment_section(const std::string &experiment, const std::vector<
      << by_it.svg() << by_c.svg() << conf_c.svg() << rho_c.svg() << "</div>\n";
   bool strips = false;
   for (const auto &g : groups)
-    if (g.method == "mfbo" && g.record->system.simulators.size() > 1) {
+    if (g.method == MethodKind::mfbo && g.record->system.simulators.size() > 1) {
       if (!strips) os << "<h3>Fidelity level chosen by MF-BO</h3>\n<div class=\"grid\">\n";
       strips = true;
       os << level_strip(g, iterations, g.record->system.simulators);

@@ -90,13 +90,13 @@ std::vector<Counterexample> counterexamples(const RunRecord &run, const Campaign
       bool fresh = true;
       for (const auto &p : distinct) fresh = fresh && !same_point(p, e.request.x, cfg);
       if (fresh) distinct.push_back(e.request.x);
-      if (e.request.phase == "confirm") {
+      if (e.request.phase == Phase::confirm) {
         for (auto &c : out)
           if (c.index == *e.request.confirms) c.distinct_top = fresh;
         continue;
       }
       out.push_back({e.index, top, e.request.x, e.result.robustness, "top-level", std::nullopt, e.result.robustness, fresh});
-    } else if (negative && e.request.phase != "confirm") {
+    } else if (negative && e.request.phase != Phase::confirm) {
       out.push_back({e.index, e.request.level, e.request.x, e.result.robustness, "unconfirmed", std::nullopt,
                      std::nullopt, false});
     }
@@ -118,7 +118,7 @@ std::vector<Counterexample> counterexamples(const RunRecord &run, const Campaign
     c.confirmation = e->index;
     c.top_robustness = e->result.robustness;
     c.status = is_counterexample(e->result, cfg.on_failure) ? "confirmed" : "refuted";
-    if (!own && e->request.phase == "confirm") {
+    if (!own && e->request.phase == Phase::confirm) {
       c.status = "duplicate";
       c.duplicate_of = *e->request.confirms;
     }
@@ -142,12 +142,12 @@ json run_summary(const RunRecord &run, const CampaignRecord &rec) {
     failed += !e.result.ok();
     failed_proposals += !q.proposal_failure.empty();
     if (q.level == top && e.result.ok()) min_top = std::min(min_top, e.result.robustness);
-    if (q.phase == "confirm") {
+    if (q.phase == Phase::confirm) {
       confirm_cost += e.result.cost;
       ++confirm_evals;
       continue;
     }
-    iterations += q.phase == "search";
+    iterations += q.phase == Phase::search;
     cost[q.level] += e.result.cost;
     ++evals[q.level];
     if (is_counterexample(e.result, rec.campaign.evaluation.on_failure)) {
@@ -160,7 +160,7 @@ json run_summary(const RunRecord &run, const CampaignRecord &rec) {
   double total = 0.0;
   for (double c : cost) total += c;
   return {{"label", run.label},
-          {"method", run.method},
+          {"method", to_string(run.method)},
           {"seed", run.seed},
           {"evaluations", run.evaluations.size()},
           {"iterations", iterations},
@@ -290,7 +290,7 @@ std::string evaluations_csv(const CampaignRecord &rec) {
   for (const auto &r : rec.runs)
     for (const auto &e : r.evaluations) {
       const auto &q = e.request;
-      os << csv_field(r.label) << "," << r.method << "," << r.seed << "," << e.index << "," << q.phase << ","
+      os << csv_field(r.label) << "," << to_string(r.method) << "," << r.seed << "," << e.index << "," << to_string(q.phase) << ","
          << q.iteration << "," << q.level << "," << csv_field(rec.system.simulators.at(q.level));
       for (double v : q.x) os << "," << number(v);
       os << "," << number(e.result.robustness);
@@ -313,7 +313,7 @@ std::string evaluations_csv(const CampaignRecord &rec) {
 static bool limit_reached(const RunRecord &run, const CampaignRecord &rec) {
   if (!rec.campaign.confirm_limit) return false;
   size_t n = 0;
-  for (const auto &e : run.evaluations) n += e.request.phase == "confirm";
+  for (const auto &e : run.evaluations) n += e.request.phase == Phase::confirm;
   return n >= *rec.campaign.confirm_limit;
 }
 
@@ -409,7 +409,7 @@ CampaignRecord load_results(const std::filesystem::path &out) {
     for (uint64_t seed : rec.campaign.seeds) {
       const auto journal = run_dir(out, m.label, seed) / "journal.jsonl";
       if (!std::filesystem::exists(journal)) continue;
-      RunRecord r{m.label, m.name, seed, read_journal(journal).evaluations};
+      RunRecord r{m.label, m.kind, seed, read_journal(journal).evaluations};
       rec.runs.push_back(std::move(r));
     }
   return rec;

@@ -40,7 +40,8 @@ nlohmann::json to_json(const SystemInfo &s);
 SystemInfo system_info_from_json(const nlohmann::json &j);
 
 struct RunRecord {
-  std::string label, method;
+  std::string label;
+  MethodKind method = MethodKind::mfbo;
   uint64_t seed = 0;
   std::vector<Evaluation> evaluations;
 };

@@ -98,7 +98,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   {
     std::lock_guard<std::mutex> lock(registry_mutex);
     system = std::make_unique<System>(c, registry);
-    if (m.name != "random") proposer = make_proposer(c, m, *system, registry, job.seed);
+    if (m.kind != MethodKind::random) proposer = make_proposer(c, m, *system, registry, job.seed);
   }
   Engine engine(engine_config(c, m, job.seed, system->space().lower, system->space().upper, system->costs()),
                 std::move(proposer));
@@ -119,7 +119,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   auto account = [&](const Evaluation &e) {
     if (e.request.level == top && e.result.ok() && (std::isnan(u.best) || e.result.robustness < u.best))
       u.best = e.result.robustness;
-    if (e.request.phase != "confirm") {
+    if (e.request.phase != Phase::confirm) {
       u.cost += e.result.cost;
       u.counterexamples += is_counterexample(e.result, c.evaluation.on_failure);
     }
@@ -182,7 +182,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   }
   u.finished = true;
   progress.update(u);
-  *job.record = RunRecord{m.label, m.name, job.seed, engine.evaluations()};
+  *job.record = RunRecord{m.label, m.kind, job.seed, engine.evaluations()};
 }
 
 // Runs jobs on `jobs` threads; rethrows the first failure.
@@ -343,7 +343,8 @@ std::vector<std::filesystem::path> campaign_files(const std::filesystem::path &f
 namespace {
 
 struct Row {
-  std::string experiment, campaign, label, method;
+  std::string experiment, campaign, label;
+  MethodKind method = MethodKind::mfbo;
   MeanStd paper, confirmed, top_evals, saved, cost, confirm_cost, min_rho;
   size_t seeds = 0;
 };
@@ -359,7 +360,7 @@ std::vector<Row> table_rows(const std::vector<CampaignRecord> &records) {
       r.experiment = rec.campaign.experiment;
       r.campaign = rec.campaign.name;
       r.label = m.at("label");
-      r.method = m.at("method");
+      r.method = *parse_method_kind(m.at("method").get<std::string>());  // campaign_summary wrote it
       std::vector<double> paper, conf, top, cost, ccost, rho;
       for (const auto &run : s.at("runs")) {
         if (run.at("label") != r.label) continue;
@@ -377,7 +378,7 @@ std::vector<Row> table_rows(const std::vector<CampaignRecord> &records) {
       r.cost = mean_std(cost);
       r.confirm_cost = mean_std(ccost);
       r.min_rho = mean_std(rho);
-      if (r.method == "bo") bo_top[r.experiment] = r.top_evals.mean;
+      if (r.method == MethodKind::bo) bo_top[r.experiment] = r.top_evals.mean;
       rows.push_back(r);
     }
   }
@@ -405,7 +406,7 @@ json suite_json(const std::vector<CampaignRecord> &records) {
     rows.push_back({{"experiment", r.experiment},
                     {"campaign", r.campaign},
                     {"label", r.label},
-                    {"method", r.method},
+                    {"method", to_string(r.method)},
                     {"seeds", r.seeds},
                     {"paper_count", ms_json(r.paper)},
                     {"confirmed", ms_json(r.confirmed)},

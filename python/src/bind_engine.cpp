@@ -137,7 +137,7 @@ class PyEngine {
       method_ = nullptr;
       std::string known;
       for (const auto &m : campaign_.methods) {
-        if (m.label == *method || m.name == *method) method_ = method_ ? method_ : &m;
+        if (m.label == *method || campaign::to_string(m.kind) == *method) method_ = method_ ? method_ : &m;
         known += (known.empty() ? "" : ", ") + m.label;
       }
       if (!method_) throw InputError("method: '" + *method + "' is not a method of the campaign (" + known + ")");
@@ -149,7 +149,7 @@ class PyEngine {
     costs_ = space.costs;
     num_predicates_ = campaign_.model.type == "per-predicate" ? space.num_predicates : 0;
     std::unique_ptr<campaign::Proposer> proposer;
-    if (method_->name != "random") proposer = campaign::make_proposer(campaign_, *method_, space, registry_, seed_);
+    if (method_->kind != campaign::MethodKind::random) proposer = campaign::make_proposer(campaign_, *method_, space, registry_, seed_);
     engine_ = std::make_unique<campaign::Engine>(
         campaign::engine_config(campaign_, *method_, seed_, space.lower, space.upper, space.costs), std::move(proposer));
     if (!out) return;
@@ -176,7 +176,8 @@ void bind_engine(py::module_ &m) {
       .def_property_readonly("x", [](const Request &r) { return to_array(r.x); }, "the searched point (numpy)")
       .def_readonly("level", &Request::level, "fidelity level, 0 = lowest")
       .def_readonly("seed", &Request::seed, "the evaluation seed")
-      .def_readonly("phase", &Request::phase, "'initial', 'search' or 'confirm'")
+      .def_property_readonly("phase", [](const Request &r) { return std::string(campaign::to_string(r.phase)); },
+                             "'initial', 'search' or 'confirm'")
       .def_readonly("iteration", &Request::iteration, "search iteration (1-based); 0 in the initial design")
       .def_readonly("confirms", &Request::confirms, "confirm: index of the evaluation it confirms")
       .def_readonly("proposal_failure", &Request::proposal_failure,
@@ -184,7 +185,7 @@ void bind_engine(py::module_ &m) {
       .def("__repr__", [](const Request &r) {
         std::string x;
         for (double v : r.x) x += (x.empty() ? "" : ", ") + std::to_string(v);
-        return "<mfal.Request " + r.phase + " level " + std::to_string(r.level) + " x [" + x + "] seed " +
+        return "<mfal.Request " + std::string(campaign::to_string(r.phase)) + " level " + std::to_string(r.level) + " x [" + x + "] seed " +
                std::to_string(r.seed) + ">";
       });
 

@@ -23,7 +23,7 @@ CampaignRecord record() {
   return rec;
 }
 
-Evaluation eval(size_t index, const std::string &phase, uint32_t level, double x, double rho,
+Evaluation eval(size_t index, Phase phase, uint32_t level, double x, double rho,
                 std::optional<size_t> confirms = std::nullopt, std::optional<int> region = std::nullopt) {
   Evaluation e;
   e.index = index;
@@ -39,13 +39,13 @@ Evaluation eval(size_t index, const std::string &phase, uint32_t level, double x
 
 TEST(Efficacy, CountsDistinctConfirmedPerTotalCost) {
   const CampaignRecord rec = record();
-  const RunRecord run{"MF-BO", "mfbo", 0,
-                      {eval(0, "initial", 1, 0.5, 0.3),        // top, safe: cost 5
-                       eval(1, "search", 0, 0.2, -0.2),        // low counterexample: 6
-                       eval(2, "confirm", 1, 0.2, -0.1, 1),    // confirmed: 11 (the first)
-                       eval(3, "search", 0, 0.7, -0.3),        // low, never confirmed: 12
-                       eval(4, "search", 1, 0.205, -0.5),      // top, within tolerance of 0.2: a duplicate, 17
-                       eval(5, "search", 1, 0.9, -0.4)}};      // top, distinct: 22
+  const RunRecord run{"MF-BO", MethodKind::mfbo, 0,
+                      {eval(0, Phase::initial, 1, 0.5, 0.3),        // top, safe: cost 5
+                       eval(1, Phase::search, 0, 0.2, -0.2),        // low counterexample: 6
+                       eval(2, Phase::confirm, 1, 0.2, -0.1, 1),    // confirmed: 11 (the first)
+                       eval(3, Phase::search, 0, 0.7, -0.3),        // low, never confirmed: 12
+                       eval(4, Phase::search, 1, 0.205, -0.5),      // top, within tolerance of 0.2: a duplicate, 17
+                       eval(5, Phase::search, 1, 0.9, -0.4)}};      // top, distinct: 22
   const RunEfficacy e = run_efficacy(run, rec);
   EXPECT_DOUBLE_EQ(e.total_cost, 22.0);
   ASSERT_TRUE(e.first_confirmed_cost);
@@ -61,9 +61,9 @@ TEST(Efficacy, CountsDistinctConfirmedPerTotalCost) {
 
 TEST(Efficacy, ARunWithoutConfirmedCounterexampleIsCensored) {
   const CampaignRecord rec = record();
-  const RunRecord run{"MF-BO", "mfbo", 1,
-                      {eval(0, "initial", 1, 0.5, 0.3), eval(1, "search", 0, 0.2, -0.2),
-                       eval(2, "confirm", 1, 0.2, 0.1, 1)}};  // refuted: spurious
+  const RunRecord run{"MF-BO", MethodKind::mfbo, 1,
+                      {eval(0, Phase::initial, 1, 0.5, 0.3), eval(1, Phase::search, 0, 0.2, -0.2),
+                       eval(2, Phase::confirm, 1, 0.2, 0.1, 1)}};  // refuted: spurious
   const RunEfficacy e = run_efficacy(run, rec);
   EXPECT_FALSE(e.first_confirmed_cost);
   EXPECT_EQ(e.confirmed, 0);
@@ -75,9 +75,9 @@ TEST(Efficacy, RegionsAreExactWhenTheEvaluationsCarryThem) {
   const CampaignRecord rec = record();
   // Three distinct confirmed counterexamples in two known regions, close
   // enough to form one cluster: the known regions win.
-  const RunRecord run{"BO", "bo", 0,
-                      {eval(0, "search", 1, 0.10, -1, std::nullopt, 3), eval(1, "search", 1, 0.15, -1, std::nullopt, 3),
-                       eval(2, "search", 1, 0.20, -1, std::nullopt, 1)}};
+  const RunRecord run{"BO", MethodKind::bo, 0,
+                      {eval(0, Phase::search, 1, 0.10, -1, std::nullopt, 3), eval(1, Phase::search, 1, 0.15, -1, std::nullopt, 3),
+                       eval(2, Phase::search, 1, 0.20, -1, std::nullopt, 1)}};
   const RunEfficacy e = run_efficacy(run, rec);
   EXPECT_TRUE(e.regions_exact);
   EXPECT_EQ(e.regions_found, 2);
@@ -86,9 +86,9 @@ TEST(Efficacy, RegionsAreExactWhenTheEvaluationsCarryThem) {
 TEST(Efficacy, ClustersChainBySingleLinkage) {
   const CampaignRecord rec = record();
   // 0.1 - 0.18 - 0.26 chain within 0.1 of the range; 0.5 is 0.24 from 0.26.
-  const RunRecord run{"BO", "bo", 0,
-                      {eval(0, "search", 1, 0.10, -1), eval(1, "search", 1, 0.18, -1), eval(2, "search", 1, 0.26, -1),
-                       eval(3, "search", 1, 0.50, -1)}};
+  const RunRecord run{"BO", MethodKind::bo, 0,
+                      {eval(0, Phase::search, 1, 0.10, -1), eval(1, Phase::search, 1, 0.18, -1), eval(2, Phase::search, 1, 0.26, -1),
+                       eval(3, Phase::search, 1, 0.50, -1)}};
   EXPECT_EQ(run_efficacy(run, rec).regions_found, 2);
 }
 
@@ -154,9 +154,9 @@ std::vector<Evaluation> drive(Engine &e) {
   return e.evaluations();
 }
 
-EngineConfig ladder_config(const std::string &confirm, double total) {
+EngineConfig ladder_config(ConfirmWhen confirm, double total) {
   EngineConfig c;
-  c.method = "mfbo";
+  c.method = MethodKind::mfbo;
   c.lower = {0.0};
   c.upper = {1.0};
   c.costs = {1.0, 5.0};
@@ -171,7 +171,7 @@ TEST(TotalCostBudget, ConfirmationsRunInsideIt) {
   // Immediately: 0.1 (1) + confirm (6), 0.2 (7) + confirm (12), 0.3 (13):
   // its confirmation would reach 18 > 16, so the search goes on: 0.4 (14),
   // 0.5 (15), 0.6 (16) and stops; nothing is confirmed past 16.
-  Engine e(ladder_config("immediately", 16.0), std::make_unique<Ladder>());
+  Engine e(ladder_config(ConfirmWhen::immediately, 16.0), std::make_unique<Ladder>());
   const auto evals = drive(e);
   EXPECT_DOUBLE_EQ(e.total_cost(), 16.0);
   size_t confirms = 0;
@@ -179,7 +179,7 @@ TEST(TotalCostBudget, ConfirmationsRunInsideIt) {
   for (const auto &ev : evals) {
     spent += ev.result.cost;
     EXPECT_LE(spent, 16.0);
-    confirms += ev.request.phase == "confirm";
+    confirms += ev.request.phase == Phase::confirm;
   }
   EXPECT_EQ(confirms, 2u);
   EXPECT_EQ(evals.size(), 8u);
@@ -188,17 +188,17 @@ TEST(TotalCostBudget, ConfirmationsRunInsideIt) {
 TEST(TotalCostBudget, EndConfirmationsGetWhatTheSearchLeft) {
   // 100 iterations cannot all run; with confirm "end" the search spends the
   // budget (9 low-level points) and no confirmation fits.
-  Engine e(ladder_config("end", 9.0), std::make_unique<Ladder>());
+  Engine e(ladder_config(ConfirmWhen::end, 9.0), std::make_unique<Ladder>());
   auto evals = drive(e);
   EXPECT_EQ(evals.size(), 9u);
-  for (const auto &ev : evals) EXPECT_EQ(ev.request.phase, "search");
+  for (const auto &ev : evals) EXPECT_EQ(ev.request.phase, Phase::search);
   // With iterations capped at 3, 6 of the 9 are left: one confirmation (5) fits.
-  auto cfg = ladder_config("end", 9.0);
+  auto cfg = ladder_config(ConfirmWhen::end, 9.0);
   cfg.budget.iterations = 3;
   Engine capped(cfg, std::make_unique<Ladder>());
   evals = drive(capped);
   ASSERT_EQ(evals.size(), 4u);
-  EXPECT_EQ(evals.back().request.phase, "confirm");
+  EXPECT_EQ(evals.back().request.phase, Phase::confirm);
   EXPECT_DOUBLE_EQ(capped.total_cost(), 8.0);
 }
 

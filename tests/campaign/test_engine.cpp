@@ -21,7 +21,7 @@ namespace {
 
 using nlohmann::json;
 
-EngineConfig config(const std::string &method, std::vector<int> points, bool nested = true) {
+EngineConfig config(MethodKind method, std::vector<int> points, bool nested = true) {
   EngineConfig c;
   c.method = method;
   c.seed = 11;
@@ -35,7 +35,7 @@ EngineConfig config(const std::string &method, std::vector<int> points, bool nes
 }
 
 TEST(InitialDesign, LatinHypercubeHitsEveryStratumOnce) {
-  const auto cfg = config("bo", {0, 8});
+  const auto cfg = config(MethodKind::bo, {0, 8});
   const auto design = initial_design(cfg);
   ASSERT_EQ(design.size(), 8u);
   for (size_t k = 0; k < 3; ++k) {
@@ -52,20 +52,20 @@ TEST(InitialDesign, LatinHypercubeHitsEveryStratumOnce) {
 }
 
 TEST(InitialDesign, NestedTopPointsAreLowPoints) {
-  const auto design = initial_design(config("mfbo", {6, 3}));
+  const auto design = initial_design(config(MethodKind::mfbo, {6, 3}));
   ASSERT_EQ(design.size(), 9u);
   for (size_t i = 0; i < 6; ++i) EXPECT_EQ(design[i].first, 0u);
   for (size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(design[6 + i].first, 1u);
     EXPECT_EQ(design[6 + i].second, design[i].second);
   }
-  const auto apart = initial_design(config("mfbo", {6, 3}, false));
+  const auto apart = initial_design(config(MethodKind::mfbo, {6, 3}, false));
   EXPECT_NE(apart[6].second, apart[0].second);
   // Another seed, another design; the same seed, the same bits.
-  auto other = config("mfbo", {6, 3});
+  auto other = config(MethodKind::mfbo, {6, 3});
   other.seed = 12;
   EXPECT_NE(initial_design(other)[0].second, design[0].second);
-  EXPECT_EQ(initial_design(config("mfbo", {6, 3})), design);
+  EXPECT_EQ(initial_design(config(MethodKind::mfbo, {6, 3})), design);
 }
 
 // Proposes scripted points (a test double for the BO step), recording the
@@ -105,17 +105,17 @@ class FailsOnce final : public Proposer {
 // the random method's point for it on the top level, with the reason on the
 // request; the search goes on; a resume from the journal repeats it.
 TEST(Engine, FailedProposalFallsBackToTheRandomPointOfItsIteration) {
-  auto cfg = config("mfbo", {2, 1});
+  auto cfg = config(MethodKind::mfbo, {2, 1});
   cfg.budget.iterations = 3;
-  cfg.confirm = "never";
+  cfg.confirm = ConfirmWhen::never;
   Engine e(cfg, std::make_unique<FailsOnce>());
   const auto evals = drive(e, cfg);
   auto random_cfg = cfg;
-  random_cfg.method = "random";
+  random_cfg.method = MethodKind::random;
   Engine random(random_cfg, nullptr);
   std::vector<Request> random_search;
   for (const auto &ev : drive(random, random_cfg))
-    if (ev.request.phase == "search") random_search.push_back(ev.request);
+    if (ev.request.phase == Phase::search) random_search.push_back(ev.request);
   ASSERT_EQ(evals.size(), 6u);  // 3 initial + 3 search: none lost
   ASSERT_EQ(random_search.size(), 3u);
   const Request &failed = evals[4].request;
@@ -141,12 +141,12 @@ TEST(Engine, FailedProposalFallsBackToTheRandomPointOfItsIteration) {
 }
 
 TEST(Engine, ConfirmsLowerLevelCounterexamplesAtTheEnd) {
-  auto cfg = config("mfbo", {0, 0});
+  auto cfg = config(MethodKind::mfbo, {0, 0});
   cfg.budget.iterations = 3;
   Engine e(cfg, std::make_unique<Scripted>(std::vector<std::pair<uint32_t, double>>{{0, 0.1}, {0, 0.9}, {0, 0.3}}));
   const auto evals = drive(e, cfg);
   ASSERT_EQ(evals.size(), 5u);
-  EXPECT_EQ(evals[3].request.phase, "confirm");
+  EXPECT_EQ(evals[3].request.phase, Phase::confirm);
   EXPECT_EQ(evals[3].request.level, 1u);
   EXPECT_EQ(*evals[3].request.confirms, 0u);
   EXPECT_EQ(evals[3].request.x, evals[0].request.x);
@@ -159,14 +159,14 @@ TEST(Engine, ConfirmsLowerLevelCounterexamplesAtTheEnd) {
 // confirmed most negative first, each distinct point once, at most
 // confirm_limit times.
 std::vector<Evaluation> confirmations(std::optional<size_t> limit) {
-  auto cfg = config("mfbo", {0, 0});
+  auto cfg = config(MethodKind::mfbo, {0, 0});
   cfg.budget.iterations = 5;
   cfg.confirm_limit = limit;
   Engine e(cfg, std::make_unique<Scripted>(
                     std::vector<std::pair<uint32_t, double>>{{0, 0.3}, {0, 0.1}, {0, 0.105}, {0, 0.2}, {0, 0.9}}));
   std::vector<Evaluation> out;
   for (const auto &ev : drive(e, cfg))
-    if (ev.request.phase == "confirm") out.push_back(ev);
+    if (ev.request.phase == Phase::confirm) out.push_back(ev);
   return out;
 }
 
@@ -188,7 +188,7 @@ TEST(Engine, ConfirmsDistinctCounterexamplesMostNegativeFirst) {
 // 0.1 and shares its confirmation; the cap leaves 0.3 unconfirmed.
 TEST(Engine, ResultsNameTheDuplicateAndWhatItDuplicates) {
   for (std::optional<size_t> limit : {std::optional<size_t>{}, std::optional<size_t>{2}}) {
-    auto cfg = config("mfbo", {0, 0});
+    auto cfg = config(MethodKind::mfbo, {0, 0});
     cfg.budget.iterations = 5;
     cfg.confirm_limit = limit;
     Engine e(cfg, std::make_unique<Scripted>(
@@ -199,7 +199,7 @@ TEST(Engine, ResultsNameTheDuplicateAndWhatItDuplicates) {
     rec.system.lower = cfg.lower;
     rec.system.upper = cfg.upper;
     rec.system.costs = cfg.costs;
-    const RunRecord run{"MF-BO", "mfbo", cfg.seed, drive(e, cfg)};
+    const RunRecord run{"MF-BO", MethodKind::mfbo, cfg.seed, drive(e, cfg)};
     const auto cx = counterexamples(run, rec);
     ASSERT_EQ(cx.size(), 4u);
     std::map<size_t, const Counterexample *> by_index;
@@ -215,24 +215,24 @@ TEST(Engine, ResultsNameTheDuplicateAndWhatItDuplicates) {
 }
 
 TEST(Engine, ConfirmsImmediatelyAndShowsTheModelTheResult) {
-  auto cfg = config("mfbo", {0, 0});
+  auto cfg = config(MethodKind::mfbo, {0, 0});
   cfg.budget.iterations = 3;
-  cfg.confirm = "immediately";
+  cfg.confirm = ConfirmWhen::immediately;
   auto proposer = std::make_unique<Scripted>(std::vector<std::pair<uint32_t, double>>{{0, 0.1}, {0, 0.9}, {1, 0.3}});
   Scripted *p = proposer.get();
   Engine e(cfg, std::move(proposer));
   const auto evals = drive(e, cfg);
   ASSERT_EQ(evals.size(), 4u);
-  EXPECT_EQ(evals[1].request.phase, "confirm");
+  EXPECT_EQ(evals[1].request.phase, Phase::confirm);
   EXPECT_EQ(p->seen, (std::vector<size_t>{0, 2, 3}));
   // A top-level counterexample needs no confirmation.
   EXPECT_EQ(evals[3].request.level, 1u);
-  EXPECT_EQ(evals[3].request.phase, "search");
+  EXPECT_EQ(evals[3].request.phase, Phase::search);
 }
 
 TEST(Engine, NeverConfirmAndCostBudget) {
-  auto cfg = config("mfbo", {2, 1});
-  cfg.confirm = "never";
+  auto cfg = config(MethodKind::mfbo, {2, 1});
+  cfg.confirm = ConfirmWhen::never;
   cfg.budget.iterations = 100;
   cfg.budget.cost = 17.0;  // design 2 + 5 = 7; then 0.1 at 1, 0.2 at 5 -> 13, 0.3 at 1 -> 14, next 5 would be 19
   Engine e(cfg, std::make_unique<Scripted>(std::vector<std::pair<uint32_t, double>>{
@@ -240,11 +240,11 @@ TEST(Engine, NeverConfirmAndCostBudget) {
   const auto evals = drive(e, cfg);
   ASSERT_EQ(evals.size(), 6u);
   EXPECT_DOUBLE_EQ(e.search_cost(), 14.0);
-  for (const auto &ev : evals) EXPECT_NE(ev.request.phase, "confirm");
+  for (const auto &ev : evals) EXPECT_NE(ev.request.phase, Phase::confirm);
 }
 
 TEST(Engine, AskIsIdempotentUntilTell) {
-  auto cfg = config("random", {0, 2});
+  auto cfg = config(MethodKind::random, {0, 2});
   Engine e(cfg, nullptr);
   const auto a = e.ask(), b = e.ask();
   ASSERT_TRUE(a && b);
@@ -302,7 +302,7 @@ TEST(EngineOnForrester, MfboResumedAnywhereDecidesAlike) {
   const auto full = forrester_run("mfbo", "entropy-search", 1000);
   ASSERT_GE(full.size(), 10u);  // 6 design + 4 search (+ confirmations)
   int search = 0;
-  for (const auto &e : full) search += e.request.phase == "search";
+  for (const auto &e : full) search += e.request.phase == Phase::search;
   EXPECT_EQ(search, 4);
   // Resuming right after a refit iteration and in between (refit_every 2).
   for (size_t cut : {6u, 7u, 8u}) expect_same_decisions(full, forrester_run("mfbo", "entropy-search", cut));
@@ -318,7 +318,7 @@ TEST(EngineOnForrester, BoSearchesTheTopLevelOnly) {
 TEST(EngineOnForrester, PerPredicateModelRuns) {
   const auto full = forrester_run("mfbo", "ei", 1000, "per-predicate");
   int search = 0;
-  for (const auto &e : full) search += e.request.phase == "search";
+  for (const auto &e : full) search += e.request.phase == Phase::search;
   EXPECT_EQ(search, 4);
   expect_same_decisions(full, forrester_run("mfbo", "ei", 7, "per-predicate"));
 }

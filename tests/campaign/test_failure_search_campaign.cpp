@@ -31,7 +31,7 @@ TEST(FailureSearchCampaign, ConfirmsCounterexamplesInBothFailureIntervals) {
     int in_first = 0, in_second = 0, low = 0;
     for (const Evaluation &e : run.evaluations) {
       cost += e.result.cost;
-      EXPECT_NE(e.request.phase, "confirm");
+      EXPECT_NE(e.request.phase, Phase::confirm);
       if (e.request.level == 0) ++low;
       if (e.request.level != 1 || !(e.result.robustness < 0.0)) continue;
       const double x = e.request.x[0];

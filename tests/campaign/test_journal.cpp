@@ -15,7 +15,7 @@ namespace {
 Evaluation sample(size_t index) {
   Evaluation e;
   e.index = index;
-  e.request.phase = index == 0 ? "initial" : "search";
+  e.request.phase = index == 0 ? Phase::initial : Phase::search;
   e.request.iteration = static_cast<int>(index);
   e.request.level = static_cast<uint32_t>(index % 2);
   e.request.x = {0.1 * static_cast<double>(index) + 1.0 / 3.0, -std::sqrt(2.0)};
@@ -78,6 +78,18 @@ TEST(Journal, CorruptLinesNameFileAndLine) {
     FAIL() << "no error";
   } catch (const InputError &e) {
     EXPECT_NE(std::string(e.what()).find("k.jsonl:2: corrupt journal line"), std::string::npos) << e.what();
+  }
+  // A phase the engine never writes is corrupt too (phases are an enum past the reader).
+  text = test::read_text(dir / "j.jsonl");
+  const size_t phase = text.find("\"search\"");
+  ASSERT_NE(phase, std::string::npos);
+  test::write_text(dir / "p.jsonl", text.replace(phase, 8, "\"probe\""));
+  try {
+    read_journal(dir / "p.jsonl");
+    FAIL() << "no error";
+  } catch (const InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("p.jsonl:3: corrupt journal line: unknown phase 'probe'"), std::string::npos)
+        << e.what();
   }
   // An evaluation missing in the middle with no request line saying it was
   // in flight (a lost line) is refused too.

@@ -34,7 +34,7 @@ TEST(CampaignLoader, DefaultsAreFilledIn) {
   EXPECT_EQ(c.name, "my-campaign");
   EXPECT_EQ(c.experiment, "my-campaign");
   ASSERT_EQ(c.methods.size(), 1u);
-  EXPECT_EQ(c.methods[0].name, "mfbo");
+  EXPECT_EQ(c.methods[0].kind, MethodKind::mfbo);
   EXPECT_EQ(c.methods[0].label, "MF-BO");
   EXPECT_EQ(c.methods[0].acquisition, "entropy-search");
   EXPECT_EQ(c.model.type, "whole");
@@ -48,12 +48,32 @@ TEST(CampaignLoader, DefaultsAreFilledIn) {
   EXPECT_EQ(c.budget.iterations, 30);
   EXPECT_FALSE(c.budget.cost.has_value());
   EXPECT_EQ(c.seeds, (std::vector<uint64_t>{0}));
-  EXPECT_EQ(c.confirm, "end");
+  EXPECT_EQ(c.confirm, ConfirmWhen::end);
   EXPECT_FALSE(c.confirm_limit.has_value());
   EXPECT_EQ(c.output, std::filesystem::path("results/my-campaign"));
   EXPECT_EQ(c.specification.id, "stl");
   EXPECT_EQ(c.specification.config.at("formula"), "always (y >= 0)");
   EXPECT_FALSE(c.controller.has_value());
+}
+
+// Method names and confirm modes become enums at the parser and the same
+// strings come back in the summary (to_json).
+TEST(CampaignLoader, MethodsAndConfirmModesRoundTripThroughTheirEnums) {
+  const std::vector<std::pair<std::string, MethodKind>> methods{
+      {"mfbo", MethodKind::mfbo}, {"bo", MethodKind::bo}, {"random", MethodKind::random}};
+  const std::vector<std::pair<std::string, ConfirmWhen>> confirms{
+      {"end", ConfirmWhen::end}, {"immediately", ConfirmWhen::immediately}, {"never", ConfirmWhen::never}};
+  for (const auto &[name, kind] : methods)
+    for (const auto &[when, confirm] : confirms) {
+      json doc = minimal();
+      doc["method"] = {{"name", name}};
+      doc["confirm"] = when;
+      const Campaign c = parse_campaign(doc, "c.json");
+      EXPECT_EQ(c.methods[0].kind, kind) << name;
+      EXPECT_EQ(c.confirm, confirm) << when;
+      EXPECT_EQ(to_json(c.methods[0]).at("name"), name);
+      EXPECT_EQ(to_json(c).at("confirm"), when);
+    }
 }
 
 TEST(CampaignLoader, ThreeLevelDefaultDesignHalvesUpwards) {

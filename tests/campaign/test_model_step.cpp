@@ -43,7 +43,7 @@ Observations bowl_data(size_t n) {
     d.level.push_back(0);
     d.y.push_back((x - 0.3) * (x - 0.3));
     d.predicates.push_back({d.y.back()});
-    d.phase.push_back("initial");
+    d.phase.push_back(Phase::initial);
     d.iteration.push_back(0);
     d.index.push_back(i);
   }

@@ -19,7 +19,7 @@ using nlohmann::json;
 using boost::property_tree::ptree;
 
 Evaluation evaluation(size_t index, uint32_t level, std::vector<double> x, double robustness,
-                      const std::string &phase = "search", std::optional<size_t> confirms = std::nullopt) {
+                      Phase phase = Phase::search, std::optional<size_t> confirms = std::nullopt) {
   Evaluation e;
   e.index = index;
   e.request.phase = phase;
@@ -43,11 +43,11 @@ CampaignRecord record() {
   rec.system.upper = {200, 1, 10};
   rec.system.simulators = {"lo", "hi"};
   rec.system.costs = {1, 10};
-  RunRecord run{"MF-BO", "mfbo", 0, {}};
+  RunRecord run{"MF-BO", MethodKind::mfbo, 0, {}};
   run.evaluations = {
-      evaluation(0, 0, {150, 0.25, 5}, -1.0, "initial"),       // a lower-level failure ...
-      evaluation(1, 1, {120, 0.5, -5}, 2.0, "initial"),        // a safe top-level point
-      evaluation(2, 1, {150, 0.25, 5}, -0.5, "confirm", 0),    // ... confirmed
+      evaluation(0, 0, {150, 0.25, 5}, -1.0, Phase::initial),       // a lower-level failure ...
+      evaluation(1, 1, {120, 0.5, -5}, 2.0, Phase::initial),        // a safe top-level point
+      evaluation(2, 1, {150, 0.25, 5}, -0.5, Phase::confirm, 0),    // ... confirmed
       evaluation(3, 0, {190, 0.9, 0}, 3.0),                    // a safe lower-level point
   };
   Evaluation failed = evaluation(4, 1, {110, 0.1, 1}, 0.0);    // no robustness: not drawn

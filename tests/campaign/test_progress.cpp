@@ -27,12 +27,12 @@ class LowLevel final : public Proposer {
 
 EngineConfig two_levels() {
   EngineConfig c;
-  c.method = "mfbo";
+  c.method = MethodKind::mfbo;
   c.lower = {0.0};
   c.upper = {1.0};
   c.costs = {1.0, 4.0};
   c.initial.points = {2, 1};
-  c.confirm = "immediately";
+  c.confirm = ConfirmWhen::immediately;
   return c;
 }
 
@@ -70,11 +70,11 @@ TEST(BudgetSpent, IterationBudgetCountsDesignAndSearch) {
   c.budget.iterations = 6;  // planned: 2 + 1 design + 6 search = 9
   Engine engine(c, std::make_unique<LowLevel>());
   tell(engine, 5);  // 3 design, a confirmation, 1 search
-  ASSERT_EQ(engine.evaluations()[3].request.phase, "confirm");
-  ASSERT_EQ(engine.evaluations()[4].request.phase, "search");
+  ASSERT_EQ(engine.evaluations()[3].request.phase, Phase::confirm);
+  ASSERT_EQ(engine.evaluations()[4].request.phase, Phase::search);
   EXPECT_DOUBLE_EQ(budget_spent(engine), 4.0 / 9.0);
   // The BO baseline's design is its top-level points only.
-  c.method = "bo";
+  c.method = MethodKind::bo;
   c.budget.iterations = 3;  // planned: 1 + 3
   Engine bo(c, std::make_unique<LowLevel>());
   const auto req = bo.ask();
@@ -103,7 +103,7 @@ ProgressUpdate at(size_t run, double spent) {
   ProgressUpdate u;
   u.run = run;
   u.label = "MF-BO";
-  u.phase = "search";
+  u.phase = Phase::search;
   u.best = 0.5;
   u.spent = spent;
   return u;

@@ -45,7 +45,7 @@ TEST_P(Rescale, ProposalsDoNotDependOnTheUnitOfTheRobustness) {
   const std::string acquisition = acq.name;
   const std::vector<Evaluation> unit = scaled_run(acq, "1");
   size_t searched = 0;
-  for (const auto &e : unit) searched += e.request.phase == "search";
+  for (const auto &e : unit) searched += e.request.phase == Phase::search;
   ASSERT_EQ(searched, 6u);
   for (const char *scale : {"1e-6", "1e-3", "1e3", "1e6"}) {
     const std::vector<Evaluation> run = scaled_run(acq, scale);

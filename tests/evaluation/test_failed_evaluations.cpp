@@ -49,14 +49,14 @@ struct RecordingProposer : Proposer {
 
 EngineConfig two_levels(OnFailure rule) {
   EngineConfig c;
-  c.method = "mfbo";
+  c.method = MethodKind::mfbo;
   c.lower = {0.0};
   c.upper = {1.0};
   c.costs = {1.0, 5.0};
   c.initial.points = {2, 1};
   c.initial.nested = false;  // else the top level has run the failed point already
   c.budget.iterations = 1;
-  c.confirm = "end";
+  c.confirm = ConfirmWhen::end;
   c.on_failure = rule;
   return c;
 }
@@ -85,14 +85,14 @@ TEST(FailedEvaluation, SkipMeansNoConfirmation) {
   std::vector<Observations> seen;
   const auto asked = run(OnFailure::skip, seen);
   ASSERT_EQ(asked.size(), 4u);  // 3 initial + 1 search
-  for (const auto &r : asked) EXPECT_NE(r.phase, "confirm");
+  for (const auto &r : asked) EXPECT_NE(r.phase, Phase::confirm);
 }
 
 TEST(FailedEvaluation, CounterexampleRuleConfirmsALowerLevelFailureOnTheTopLevel) {
   std::vector<Observations> seen;
   const auto asked = run(OnFailure::counterexample, seen);
   ASSERT_EQ(asked.size(), 5u);
-  EXPECT_EQ(asked.back().phase, "confirm");
+  EXPECT_EQ(asked.back().phase, Phase::confirm);
   EXPECT_EQ(asked.back().level, 1u);
   ASSERT_TRUE(asked.back().confirms);
   EXPECT_EQ(*asked.back().confirms, 0u);
@@ -114,10 +114,10 @@ TEST(FailedEvaluation, JournalKeepsReasonAndMessage) {
   const auto file = dir / "journal.jsonl";
   Evaluation a, b;
   a.index = 0;
-  a.request = {"initial", 0, 0, {0.25}, 9};
+  a.request = {Phase::initial, 0, 0, {0.25}, 9};
   a.result = failed(FailureReason::non_finite, "plugin 'x': step: observation 0 is NaN\nsecond line");
   b.index = 1;
-  b.request = {"initial", 0, 1, {0.75}, 10};
+  b.request = {Phase::initial, 0, 1, {0.75}, 10};
   b.result = ok(-2.5);
   {
     JournalWriter w(file, nlohmann::json{{"hash", "h"}});

@@ -39,7 +39,7 @@ class Recording final : public Proposer {
 
 EngineConfig window_config(size_t q) {
   EngineConfig c;
-  c.method = "bo";
+  c.method = MethodKind::bo;
   c.seed = 3;
   c.lower = {0.0, -2.0, 10.0};
   c.upper = {1.0, 2.0, 20.0};
@@ -165,7 +165,7 @@ TEST(BatchOnForrester, DecisionsDependOnQNotOnWorkersOrOrder) {
   const auto q1 = drive_shuffled(*e1, system, 1, 1);
   size_t same = 0, search = 0;
   for (size_t i = 0; i < std::min(q1.size(), one.size()); ++i)
-    if (one[i].request.phase == "search") {
+    if (one[i].request.phase == Phase::search) {
       ++search;
       same += one[i].request.x == q1[i].request.x;
     }
@@ -181,7 +181,7 @@ TEST(BatchOnForrester, ProposalsAreDistinctAndInsideTheBox) {
     const auto evals = drive_shuffled(*e, system, 4, 9);
     std::vector<const Request *> search;
     for (const auto &ev : evals)
-      if (ev.request.phase == "search") search.push_back(&ev.request);
+      if (ev.request.phase == Phase::search) search.push_back(&ev.request);
     ASSERT_EQ(search.size(), 6u) << acq;
     for (size_t i = 0; i < search.size(); ++i) {
       for (size_t k = 0; k < search[i]->x.size(); ++k) {
@@ -216,7 +216,7 @@ TEST(BatchOnForrester, APendingPointChangesTheNextProposal) {
       data.level.push_back(level);
       data.y.push_back(r.robustness);
       data.predicates.push_back(r.predicates);
-      data.phase.push_back("initial");
+      data.phase.push_back(Phase::initial);
       data.iteration.push_back(0);
       data.index.push_back(data.index.size());
     }
@@ -224,7 +224,7 @@ TEST(BatchOnForrester, APendingPointChangesTheNextProposal) {
     const Proposal alone = proposer->propose(data, 1, 77);
     Request pending;
     pending.index = data.size();
-    pending.phase = "search";
+    pending.phase = Phase::search;
     pending.iteration = 1;
     pending.x = alone.x;
     pending.level = alone.level;
