@@ -91,14 +91,14 @@ TEST(FailureSearchCampaign, CheapOnlyDesignConfirmsEarlyInSeveralRegions) {
   const CampaignRecord record = run_test_campaign("four-branch-cheap-design", 2);
   for (const RunRecord &run : record.runs) {
     for (const Evaluation &e : run.evaluations)
-      if (e.request.level == 1) EXPECT_EQ(e.request.phase, "search");
+      if (e.request.level == 1) EXPECT_EQ(e.request.phase, Phase::search);
     EXPECT_LE(run_cost(run), 60.0 + 1e-9);
     EXPECT_GE(four_branch_regions(run).size(), 3u) << run.label << " seed " << run.seed;
     const RunEfficacy eff = run_efficacy(run, record);
     ASSERT_TRUE(eff.first_confirmed_cost.has_value()) << run.label << " seed " << run.seed;
     // At most the cheap design (4, MF only) and three top-level runs of cost
     // 5: less than a top-level design of 3 (15) plus a first search run.
-    EXPECT_LE(*eff.first_confirmed_cost, (run.method == "mfbo" ? 4.0 : 0.0) + 3 * 5.0) << run.label << " seed " << run.seed;
+    EXPECT_LE(*eff.first_confirmed_cost, (run.method == MethodKind::mfbo ? 4.0 : 0.0) + 3 * 5.0) << run.label << " seed " << run.seed;
   }
 }
 

@@ -85,7 +85,7 @@ TEST(CampaignValidate, RejectsWhatRunRejectsWithTheCampaignPointer) {
 
   size_t k = 0;
   for (const auto &m : mistakes()) {
-    SCOPED_TRACE(to_string(m.kind));
+    SCOPED_TRACE(m.name);
     json doc = base_campaign();
     doc.merge_patch(json::parse(m.patch));
     const std::string file = (dir / ("mistake-" + std::to_string(k++) + ".json")).string();
