@@ -67,11 +67,13 @@ TEST_P(Rescale, ProposalsDoNotDependOnTheUnitOfTheRobustness) {
 }
 
 // The proposals agree to 1e-6 of the box (measured at most 8e-7: the local
-// searches' stopping tolerance). Entropy search's last two proposals agree
-// only to 7e-4 at every scale, 1e-3 and 1e3 alike, so it is not the unit
-// (before the EP standardisation, 1000x departed at the first search step);
-// an EP tolerance of 1e-10 leaves it at 5e-4, so EP convergence is not the
-// cause either: its tolerance here is what was measured, with margin.
+// searches' stopping tolerance). Entropy search's later proposals agree only
+// to 1e-5 … 5e-4 (main at 8d5616b), and so does a scale of 1 + 1 ulp, while
+// scales 2, 0.5 and 1024 agree bit for bit: rounding is amplified, not a
+// unit. It starts in the hyperparameter fit (relative stop 1e-4, 150
+// evaluations per start): data 4e-9 apart give hyperparameters 2e-3 apart
+// after the fourth search step; a fit stopped at 1e-12 brings entropy search
+// to 4.4e-7. Its tolerance here is what was measured, with margin.
 INSTANTIATE_TEST_SUITE_P(Acquisitions, Rescale,
                          ::testing::Values(RescaleCase{"entropy_search", "entropy-search", "{}", 2e-3},
                                            RescaleCase{"mes", "mes", "{}", 1e-6}, RescaleCase{"ei", "ei", "{}", 1e-6},
