@@ -143,15 +143,12 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     const json &m = doc.at("model");
     c.model.type = m.value("type", c.model.type);
     c.model.kernel = m.value("kernel", c.model.kernel);
-    if (m.contains("refit") && m.at("refit") == "when-moved") {  // the schema admits "always" and "when-moved" only
-      c.model.refit = RefitPolicy::when_moved;
-      c.model.refit_every = 10;
-    }
+    if (m.contains("refit")) c.model.refit = *parse_refit_policy(m.at("refit").get<std::string>());  // schema: one of two
+    if (c.model.refit == RefitPolicy::when_moved) c.model.refit_every = 10;
     c.model.refit_every = m.value("refit_every", c.model.refit_every);
     c.model.refit_gain = m.value("refit_gain", c.model.refit_gain);
     c.model.restarts = m.value("restarts", c.model.restarts);
-    if (m.contains("fit"))  // the schema admits "map" and "ml" only
-      c.model.fit = m.at("fit") == "ml" ? HyperparameterFit::maximum_likelihood : HyperparameterFit::map;
+    if (m.contains("fit")) c.model.fit = *parse_hyperparameter_fit(m.at("fit").get<std::string>());  // schema: one of two
   }
 
   const json initial = doc.value("initial", json::object());
@@ -266,7 +263,7 @@ json system_json(const Campaign &c) {
             {"kernel", c.model.kernel},
             {"refit_every", c.model.refit_every},
             {"restarts", c.model.restarts},
-            {"fit", c.model.fit == HyperparameterFit::maximum_likelihood ? "ml" : "map"}}},
+            {"fit", to_string(c.model.fit)}}},
           {"initial", {{"points", c.initial.points}, {"nested", c.initial.nested}, {"design", c.initial.design}}},
           {"budget", {{"iterations", c.budget.iterations}, {"cost", c.budget.cost ? json(*c.budget.cost) : json()}}},
           {"confirm", to_string(c.confirm)},
@@ -275,7 +272,7 @@ json system_json(const Campaign &c) {
   if (c.confirm_limit) out["confirm_limit"] = *c.confirm_limit;
   if (c.budget.total_cost) out["budget"]["total_cost"] = *c.budget.total_cost;
   if (c.model.refit == RefitPolicy::when_moved) {
-    out["model"]["refit"] = "when-moved";
+    out["model"]["refit"] = to_string(c.model.refit);
     out["model"]["refit_gain"] = c.model.refit_gain;
   }
   // The failure rule changes the run's decisions; isolation and timeout do

@@ -51,18 +51,6 @@ struct MethodSpec {
   std::string pointer = "/method";  // where it is in the campaign file ("/methods/N")
 };
 
-// How the hyperparameters are estimated (campaign key "model.fit").
-enum class HyperparameterFit {
-  map,                 // "map": maximum a posteriori under the weak priors of model/fit.hpp
-  maximum_likelihood,  // "ml": plain maximum likelihood, no priors
-};
-
-// When the hyperparameters are refit (campaign key "model.refit").
-enum class RefitPolicy {
-  always,      // "always": every refit_every iterations
-  when_moved,  // "when-moved": when the new data move the optimum (model/refit_gain.hpp), at the latest every refit_every
-};
-
 struct ModelSpec {
   std::string type = "whole";  // "whole" | "per-predicate"
   std::string kernel = "rbf";  // "rbf" | "matern52"

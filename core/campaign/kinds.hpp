@@ -1,10 +1,12 @@
 // The closed sets a campaign names by string — the method's kind, a
-// request's phase, when confirmations run — as enums. The parser (and the
+// request's phase, when confirmations run, how and when the model's
+// hyperparameters are fitted — as enums. The parser (and the
 // journal reader) turn the strings into these once; the strings come back
 // only at output (journal, summary.json, report), through to_string.
 // Header-only pure data, like evaluation/failure.hpp.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -29,6 +31,18 @@ enum class ConfirmWhen {
   end,          // "end": after the search
   immediately,  // "immediately": right after each lower-level counterexample
   never,        // "never"
+};
+
+// Campaign key "model.fit": how the hyperparameters are estimated.
+enum class HyperparameterFit {
+  map,                 // "map": maximum a posteriori under the weak priors of model/fit.hpp
+  maximum_likelihood,  // "ml": plain maximum likelihood, no priors
+};
+
+// Campaign key "model.refit": when the hyperparameters are refit.
+enum class RefitPolicy {
+  always,      // "always": every refit_every iterations
+  when_moved,  // "when-moved": when the new data move the optimum (model/refit_gain.hpp), at the latest every refit_every
 };
 
 inline const char *to_string(MethodKind k) {
@@ -58,23 +72,38 @@ inline const char *to_string(ConfirmWhen w) {
   return "end";
 }
 
-// The value to_string names, or nothing for an unknown name.
-inline std::optional<MethodKind> parse_method_kind(const std::string &name) {
-  for (auto k : {MethodKind::mfbo, MethodKind::bo, MethodKind::random})
+inline const char *to_string(HyperparameterFit f) {
+  return f == HyperparameterFit::maximum_likelihood ? "ml" : "map";
+}
+
+inline const char *to_string(RefitPolicy r) { return r == RefitPolicy::when_moved ? "when-moved" : "always"; }
+
+// The one of `values` that to_string names `name`, or nothing.
+template <class Kind, size_t N>
+std::optional<Kind> parse_kind(const std::string &name, const Kind (&values)[N]) {
+  for (Kind k : values)
     if (name == to_string(k)) return k;
   return std::nullopt;
 }
 
+inline std::optional<MethodKind> parse_method_kind(const std::string &name) {
+  return parse_kind(name, {MethodKind::mfbo, MethodKind::bo, MethodKind::random});
+}
+
 inline std::optional<Phase> parse_phase(const std::string &name) {
-  for (auto p : {Phase::initial, Phase::search, Phase::confirm})
-    if (name == to_string(p)) return p;
-  return std::nullopt;
+  return parse_kind(name, {Phase::initial, Phase::search, Phase::confirm});
 }
 
 inline std::optional<ConfirmWhen> parse_confirm_when(const std::string &name) {
-  for (auto w : {ConfirmWhen::end, ConfirmWhen::immediately, ConfirmWhen::never})
-    if (name == to_string(w)) return w;
-  return std::nullopt;
+  return parse_kind(name, {ConfirmWhen::end, ConfirmWhen::immediately, ConfirmWhen::never});
+}
+
+inline std::optional<HyperparameterFit> parse_hyperparameter_fit(const std::string &name) {
+  return parse_kind(name, {HyperparameterFit::map, HyperparameterFit::maximum_likelihood});
+}
+
+inline std::optional<RefitPolicy> parse_refit_policy(const std::string &name) {
+  return parse_kind(name, {RefitPolicy::always, RefitPolicy::when_moved});
 }
 
 }  // namespace mfal::campaign
