@@ -3,7 +3,9 @@
 // analytic gradient of likelihood.hpp, from the current hyperparameters (the
 // previous optimum) plus the best of a seeded random start set (screened by
 // the objective's value); each start runs up to a probe budget and only the
-// best continues (successive halving, off by default). Inside bounds, under weak
+// best continues (successive halving, off by default); the best is then
+// polished to a tight relative tolerance, so that where the fit stops does
+// not depend on the path it took (polish_tolerance). Inside bounds, under weak
 // priors that keep 2–10-point data sets from collapsing:
 //   log ℓ_k   ~ N(log(width_k / 2), 1), below the mean only   ℓ_k ∈ [0.01, 100]·width_k
 //   log σ²    ~ N(0, 3²)                                      σ²  ∈ [1e-6, 1e3]
@@ -35,7 +37,16 @@ struct FitOptions {
   // short of the likelihood's maximum).
   unsigned probe_evaluations = 150;
   unsigned max_evaluations = 150;   // for the best start, probe included
-  double relative_tolerance = 1e-4;  // on the log posterior; tighter buys little prediction accuracy
+  double relative_tolerance = 1e-4;  // on the log posterior, for every start; tighter buys little prediction accuracy
+  // Then, under the priors (fit.cpp says why not without), the best start
+  // is polished to this relative tolerance (0 evaluations: no polish), so
+  // that the stopping point is the optimum's and not the search path's. At 1e-8 a rescaled campaign (tests/campaign/
+  // test_rescale.cpp) still drifted by 3e-4 of the box; at 1e-10 and 1e-12
+  // it agrees to 4e-7. The polish starts with fresh curvature memory, so it
+  // costs about 3 evaluations per hyperparameter: 43–113 on 7-D two-level
+  // data (bench Fit/n, Refit/n), +33–78 % on the fit.
+  double polish_tolerance = 1e-12;
+  unsigned polish_evaluations = 200;
   double noise_floor = 1e-6;
   bool priors = true;
 };
@@ -46,6 +57,7 @@ struct FitResult {
   unsigned evaluations = 0;              // likelihood evaluations, screening included
   unsigned starts = 0;                   // optimised starts that finished
   unsigned backtracks = 0;               // step-backs after a failed Cholesky (box_lbfgs.hpp)
+  unsigned polish_evaluations = 0;       // of evaluations, those of the polish
 };
 
 // Refits gp's hyperparameters to its data: renormalises the outputs, runs

@@ -1,7 +1,8 @@
 // A whole campaign does not depend on the unit of the robustness: the same
 // MF-BO campaign on the Forrester plugins, with the specification's
-// robustness multiplied by 1e-6 … 1e6 (the formula's constant), proposes the
-// same points at the same levels with every bundled acquisition.
+// robustness multiplied by every power of ten from 1e-6 to 1e6 (the
+// formula's constant), proposes the same points at the same levels with
+// every bundled acquisition.
 #include "campaign/engine.hpp"
 #include "campaign/model_step.hpp"
 #include "campaign/system.hpp"
@@ -47,7 +48,8 @@ TEST_P(Rescale, ProposalsDoNotDependOnTheUnitOfTheRobustness) {
   size_t searched = 0;
   for (const auto &e : unit) searched += e.request.phase == Phase::search;
   ASSERT_EQ(searched, 6u);
-  for (const char *scale : {"1e-6", "1e-3", "1e3", "1e6"}) {
+  for (const char *scale :
+       {"1e-6", "1e-5", "1e-4", "1e-3", "1e-2", "1e-1", "1e1", "1e2", "1e3", "1e4", "1e5", "1e6"}) {
     const std::vector<Evaluation> run = scaled_run(acq, scale);
     ASSERT_EQ(run.size(), unit.size()) << acquisition << " at " << scale;
     double worst = 0.0;
@@ -66,20 +68,19 @@ TEST_P(Rescale, ProposalsDoNotDependOnTheUnitOfTheRobustness) {
   }
 }
 
-// The proposals agree to 1e-6 of the box (measured at most 8e-7: the local
-// searches' stopping tolerance). Entropy search's later proposals agree only
-// to 1e-5 … 5e-4 (main at 8d5616b), and so does a scale of 1 + 1 ulp, while
-// scales 2, 0.5 and 1024 agree bit for bit: rounding is amplified, not a
-// unit. It starts in the hyperparameter fit (relative stop 1e-4, 150
-// evaluations per start): data 4e-9 apart give hyperparameters 2e-3 apart
-// after the fourth search step; a fit stopped at 1e-12 brings entropy search
-// to 4.4e-7. Its tolerance here is what was measured, with margin.
+// Measured at every power of ten from 1e-6 to 1e6: entropy search's
+// proposals agree to 4.2e-7 of the box, the others' to 3e-8 (random exactly).
+// What is left is the local searches' stopping tolerance (relative 1e-10 on
+// the value) acting on rounding-level differences. Before the fit's polish
+// (fit.hpp) entropy search was 4.5e-4 off and, below the tolerance here,
+// MES and LCB met 1e-6 only by luck; before the local search divided out the
+// objective's unit (local_search.cpp), EI was 1.07e-6 off at 1e-6.
 INSTANTIATE_TEST_SUITE_P(Acquisitions, Rescale,
-                         ::testing::Values(RescaleCase{"entropy_search", "entropy-search", "{}", 2e-3},
-                                           RescaleCase{"mes", "mes", "{}", 1e-6}, RescaleCase{"ei", "ei", "{}", 1e-6},
-                                           RescaleCase{"lcb", "lcb", "{}", 1e-6},
-                                           RescaleCase{"random", "random", "{}", 1e-6},
-                                           RescaleCase{"failure_search", "failure-search", "{}", 1e-6}),
+                         ::testing::Values(RescaleCase{"entropy_search", "entropy-search", "{}", 1e-6},
+                                           RescaleCase{"mes", "mes", "{}", 1e-7}, RescaleCase{"ei", "ei", "{}", 1e-7},
+                                           RescaleCase{"lcb", "lcb", "{}", 1e-7},
+                                           RescaleCase{"random", "random", "{}", 0.0},
+                                           RescaleCase{"failure_search", "failure-search", "{}", 1e-7}),
                          [](const auto &p) { return std::string(p.param.name); });
 
 }  // namespace
