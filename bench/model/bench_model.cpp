@@ -1,6 +1,8 @@
 // Speed of the Gaussian-process core, 7-D inputs, two levels (two thirds of
 // the points on the low level, one third on the high level, not nested):
-//   Fit/n            refit with restarts (the default FitOptions)
+//   Fit/n            refit with restarts (the default FitOptions); the
+//                    counters: evaluations, and those of the final polish
+//   FitUnpolished/n  the same without the polish (its baseline)
 //   Refit/n          one point more than a fitted model, refit with restarts
 //                    (the previous optimum plus screened random starts)
 //   FitWarm/n        refit from the previous optimum only
@@ -58,16 +60,25 @@ MultiFidelityGp fitted_gp(size_t n) {
   return gp;
 }
 
-void Fit(benchmark::State &state) {
+void fit_with(benchmark::State &state, const FitOptions &options) {
   const Data d = make_data(static_cast<size_t>(state.range(0)), 1);
-  unsigned evaluations = 0;
+  FitResult r;
   for (auto _ : state) {
     MultiFidelityGp gp(kDim, 2);
     gp.set_data(d.x, d.levels, d.y);
-    evaluations = fit_hyperparameters(gp, kWidth).evaluations;
+    r = fit_hyperparameters(gp, kWidth, options);
     benchmark::DoNotOptimize(gp.hyperparameters().eta[1]);
   }
-  state.counters["evaluations"] = evaluations;
+  state.counters["evaluations"] = r.evaluations;
+  state.counters["polish"] = r.polish_evaluations;
+}
+
+void Fit(benchmark::State &state) { fit_with(state, FitOptions{}); }
+
+void FitUnpolished(benchmark::State &state) {
+  FitOptions options;
+  options.polish_evaluations = 0;
+  fit_with(state, options);
 }
 
 void Refit(benchmark::State &state) {
@@ -76,13 +87,14 @@ void Refit(benchmark::State &state) {
   MultiFidelityGp base(kDim, 2);
   base.set_data(d.x.topRows(n - 1), std::vector<uint32_t>(d.levels.begin(), d.levels.end() - 1), d.y.head(n - 1));
   fit_hyperparameters(base, kWidth);
-  unsigned evaluations = 0;
+  FitResult r;
   for (auto _ : state) {
     MultiFidelityGp gp = base;
     gp.set_data(d.x, d.levels, d.y);
-    evaluations = fit_hyperparameters(gp, kWidth).evaluations;
+    r = fit_hyperparameters(gp, kWidth);
   }
-  state.counters["evaluations"] = evaluations;
+  state.counters["evaluations"] = r.evaluations;
+  state.counters["polish"] = r.polish_evaluations;
 }
 
 void FitWarm(benchmark::State &state) {
@@ -138,6 +150,7 @@ void Predict1000(benchmark::State &state) {
 
 #define MFAL_SIZES ->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)
 BENCHMARK(Fit) MFAL_SIZES;
+BENCHMARK(FitUnpolished) MFAL_SIZES;
 BENCHMARK(Refit) MFAL_SIZES;
 BENCHMARK(FitWarm) MFAL_SIZES;
 BENCHMARK(Likelihood) MFAL_SIZES;
