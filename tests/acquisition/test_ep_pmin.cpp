@@ -160,9 +160,52 @@ TEST(FrozenPmin, RankOneFormulaMatchesClosedForm) {
     for (double w : {-1.7, 0.0, 0.4, 2.5}) {
       const Eigen::VectorXd mu2 = mu + c * w;
       const Eigen::MatrixXd sigma2 = sigma - c * c.transpose();
-      for (int k = 0; k < n; ++k) {
-        if (!u.active(k)) continue;
-        EXPECT_NEAR(u.log_z_at(k, w), acq::frozen_log_z(ep.sites[k], mu2, sigma2), 1e-8) << "k " << k << " w " << w;
+      for (int i = 0; i < u.size(); ++i) {
+        const int k = u.factor[static_cast<size_t>(i)];
+        EXPECT_NEAR(u.log_z_at(i, w), acq::frozen_log_z(ep.sites[k], mu2, sigma2), 1e-8) << "k " << k << " w " << w;
+      }
+    }
+  }
+}
+
+// The same at output scales 1e-6 … 1e6, on a joint where EP removes sites
+// (precision 0: left out of the factor) and some factors fail (left out of
+// the update): every live factor is still in the update, and equal to the
+// closed form over all N - 1 sites.
+TEST(FrozenPmin, LiveSitesOnlyMatchClosedFormAtEveryScale) {
+  const int n = 16;
+  Eigen::VectorXd mu0;
+  Eigen::MatrixXd sigma0;
+  random_case(n, 78, mu0, sigma0);
+  mu0 *= 2.0;  // spread the means: 12 of 225 live factors' sites dropped, 1 factor of 16 failed
+  std::mt19937_64 rng(13);
+  Eigen::VectorXd a(n);
+  for (int i = 0; i < n; ++i) a[i] = gaussian(rng);
+  for (double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
+    const Eigen::VectorXd mu = mu0 * scale;
+    const Eigen::MatrixXd sigma = sigma0 * (scale * scale);
+    const acq::PminResult ep = acq::ep_pmin(mu, sigma);
+    int dropped = 0, failed = 0;
+    for (const acq::MinSites &s : ep.sites) {
+      failed += s.failed;
+      if (!s.failed) dropped += static_cast<int>((s.precision.array() == 0.0).count());
+    }
+    ASSERT_GT(dropped, 0) << "scale " << scale;
+    ASSERT_GT(failed, 0) << "scale " << scale;
+    const acq::FrozenPmin frozen(ep, mu, sigma);
+    const Eigen::VectorXd c = sigma * a / std::sqrt(a.dot(sigma * a) + 0.1 * scale * scale);
+    acq::FrozenPmin::Update u;
+    frozen.update(c, u);
+    EXPECT_EQ(u.size(), n - failed);
+    for (double w : {-2.5, 0.3, 1.9}) {
+      const Eigen::VectorXd mu2 = mu + c * w;
+      const Eigen::MatrixXd sigma2 = sigma - c * c.transpose();
+      for (int i = 0; i < u.size(); ++i) {
+        const int k = u.factor[static_cast<size_t>(i)];
+        ASSERT_FALSE(ep.sites[k].failed);
+        const double expected = acq::frozen_log_z(ep.sites[k], mu2, sigma2);
+        EXPECT_NEAR(u.log_z_at(i, w), expected, 1e-8 * std::max(1.0, std::abs(expected)))
+            << "scale " << scale << " k " << k << " w " << w;
       }
     }
   }
@@ -226,8 +269,8 @@ TEST(FrozenPmin, InformationGainMatchesRerunningEp) {
       frozen.update(c, u);
       std::vector<Eigen::VectorXd> fast, rerun;
       for (double w : q.nodes) {
-        Eigen::VectorXd lp(n);
-        for (int k = 0; k < n; ++k) lp[k] = u.log_z_at(k, w);
+        Eigen::VectorXd lp(u.size());  // the failed factors' p_min is 0: left out
+        for (int i = 0; i < u.size(); ++i) lp[i] = u.log_z_at(i, w);
         acq::normalise_log(lp);
         fast.push_back(lp);
         rerun.push_back(acq::ep_pmin(mu + c * w, sigma - c * c.transpose()).log_p);

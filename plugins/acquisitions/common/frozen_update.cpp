@@ -6,67 +6,76 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace mfal::plugins::acquisition {
 
 FrozenPmin::FrozenPmin(const PminResult &ep, const Eigen::VectorXd &mu, const Eigen::MatrixXd &sigma) {
-  const int n = static_cast<int>(mu.size());
-  factors_.resize(n);
-  for (int k = 0; k < n; ++k) {
+  n_ = static_cast<int>(mu.size());
+  factors_.reserve(static_cast<size_t>(n_));
+  for (int k = 0; k < n_; ++k) {
     const MinSites &s = ep.sites[k];
-    Factor &f = factors_[k];
+    if (s.failed || !std::isfinite(s.log_z)) continue;
+    Factor &f = factors_.emplace_back();
     f.k = k;
-    f.failed = s.failed || !std::isfinite(s.log_z);
     f.log_z = s.log_z;
-    if (f.failed || n == 1) continue;
-    f.sqrt_p = s.precision.array().sqrt();
-    f.mp = s.precision_mean;
-    const Eigen::MatrixXd r = site_r(s, n);
+    for (int j = 0; j < n_ - 1; ++j)
+      if (s.precision[j] != 0.0 || s.precision_mean[j] != 0.0) f.l.push_back(j < k ? j : j + 1);
+    const int m = static_cast<int>(f.l.size());
+    f.sqrt_p.resize(m);
+    f.mp.resize(m);
+    Eigen::MatrixXd r = Eigen::MatrixXd::Zero(n_, m);  // R's live columns
+    for (int i = 0; i < m; ++i) {
+      const int j = f.l[i] < k ? f.l[i] : f.l[i] - 1;
+      f.sqrt_p[i] = std::sqrt(s.precision[j]) / kSqrt2;
+      f.mp[i] = s.precision_mean[j] / kSqrt2;
+      r(f.l[i], i) = f.sqrt_p[i];
+      r(k, i) = -f.sqrt_p[i];
+    }
     Eigen::MatrixXd g = r.transpose() * sigma * r;
     g.diagonal().array() += 1.0;
-    Eigen::LLT<Eigen::MatrixXd> llt(g);
-    f.g_inv = llt.solve(Eigen::MatrixXd::Identity(n - 1, n - 1));
-    f.g0 = f.g_inv * (r.transpose() * (mu + sigma * site_h_vector(s, n)));
+    const Eigen::LLT<Eigen::MatrixXd> llt(g);
+    f.w = Eigen::MatrixXd::Identity(m, m);
+    llt.matrixL().solveInPlace(f.w);
+    f.r0 = f.w.triangularView<Eigen::Lower>() * (r.transpose() * (mu + sigma * site_h_vector(s, n_)));
   }
 }
 
 void FrozenPmin::update(const Eigen::VectorXd &c, Update &out) const {
-  const int n = size();
-  out.log_z.resize(n);
-  out.h_c.resize(n);
-  out.q.resize(n);
-  out.s.resize(n);
-  out.delta.resize(n);
-  Eigen::VectorXd u(std::max(n - 1, 0)), a(std::max(n - 1, 0));
-  for (int k = 0; k < n; ++k) {
-    const Factor &f = factors_[k];
-    out.log_z[k] = f.failed ? -std::numeric_limits<double>::infinity() : f.log_z;
-    out.h_c[k] = out.q[k] = out.s[k] = 0.0;
-    out.delta[k] = 1.0;
-    if (f.failed || n == 1) continue;
+  const int live = static_cast<int>(factors_.size());
+  out.log_z.resize(live);
+  out.h_c.resize(live);
+  out.q.resize(live);
+  out.s.resize(live);
+  out.delta.resize(live);
+  out.factor.resize(static_cast<size_t>(live));
+  Eigen::VectorXd u, v;
+  for (int i = 0; i < live; ++i) {
+    const Factor &f = factors_[static_cast<size_t>(i)];
+    const int m = static_cast<int>(f.l.size());
+    u.resize(m);
     double hc = 0.0;
-    for (int j = 0; j < n - 1; ++j) {
-      const int l = j < k ? j : j + 1;
-      const double diff = (c[l] - c[k]) / kSqrt2;
+    for (int j = 0; j < m; ++j) {
+      const double diff = c[f.l[static_cast<size_t>(j)]] - c[f.k];
       u[j] = f.sqrt_p[j] * diff;
       hc += f.mp[j] * diff;
     }
-    a.noalias() = f.g_inv * u;
-    const double s = u.dot(a);
-    out.h_c[k] = hc;
-    out.q[k] = u.dot(f.g0);
-    out.s[k] = s;
+    v.noalias() = f.w.triangularView<Eigen::Lower>() * u;
+    const double s = v.squaredNorm();
+    out.factor[static_cast<size_t>(i)] = f.k;
+    out.log_z[i] = f.log_z;
+    out.h_c[i] = hc;
+    out.q[i] = v.dot(f.r0);
+    out.s[i] = s;
     // δ > 0 whenever Sigma - cc' is positive semi-definite; guard rounding.
-    out.delta[k] = std::max(1.0 - s, 1e-12);
+    out.delta[i] = std::max(1.0 - s, 1e-12);
   }
 }
 
-double FrozenPmin::Update::log_z_at(int k, double w) const {
-  const double t = w - h_c[k];
-  const double qs = q[k] + t * s[k];
-  return log_z[k] + h_c[k] * w - 0.5 * h_c[k] * h_c[k] - t * q[k] - 0.5 * t * t * s[k] - 0.5 * qs * qs / delta[k] -
-         0.5 * std::log(delta[k]);
+double FrozenPmin::Update::log_z_at(int i, double w) const {
+  const double t = w - h_c[i];
+  const double qs = q[i] + t * s[i];
+  return log_z[i] + h_c[i] * w - 0.5 * h_c[i] * h_c[i] - t * q[i] - 0.5 * t * t * s[i] - 0.5 * qs * qs / delta[i] -
+         0.5 * std::log(delta[i]);
 }
 
 }  // namespace mfal::plugins::acquisition

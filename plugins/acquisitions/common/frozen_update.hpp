@@ -12,7 +12,13 @@
 // q = u'g0, s = u'a, ĥ = h'c and t = w - ĥ (matrix determinant lemma and
 // Sherman-Morrison on G - uu'):
 //   log Z_k(w) = log Z_k + ĥ w - ĥ²/2 - t q - t² s/2 - (q + t s)²/(2δ) - ½ log δ.
-// Precomputing G⁻¹ per factor makes one candidate O(N³) and every
+// Per factor, only its live sites enter: a site EP removed (precision and
+// mean both 0) has a zero column in R, so G is the identity there and it
+// adds nothing to any term; and a failed factor (P[f_k = min] negligible)
+// has no update at all, so it is left out of Update (its p_min is 0 at
+// every innovation). With G = L L' over the m live sites and W = L⁻¹
+// precomputed, v = W u gives s = |v|² and q = v'(W R'b): one triangular
+// product, m²/2 multiply-adds per factor, per candidate, and every
 // innovation after it O(N).
 #pragma once
 
@@ -30,27 +36,32 @@ class FrozenPmin {
   FrozenPmin() = default;
   FrozenPmin(const PminResult &ep, const Eigen::VectorXd &mu, const Eigen::MatrixXd &sigma);
 
-  int size() const { return static_cast<int>(factors_.size()); }
+  int size() const { return n_; }  // N, the representers
 
-  // Per-candidate coefficients of log Z_k(w), one entry per k.
+  // Per-candidate coefficients of log Z_k(w), one entry per factor that
+  // did not fail: entry i is factor k = factor[i].
   struct Update {
     Eigen::VectorXd log_z, h_c, q, s, delta;
-    bool active(int k) const { return std::isfinite(log_z[k]); }
-    // log Z_k at innovation w (not normalised over k).
-    double log_z_at(int k, double w) const;
+    std::vector<int> factor;
+    int size() const { return static_cast<int>(log_z.size()); }
+    bool active(int i) const { return std::isfinite(log_z[i]); }
+    // log Z of entry i at innovation w (not normalised over the factors).
+    double log_z_at(int i, double w) const;
   };
   // c: N values (see above).
   void update(const Eigen::VectorXd &c, Update &out) const;
 
  private:
+  // A factor that did not fail, over its m live sites j (representer l_j).
   struct Factor {
     int k = 0;
-    bool failed = false;
     double log_z = 0;
-    Eigen::VectorXd sqrt_p, mp;  // n-1 each
-    Eigen::MatrixXd g_inv;       // (n-1)²
-    Eigen::VectorXd g0;          // n-1
+    std::vector<int> l;          // m
+    Eigen::VectorXd sqrt_p, mp;  // m each, both divided by √2 (c_l's norm)
+    Eigen::MatrixXd w;           // m × m, lower triangle: L⁻¹
+    Eigen::VectorXd r0;          // m: W R'b, b = mu + Σh
   };
+  int n_ = 0;
   std::vector<Factor> factors_;
 };
 

@@ -16,6 +16,8 @@ constexpr double kLogZFloor = -800.0;
 }  // namespace
 
 double InnovationInformation::operator()(const FrozenPmin::Update &u) {
+  // No live factor: p_min stays uniform at every innovation, no information.
+  if (u.size() == 0) return 0.0;
   // log Z_k(w) = log Z_k + ĥw - ĥ²/2 - tq - t²s/2 - (q + ts)²/(2δ) - ½log δ,
   // t = w - ĥ, e = q - ĥs, in powers of w.
   const Eigen::ArrayXd &h = u.h_c.array(), &q = u.q.array(), &s = u.s.array(), &delta = u.delta.array();
