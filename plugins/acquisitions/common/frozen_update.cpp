@@ -36,7 +36,7 @@ FrozenPmin::FrozenPmin(const PminResult &ep, const Eigen::VectorXd &mu, const Ei
     const Eigen::LLT<Eigen::MatrixXd> llt(g);
     f.w = Eigen::MatrixXd::Identity(m, m);
     llt.matrixL().solveInPlace(f.w);
-    f.r0 = f.w.triangularView<Eigen::Lower>() * (r.transpose() * (mu + sigma * site_h_vector(s, n_)));
+    f.r0 = f.w * (r.transpose() * (mu + sigma * site_h_vector(s, n_)));
   }
 }
 
@@ -48,18 +48,17 @@ void FrozenPmin::update(const Eigen::VectorXd &c, Update &out) const {
   out.s.resize(live);
   out.delta.resize(live);
   out.factor.resize(static_cast<size_t>(live));
-  Eigen::VectorXd u, v;
+  Eigen::VectorXd d, u, v;
   for (int i = 0; i < live; ++i) {
     const Factor &f = factors_[static_cast<size_t>(i)];
     const int m = static_cast<int>(f.l.size());
-    u.resize(m);
-    double hc = 0.0;
-    for (int j = 0; j < m; ++j) {
-      const double diff = c[f.l[static_cast<size_t>(j)]] - c[f.k];
-      u[j] = f.sqrt_p[j] * diff;
-      hc += f.mp[j] * diff;
-    }
-    v.noalias() = f.w.triangularView<Eigen::Lower>() * u;
+    d.resize(m);
+    for (int j = 0; j < m; ++j) d[j] = c[f.l[static_cast<size_t>(j)]] - c[f.k];
+    u = f.sqrt_p.cwiseProduct(d);
+    const double hc = f.mp.dot(d);
+    // W's upper triangle is 0; at these sizes (m < 500) the dense product
+    // outruns Eigen's triangular one, so it is used whole.
+    v.noalias() = f.w * u;
     const double s = v.squaredNorm();
     out.factor[static_cast<size_t>(i)] = f.k;
     out.log_z[i] = f.log_z;

@@ -17,8 +17,8 @@
 // adds nothing to any term; and a failed factor (P[f_k = min] negligible)
 // has no update at all, so it is left out of Update (its p_min is 0 at
 // every innovation). With G = L L' over the m live sites and W = L⁻¹
-// precomputed, v = W u gives s = |v|² and q = v'(W R'b): one triangular
-// product, m²/2 multiply-adds per factor, per candidate, and every
+// precomputed, v = W u gives s = |v|² (≥ 0 by construction) and
+// q = v'(W R'b): one m × m product per factor and candidate, and every
 // innovation after it O(N).
 #pragma once
 
