@@ -19,8 +19,12 @@ constexpr double kZLimit = 6.0;
 
 int other(int j, int k) { return j < k ? j : j + 1; }
 
+// Column l of the symmetric v, of which only the lower triangle is kept.
+double at(const Eigen::MatrixXd &v, int i, int l) { return i >= l ? v(i, l) : v(l, i); }
+
 // One EP sweep over the sites of factor k; returns the summed change, or NaN
-// when the factor left the stable range.
+// when the factor left the stable range. v is symmetric and only its lower
+// triangle is read and updated (the rank-one updates cost half).
 double sweep(MinSites &s, Eigen::VectorXd &m, Eigen::MatrixXd &v, double damping, Eigen::VectorXd &log_s) {
   const int k = s.k;
   const int n = static_cast<int>(m.size());
@@ -31,8 +35,8 @@ double sweep(MinSites &s, Eigen::VectorXd &m, Eigen::MatrixXd &v, double damping
     double &p = s.precision[j];
     double &mp = s.precision_mean[j];
     // Marginal of c'f, c = (e_l - e_k)/√2, under the current approximation.
-    const double cvc = 0.5 * (v(l, l) - 2.0 * v(k, l) + v(k, k));
-    vc = (v.col(l) - v.col(k)) / kSqrt2;
+    const double cvc = 0.5 * (v(l, l) - 2.0 * at(v, k, l) + v(k, k));
+    for (int i = 0; i < n; ++i) vc[i] = (at(v, i, l) - at(v, i, k)) / kSqrt2;
     const double cm = (m[l] - m[k]) / kSqrt2;
     // Cavity: remove this site's (p, mp).
     const double cav_var = std::max(cvc / (1.0 - p * cvc), 0.0);
@@ -65,7 +69,7 @@ double sweep(MinSites &s, Eigen::VectorXd &m, Eigen::MatrixXd &v, double damping
     mp += dmp;
     // Rank-one update of the approximate posterior.
     const double denom = 1.0 + dp * cvc;
-    v.noalias() -= (dp / denom) * vc * vc.transpose();
+    v.selfadjointView<Eigen::Lower>().rankUpdate(vc, -dp / denom);
     m += ((dmp - cm * dp) / denom) * vc;
     if (!std::isfinite(m[k])) return std::numeric_limits<double>::quiet_NaN();
   }
