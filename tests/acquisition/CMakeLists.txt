@@ -50,3 +50,7 @@ mfal_add_test(acquisition_failure_search_test
   LABELS acquisition)
 target_include_directories(acquisition_failure_search_test PRIVATE
   ${PROJECT_SOURCE_DIR}/plugins/acquisitions/failure-search)
+mfal_add_test(acquisition_gaussian_test
+  SOURCES test_gaussian.cpp
+  LINK mfal_acquisition_common
+  LABELS acquisition)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <initializer_list>
 
 namespace mfal::plugins::acquisition {
 
@@ -14,17 +15,39 @@ inline double normal_log_pdf(double z) { return -0.5 * z * z - kLogSqrt2Pi; }
 inline double normal_pdf(double z) { return std::exp(normal_log_pdf(z)); }
 inline double normal_cdf(double z) { return 0.5 * std::erfc(-z / kSqrt2); }
 
-// log Phi(z): erfc is accurate down to z ~ -37; below, the asymptotic series
-// log Phi(z) ~ log phi(z) - log(-z) + log(1 - 1/z^2 + 3/z^4) (Abramowitz &
-// Stegun 26.2.12).
-inline double normal_log_cdf(double z) {
-  if (z > -30.0) return std::log(normal_cdf(z));
-  const double z2 = z * z;
-  return normal_log_pdf(z) - std::log(-z) + std::log(1.0 - 1.0 / z2 + 3.0 / (z2 * z2));
+// The Mills ratio Phi(-u)/phi(u) for u >= 30 by its asymptotic series
+// (Abramowitz & Stegun 26.2.12) to u^-14: the remainder is 5e-18 relative
+// at u = 30.
+inline double normal_mills_ratio_far(double u) {
+  const double v = 1.0 / (u * u);
+  double series = -135135.0;
+  for (double c : {10395.0, -945.0, 105.0, -15.0, 3.0, -1.0, 1.0}) series = c + v * series;
+  return series / u;
 }
 
-// phi(z) / Phi(z) without underflow.
-inline double normal_hazard(double z) { return std::exp(normal_log_pdf(z) - normal_log_cdf(z)); }
+// log Phi(z) to full relative precision everywhere: by log1p on the right,
+// where Phi rounds to 1 (log Phi(8) = -6.2e-16 would come out 7 % off from
+// log of the rounded Phi), and by the Mills ratio far left, where erfc
+// heads for underflow (it is accurate down to z ~ -37).
+inline double normal_log_cdf(double z) {
+  if (z > 0.0) return std::log1p(-normal_cdf(-z));
+  if (z >= -30.0) return std::log(normal_cdf(z));
+  return normal_log_pdf(z) + std::log(normal_mills_ratio_far(-z));
+}
+
+// log Phi(z) and the hazard phi(z)/Phi(z) from one erfc. The hazard is
+// exp(log phi - log Phi) down to -30, which carries the rounding of the two
+// logs (about z² epsilon relative, as phi itself does), and the inverse
+// Mills ratio below, where that difference of two ~ -z²/2 terms would lose
+// their digits (1e-4 relative at -1e6).
+struct NormalTail {
+  double log_cdf, hazard;
+};
+inline NormalTail normal_tail(double z) {
+  const double log_cdf = normal_log_cdf(z);
+  return {log_cdf, z >= -30.0 ? std::exp(normal_log_pdf(z) - log_cdf) : 1.0 / normal_mills_ratio_far(-z)};
+}
+inline double normal_hazard(double z) { return normal_tail(z).hazard; }
 
 // Expected improvement below `best` of N(mean, sd^2) (Jones et al. 1998):
 // EI = (best - mean) Phi(z) + sd phi(z), z = (best - mean) / sd. Also

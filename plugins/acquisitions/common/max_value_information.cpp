@@ -9,28 +9,6 @@ namespace mfal::plugins::acquisition {
 
 namespace {
 
-// The Mills ratio Phi(-u)/phi(u) for u > 30 by its asymptotic series
-// (A&S 26.2.12) to u^-14: the remainder is 5e-18 relative at u = 30.
-double mills_ratio_far(double u) {
-  const double v = 1.0 / (u * u);
-  double series = -135135.0;
-  for (double c : {10395.0, -945.0, 105.0, -15.0, 3.0, -1.0, 1.0}) series = c + v * series;
-  return series / u;
-}
-
-// log Phi(z) to full relative precision everywhere: by log1p on the right,
-// where Phi rounds to 1 (log Phi(8) = -6e-16 would come out 20 % off), and
-// by the Mills ratio far left, where erfc heads for underflow.
-double log_cdf_precise(double z) {
-  if (z > 0.0) return std::log1p(-normal_cdf(-z));
-  if (z >= -30.0) return std::log(normal_cdf(z));
-  return normal_log_pdf(z) + std::log(mills_ratio_far(-z));
-}
-
-}  // namespace
-
-namespace {
-
 // R on [-30, 30]: a Chebyshev interpolant of degree 11 on each unit piece,
 // built once from values computed in long double (the double formula
 // log Phi exp(log Phi - log phi) rounds to 1e-13 relative near t = -30,
@@ -75,9 +53,9 @@ const ChebyshevTable &chebyshev_table() {
 // Past |t| = 30 from the Mills ratio m = Phi(-|t|)/phi(t): on the right
 // Phi ~ 1 and log Phi ~ -Phi(-t), so R = -m; on the left R = m log(phi m).
 double cdf_log_cdf_over_pdf(double t) {
-  if (t > kTableEdge) return -mills_ratio_far(t);
+  if (t > kTableEdge) return -normal_mills_ratio_far(t);
   if (t < -kTableEdge) {
-    const double m = mills_ratio_far(-t);
+    const double m = normal_mills_ratio_far(-t);
     return m * (normal_log_pdf(t) + std::log(m));
   }
   const double shifted = t + kTableEdge;
@@ -95,8 +73,7 @@ double cdf_log_cdf_over_pdf(double t) {
 
 double max_value_information(double gamma, double rho2, const Quadrature &rule) {
   if (rho2 < 1e-12) return 0.0;  // y independent of f_top(x): no information
-  const double log_cdf = log_cdf_precise(gamma);
-  const double hazard = std::exp(normal_log_pdf(gamma) - log_cdf);
+  const auto [log_cdf, hazard] = normal_tail(gamma);
   const double closed = 0.5 * rho2 * gamma * hazard;
   if (rho2 >= 1.0) return closed - log_cdf;
   const double rho = std::sqrt(rho2), kappa = std::sqrt(1.0 - rho2);
