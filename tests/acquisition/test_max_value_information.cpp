@@ -190,3 +190,54 @@ TEST(MinValueGumbel, ManyCandidatesMatchBruteForceAtEveryScale) {
     EXPECT_NEAR(gs.scale / s, g.scale, 1e-9 * spread) << "scale 1e" << e;
   }
 }
+
+// The fit's median and interquartile range are those of P[f* > y] =
+// Π Φ((mean_j - y)/sd_j) itself, to rounding: against quartiles found in
+// long double by 200 bisection steps, at output scales 1e-6 ... 1e6, for
+// the dominant and the many-candidate sets (Newton's method stops within
+// 1e-14 sd of a root; the bisection it replaced within 1e-12).
+namespace {
+
+Long quartile_long(const std::vector<double> &mean, const std::vector<double> &sd, Long q) {
+  Long lo = HUGE_VALL, hi = -HUGE_VALL;
+  for (size_t j = 0; j < mean.size(); ++j) {
+    lo = std::min(lo, static_cast<Long>(mean[j]) - 40.0L * sd[j]);
+    hi = std::max(hi, static_cast<Long>(mean[j]) + 40.0L * sd[j]);
+  }
+  const Long target = std::log1p(-q);
+  for (int it = 0; it < 200; ++it) {
+    const Long mid = 0.5L * (lo + hi);
+    Long s = 0.0L;
+    for (size_t j = 0; j < mean.size(); ++j) {
+      const Long z = (static_cast<Long>(mean[j]) - mid) / sd[j];
+      s += z > 0 ? std::log1p(-0.5L * std::erfc(z / std::sqrt(2.0L))) : log_cdf(z);
+    }
+    (s > target ? lo : hi) = mid;
+  }
+  return 0.5L * (lo + hi);
+}
+
+}  // namespace
+
+TEST(MinValueGumbel, MedianAndSpreadAreTheExactQuartilesAtEveryScale) {
+  std::mt19937_64 rng(3);
+  std::vector<double> many_mean(300), many_sd(300), dominant_mean(51, 8.0), dominant_sd(51, 1.0);
+  dominant_mean[0] = 0.0;
+  for (size_t j = 0; j < many_mean.size(); ++j) {
+    many_mean[j] = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    many_sd[j] = 0.1 + 0.3 * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  }
+  for (const auto &[mean0, sd0] : {std::pair{many_mean, many_sd}, std::pair{dominant_mean, dominant_sd}}) {
+    for (int e = -6; e <= 6; e += 3) {
+      const double s = std::pow(10.0, e);
+      std::vector<double> mean = mean0, sd = sd0;
+      for (size_t j = 0; j < mean.size(); ++j) mean[j] *= s, sd[j] *= s;
+      const acq::MinGumbel g = acq::fit_min_gumbel(mean, sd);
+      const Long y25 = quartile_long(mean, sd, 0.25L), y50 = quartile_long(mean, sd, 0.5L),
+                 y75 = quartile_long(mean, sd, 0.75L), spread = y75 - y25;
+      EXPECT_NEAR(g.quantile(0.5), static_cast<double>(y50), 1e-12 * static_cast<double>(spread)) << "scale 1e" << e;
+      EXPECT_NEAR(g.quantile(0.75) - g.quantile(0.25), static_cast<double>(spread), 1e-12 * static_cast<double>(spread))
+          << "scale 1e" << e;
+    }
+  }
+}

@@ -4,39 +4,46 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <random>
 
 namespace mfal::plugins::acquisition {
+
+namespace {
+constexpr double kQuartileZ = 0.67448975019608174;  // Phi^-1(3/4)
+}  // namespace
 
 double MinGumbel::quantile(double u) const { return location + scale * std::log(-std::log1p(-u)); }
 
 MinGumbel fit_min_gumbel(const std::vector<double> &mean, const std::vector<double> &sd) {
   const size_t m = mean.size();
-  double largest_sd = 0.0, lo = std::numeric_limits<double>::infinity(), smallest_mean = lo;
-  for (size_t i = 0; i < m; ++i) {
-    largest_sd = std::max(largest_sd, sd[i]);
-    lo = std::min(lo, mean[i] - 10.0 * sd[i]);
-    smallest_mean = std::min(smallest_mean, mean[i]);
-  }
-  // Above smallest_mean + 10 sd the candidate with the smallest mean alone
-  // makes P[f* > y] < Φ(-10).
-  const double hi = smallest_mean + 10.0 * largest_sd;
-  auto log_survival = [&](double y) {  // log P[f* > y], decreasing in y
-    double s = 0.0;
-    for (size_t i = 0; i < m; ++i) s += normal_log_cdf((mean[i] - y) / sd[i]);
-    return s;
-  };
-  auto quantile = [&](double q) {  // y with P[f* <= y] = q, by bisection
-    double a = lo, b = hi;
+  double largest_sd = 0.0;
+  for (size_t i = 0; i < m; ++i) largest_sd = std::max(largest_sd, sd[i]);
+  // log P[f* > y] = sum_i log Phi(z_i), z_i = (mean_i - y)/sd_i, is
+  // decreasing and concave in y (log Phi is concave), so Newton's method
+  // started right of a root stays right of it and converges monotonically
+  // (each tangent lies above the function); from the left, its first step
+  // lands right of the root. Each candidate alone bounds the quantile from
+  // above, P[f* > y] <= Phi(z_i), so y_q <= min_i (mean_i + sd_i Phi^-1(q)),
+  // and y_q <= the quantile above it: the starts.
+  auto quantile = [&](double q, double z_q, double start) {  // y with P[f* <= y] = q; z_q = Phi^-1(q)
     const double target = std::log1p(-q);
-    for (int it = 0; it < 100 && b - a > 1e-12 * largest_sd; ++it) {
-      const double mid = 0.5 * (a + b);
-      (log_survival(mid) > target ? a : b) = mid;
+    double y = start;
+    for (size_t i = 0; i < m; ++i) y = std::min(y, mean[i] + sd[i] * z_q);
+    for (int it = 0; it < 100; ++it) {
+      double value = 0.0, slope = 0.0;
+      for (size_t i = 0; i < m; ++i) {
+        const NormalTail t = normal_tail((mean[i] - y) / sd[i]);
+        value += t.log_cdf;
+        slope -= t.hazard / sd[i];
+      }
+      const double step = (target - value) / slope;
+      if (!(std::abs(step) > 1e-14 * largest_sd)) break;  // converged (quadratically: the error is ~ step²)
+      y += step;
     }
-    return 0.5 * (a + b);
+    return y;
   };
-  const double y25 = quantile(0.25), y50 = quantile(0.5), y75 = quantile(0.75);
+  const double y75 = quantile(0.75, kQuartileZ, HUGE_VAL), y50 = quantile(0.5, 0.0, y75),
+               y25 = quantile(0.25, -kQuartileZ, y50);
   MinGumbel g;
   // Quartiles of the minimum-Gumbel: y_q = a + b log(-log(1 - q)).
   g.scale = std::max((y75 - y25) / (std::log(std::log(4.0)) - std::log(std::log(4.0 / 3.0))), 1e-12 * largest_sd);

@@ -3,11 +3,10 @@
 // independent, P[f* > y] = Π_j Φ((mu_j - y)/sd_j), and fit a minimum-Gumbel
 // P[f* > y] = exp(-exp((y - a)/b)) to its quartiles.
 //
-// The quartiles are found by bisection on a bracket that reaches several
-// standard deviations beyond the smallest mean on both sides: f* may well
-// lie above the smallest mean (with one dominant candidate N(m, s²), f* ~
-// N(m, s²) and P[f* > m] = 1/2), so neither the bracket nor the samples may
-// stop there.
+// The quartiles are found by Newton's method on log P[f* > y], started ten
+// standard deviations above the smallest mean: f* may well lie above the
+// smallest mean (with one dominant candidate N(m, s²), f* ~ N(m, s²) and
+// P[f* > m] = 1/2), so neither the search nor the samples may stop there.
 #pragma once
 
 #include <cstddef>

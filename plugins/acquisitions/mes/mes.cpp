@@ -23,6 +23,7 @@
 #include "max_value_information.hpp"
 #include "min_value_gumbel.hpp"
 #include "negligible_information.hpp"
+#include "predictive.hpp"
 #include "quadrature.hpp"
 
 #include <mfal/plugin.hpp>
@@ -54,17 +55,13 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
     const size_t d = model.dim();
     const std::vector<double> cand = top_level_candidates(model, num_candidates_, seed);
     const size_t m = cand.size() / d;
-    std::vector<double> mean(m), sd(m);
-    double scale = 0.0;
-    for (size_t i = 0; i < m; ++i) {
-      double v;
-      model.predict(&cand[i * d], model.top_level(), mean[i], v);
-      sd[i] = std::sqrt(std::max(v, 0.0));
-      scale = std::max(scale, sd[i]);
-    }
-    scale = std::max(scale, 1e-300);
+    top_.assign(m, model.top_level());
+    candidates_.compute(model, cand.data(), top_.data(), m);  // one batched call: matrix products
+    std::vector<double> &sd = candidates_.sd;
+    double scale = 1e-300;
+    for (double s : sd) scale = std::max(scale, s);
     for (double &s : sd) s = std::max(s, 1e-9 * scale);
-    samples_ = sample_min_values(fit_min_gumbel(mean, sd), num_samples_, seed);
+    samples_ = sample_min_values(fit_min_gumbel(candidates_.mean, sd), num_samples_, seed);
   }
 
   double evaluate(const double *x, uint32_t level, double * /*gradient*/) override {
@@ -135,6 +132,7 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
   bool cost_aware_ = true;
   mfal::sdk::ModelView model_;
   std::vector<double> samples_;
+  BatchPredictive candidates_;
   std::vector<uint32_t> top_;
   std::vector<double> mean_top_, var_top_, top_xs_, pair_;
 };
