@@ -5,7 +5,7 @@
 //   optimise  the core step next_point (its own prepare, then the
 //             multi-start search over both levels)
 // Targets (issue 18): entropy search ≤ 20 ms per iteration at n = 60, MES
-// ≤ 5 ms. Single-threaded code; run it alone on the machine.
+// and the falsification-aware acquisition (failure search) ≤ 5 ms. Single-threaded code; run it alone on the machine.
 // With MFAL_BASELINE_PLUGIN_DIR set to a folder holding another build's
 // acquisition plugins (e.g. the previous commit's build/plugins), optimise
 // also runs that build's plugin of the same id on the same seeds, in the
@@ -156,5 +156,6 @@ MFAL_BENCH_ACQ(mes, "mes")
 MFAL_BENCH_ACQ(ei, "ei")
 MFAL_BENCH_ACQ(lcb, "lcb")
 MFAL_BENCH_ACQ(random, "random")
+MFAL_BENCH_ACQ(failure_search, "failure-search")
 
 BENCHMARK_MAIN();
