@@ -23,6 +23,9 @@ pybind11_add_module(mfal_python MODULE NO_EXTRAS  # no LTO: its serial link cost
   src/bind_model.cpp)
 target_link_libraries(mfal_python PRIVATE mfal::core ${CMAKE_DL_LIBS})
 set_target_properties(mfal_python PROPERTIES OUTPUT_NAME _mfal LIBRARY_OUTPUT_DIRECTORY "${package_dir}")
+# mfal.run evaluates the Python bridges in mfal-worker processes, looked for
+# in the folder below.
+add_dependencies(mfal_python mfal-worker)
 
 # The module stands in for the mfal binary's folder to find the bundled
 # plugins and schemas: <build>/bin in the build tree, <prefix>/bin installed.

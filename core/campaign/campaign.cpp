@@ -196,12 +196,11 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     c.confirm_limit = doc.at("confirm_limit").get<size_t>();
   if (doc.contains("evaluation")) {
     const json &ev = doc.at("evaluation");
-    if (ev.value("isolation", std::string("process")) == "in-process") c.evaluation.isolation = Isolation::in_process;
-    c.evaluation.isolation_given = ev.contains("isolation");
+    if (ev.contains("isolation")) c.evaluation.isolation = *parse_isolation(ev.at("isolation").get<std::string>());  // schema: one of three
     if (ev.contains("timeout") && !ev.at("timeout").is_null()) {
       c.evaluation.timeout = ev.at("timeout").get<double>();
       if (c.evaluation.isolation == Isolation::in_process)
-        fail(file, "/evaluation/timeout", "a timeout needs worker processes (isolation \"process\"): an evaluation in this process cannot be stopped");
+        fail(file, "/evaluation/timeout", "a timeout needs worker processes (isolation \"process\" or \"exec\"): an evaluation in this process cannot be stopped");
     }
     if (ev.value("on_failure", std::string("skip")) == "counterexample")
       c.evaluation.on_failure = evaluation::OnFailure::counterexample;
@@ -291,7 +290,7 @@ json to_json(const Campaign &c) {
   j["methods"] = json::array();
   for (const auto &m : c.methods) j["methods"].push_back(to_json(m));
   j["seeds"] = c.seeds;
-  j["evaluation"] = {{"isolation", c.evaluation.isolation == Isolation::process ? "process" : "in-process"},
+  j["evaluation"] = {{"isolation", to_string(c.evaluation.isolation)},
                      {"timeout", c.evaluation.timeout ? json(*c.evaluation.timeout) : json()},
                      {"on_failure", c.evaluation.on_failure == evaluation::OnFailure::skip ? "skip" : "counterexample"}};
   j["output"] = c.output.string();

@@ -74,10 +74,8 @@ struct BudgetSpec {
 };
 
 // Where evaluations run and what a failed one means (campaign key "evaluation").
-enum class Isolation { process, in_process };
 struct EvaluationSpec {
   Isolation isolation = Isolation::process;  // worker processes: crashes and hangs cost one evaluation
-  bool isolation_given = false;              // written in the campaign (else a fork-unsafe plugin means in-process)
   std::optional<double> timeout;             // seconds per evaluation (worker processes only)
   evaluation::OnFailure on_failure = evaluation::OnFailure::skip;
 };

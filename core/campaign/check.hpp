@@ -4,9 +4,7 @@
 // configuration (formula, controller layout, level overrides), the levels'
 // parameters and fidelity order agree, the searched and fixed parameters
 // exist with non-empty boxes, and each method's acquisition and model can be
-// set up, and the isolation can be had (a plugin that is not fork-safe
-// rules out worker processes and timeouts). Errors are InputErrors naming
-// the campaign file and JSON pointer.
+// set up. Errors are InputErrors naming the campaign file and JSON pointer.
 #pragma once
 
 #include "campaign/campaign.hpp"

@@ -1,6 +1,6 @@
 // The closed sets a campaign names by string — the method's kind, a
 // request's phase, when confirmations run, how and when the model's
-// hyperparameters are fitted — as enums. The parser (and the
+// hyperparameters are fitted, where evaluations run — as enums. The parser (and the
 // journal reader) turn the strings into these once; the strings come back
 // only at output (journal, summary.json, report), through to_string.
 // Header-only pure data, like evaluation/failure.hpp.
@@ -37,6 +37,13 @@ enum class ConfirmWhen {
 enum class HyperparameterFit {
   map,                 // "map": maximum a posteriori under the weak priors of model/fit.hpp
   maximum_likelihood,  // "ml": plain maximum likelihood, no priors
+};
+
+// Campaign key "evaluation.isolation": where evaluations run.
+enum class Isolation {
+  process,     // "process": worker processes, forked from mfal (exec'ed for a plugin that is not fork-safe)
+  exec,        // "exec": worker processes started from the mfal-worker binary, for every plugin
+  in_process,  // "in-process": in the mfal process itself (no protection, no overhead)
 };
 
 // Campaign key "model.refit": when the hyperparameters are refit.
@@ -76,6 +83,15 @@ inline const char *to_string(HyperparameterFit f) {
   return f == HyperparameterFit::maximum_likelihood ? "ml" : "map";
 }
 
+inline const char *to_string(Isolation i) {
+  switch (i) {
+    case Isolation::process: return "process";
+    case Isolation::exec: return "exec";
+    case Isolation::in_process: return "in-process";
+  }
+  return "process";
+}
+
 inline const char *to_string(RefitPolicy r) { return r == RefitPolicy::when_moved ? "when-moved" : "always"; }
 
 // The one of `values` that to_string names `name`, or nothing.
@@ -100,6 +116,10 @@ inline std::optional<ConfirmWhen> parse_confirm_when(const std::string &name) {
 
 inline std::optional<HyperparameterFit> parse_hyperparameter_fit(const std::string &name) {
   return parse_kind(name, {HyperparameterFit::map, HyperparameterFit::maximum_likelihood});
+}
+
+inline std::optional<Isolation> parse_isolation(const std::string &name) {
+  return parse_kind(name, {Isolation::process, Isolation::exec, Isolation::in_process});
 }
 
 inline std::optional<RefitPolicy> parse_refit_policy(const std::string &name) {

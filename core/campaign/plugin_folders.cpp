@@ -16,14 +16,19 @@ plugin::Registry campaign_registry(const std::vector<Campaign> &campaigns) {
   return plugin::Registry(path);
 }
 
-nlohmann::json resolved_manifests(const Campaign &c, const plugin::Registry &registry) {
+nlohmann::json system_manifests(const Campaign &c, const plugin::Registry &registry) {
   nlohmann::json out = nlohmann::json::object();
   auto record = [&](const std::string &id) { out[id] = registry.find(id).path.string(); };
   for (const auto &level : c.levels) record(level.simulator);
   if (c.controller) record(c.controller->id);
   record(c.specification.id);
+  return out;
+}
+
+nlohmann::json resolved_manifests(const Campaign &c, const plugin::Registry &registry) {
+  nlohmann::json out = system_manifests(c, registry);
   for (const auto &m : c.methods)
-    if (m.kind != MethodKind::random) record(m.acquisition);
+    if (m.kind != MethodKind::random) out[m.acquisition] = registry.find(m.acquisition).path.string();
   return out;
 }
 

@@ -25,6 +25,9 @@ plugin::Registry campaign_registry(const std::vector<Campaign> &campaigns);
 // controller, specification, acquisitions). The ids must resolve (check
 // first).
 nlohmann::json resolved_manifests(const Campaign &campaign, const plugin::Registry &registry);
+// The same for the system under test alone (levels, controller,
+// specification): what a System is built from.
+nlohmann::json system_manifests(const Campaign &campaign, const plugin::Registry &registry);
 
 // A campaign's config override for plugin `id` with the relative values at
 // the manifest's "config_paths" keys resolved by campaign_path (a user

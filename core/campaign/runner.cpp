@@ -70,13 +70,13 @@ std::string failure_line(const std::string &label, uint64_t run_seed, const Eval
 }
 
 // The evaluator of a run without MPI, with `workers` evaluations at once
-// (at most q: more would idle): worker processes forked from `system` (the
-// default isolation), or with isolation "in-process" this process, on one
+// (at most q: more would idle): worker processes (the default isolation,
+// make_evaluator), or with isolation "in-process" this process, on one
 // thread (and System) per worker when there are several.
 std::unique_ptr<evaluation::Evaluator> local_evaluator(const Campaign &c, const plugin::Registry &registry,
                                                        System &system, int workers, int batch) {
   const size_t n = static_cast<size_t>(std::clamp(workers, 1, batch));
-  if (c.evaluation.isolation != Isolation::in_process || n == 1) return evaluation::make_evaluator(c.evaluation, system, n);
+  if (c.evaluation.isolation != Isolation::in_process || n == 1) return evaluation::make_evaluator(c, registry, system, n);
   std::vector<std::unique_ptr<System>> systems;
   std::lock_guard<std::mutex> lock(registry_mutex);
   while (systems.size() < n) systems.push_back(std::make_unique<System>(c, registry));

@@ -5,6 +5,8 @@ add_library(mfal_evaluation STATIC
   in_process.cpp
   thread_pool.cpp
   worker_protocol.cpp
+  serve_tasks.cpp
+  exec_worker.cpp
   worker_pool.cpp
   make_evaluator.cpp)
 target_link_libraries(mfal_evaluation PUBLIC mfal_campaign_system)

@@ -275,7 +275,7 @@ void serve(Session &session, const std::vector<campaign::Campaign> &campaigns, c
       if (!evaluator) {
         auto &system = systems[k];
         system = std::make_unique<campaign::System>(campaigns.at(k), registry);
-        evaluator = make_evaluator(campaigns.at(k).evaluation, *system, 1);
+        evaluator = make_evaluator(campaigns.at(k), registry, *system, 1);
       }
       const campaign::EvalResult result = evaluate(*evaluator, {r.index, r.x, r.level, r.seed});
       reply = campaign::to_json(campaign::Evaluation{r.index, r, result});

@@ -1,7 +1,8 @@
 #include "evaluation/worker_pool.hpp"
 
 #include "common/errors.hpp"
-#include "evaluation/in_process.hpp"
+#include "evaluation/exec_worker.hpp"
+#include "evaluation/serve_tasks.hpp"
 #include "evaluation/worker_protocol.hpp"
 
 #include <cerrno>
@@ -12,8 +13,10 @@
 #include <mutex>
 #include <thread>
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <spawn.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -30,41 +33,59 @@ using Clock = std::chrono::steady_clock;
 // close its socket, or the pool would not see it.
 std::mutex fork_mutex;
 
-// The worker: tasks in, outcomes out, until the pool closes the socket.
-[[noreturn]] void worker_main(campaign::System &system, int fd) {
-  try {
-    for (;;) {
-      const auto frame = protocol::receive_frame(fd);
-      if (!frame) ::_exit(0);
-      const auto task = protocol::decode_task(*frame);
-      if (!task) ::_exit(2);
-      const Outcome outcome{task->ticket, run_guarded(system, *task)};
-      if (!protocol::send_frame(fd, protocol::encode(outcome))) ::_exit(0);
-    }
-  } catch (...) {
-    ::_exit(3);
-  }
+// An exec'ed worker gets this long to load its plugins and build its System.
+constexpr auto setup_timeout = std::chrono::seconds(120);
+
+// posix_spawn (a vfork+exec: nothing of this process runs in the child, so
+// it is safe however many threads an interpreter has started here) of
+// `binary <parent pid>`, with `fd` on exec_worker_fd, stdout on stderr and
+// every other descriptor closed.
+pid_t spawn_worker(const std::filesystem::path &binary, int fd) {
+  // dup2 of a descriptor onto itself would keep its close-on-exec flag.
+  const int from = fd == exec_worker_fd ? ::fcntl(fd, F_DUPFD_CLOEXEC, exec_worker_fd + 1) : fd;
+  if (from < 0) throw RuntimeError(std::string("worker pool: fcntl failed: ") + std::strerror(errno));
+  posix_spawn_file_actions_t actions;
+  ::posix_spawn_file_actions_init(&actions);
+  ::posix_spawn_file_actions_adddup2(&actions, from, exec_worker_fd);
+  ::posix_spawn_file_actions_adddup2(&actions, 2, 1);  // stdout carries the command's results
+  ::posix_spawn_file_actions_addclosefrom_np(&actions, exec_worker_fd + 1);
+  std::string path = binary.string(), parent = std::to_string(::getpid());
+  char *argv[] = {path.data(), parent.data(), nullptr};
+  pid_t pid = -1;
+  const int rc = ::posix_spawn(&pid, path.c_str(), &actions, nullptr, argv, environ);
+  ::posix_spawn_file_actions_destroy(&actions);
+  if (from != fd) ::close(from);
+  if (rc != 0) throw RuntimeError("worker pool: cannot start " + path + ": " + std::strerror(rc));
+  return pid;
 }
 
-std::string describe_status(int status) {
+std::string describe_status(int status, const char *during = "the evaluation") {
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
     return "the worker process was killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) + ")";
   }
   if (WIFEXITED(status))
-    return "the worker process exited with status " + std::to_string(WEXITSTATUS(status)) + " in the middle of the evaluation";
+    return "the worker process exited with status " + std::to_string(WEXITSTATUS(status)) + " in the middle of " + during;
   return "the worker process ended (wait status " + std::to_string(status) + ")";
 }
 
 }  // namespace
 
-WorkerPool::WorkerPool(campaign::System &system, size_t workers, std::optional<double> timeout)
-    : system_(system), workers_(std::max<size_t>(1, workers)) {
+WorkerPool::WorkerPool(campaign::System &system, size_t workers, std::optional<double> timeout,
+                       std::optional<ExecWorker> exec)
+    : system_(system), exec_(std::move(exec)), workers_(std::max<size_t>(1, workers)) {
   if (timeout) {
     if (!(*timeout > 0.0) || !std::isfinite(*timeout)) throw InputError("evaluation timeout must be a positive number of seconds");
     timeout_ = std::chrono::duration<double>(*timeout);
   }
-  for (auto &w : workers_) start(w);
+  try {
+    for (auto &w : workers_)
+      if (const auto why = start(w)) throw RuntimeError(*why);
+  } catch (...) {
+    for (auto &w : workers_)  // no destructor runs for a pool that was never made
+      if (w.pid > 0) stop(w, true);
+    throw;
+  }
 }
 
 WorkerPool::~WorkerPool() {
@@ -78,31 +99,52 @@ size_t WorkerPool::in_flight() const {
   return n;
 }
 
-void WorkerPool::start(Worker &w) {
+std::optional<std::string> WorkerPool::start(Worker &w) {
   int fds[2];
-  std::lock_guard<std::mutex> lock(fork_mutex);
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
-    throw RuntimeError(std::string("worker pool: socketpair failed: ") + std::strerror(errno));
+  pid_t pid = -1;
+  {
+    std::lock_guard<std::mutex> lock(fork_mutex);
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
+      throw RuntimeError(std::string("worker pool: socketpair failed: ") + std::strerror(errno));
+    try {
+      pid = exec_ ? spawn_worker(exec_->binary, fds[1]) : fork_worker(fds);
+    } catch (...) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      throw;
+    }
+    ::close(fds[1]);
+  }
+  w.pid = pid;
+  w.fd = fds[0];
+  ++started_;
+  return exec_ ? set_up(w) : std::nullopt;
+}
+
+pid_t WorkerPool::fork_worker(const int fds[2]) {
   // Unwritten buffered output would otherwise be written twice, once by the worker.
   std::fflush(nullptr);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw RuntimeError(std::string("worker pool: fork failed: ") + std::strerror(errno));
-  }
+  if (pid < 0) throw RuntimeError(std::string("worker pool: fork failed: ") + std::strerror(errno));
   if (pid == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(0);
     ::close(fds[0]);
     ::dup2(2, 1);  // stdout carries the command's results: a plugin's prints go to stderr
-    worker_main(system_, fds[1]);
+    ::_exit(serve_tasks(system_, fds[1]));
   }
-  ::close(fds[1]);
-  w.pid = pid;
-  w.fd = fds[0];
-  ++started_;
+  return pid;
+}
+
+std::optional<std::string> WorkerPool::set_up(Worker &w) {
+  const bool sent = protocol::send_frame(w.fd, exec_->setup);
+  const auto reply = sent ? protocol::receive_frame(w.fd, Clock::now() + setup_timeout) : std::nullopt;
+  if (reply && reply->empty()) return std::nullopt;
+  // The worker's own message, or how it ended (a crash while loading a plugin).
+  const std::string why = reply ? *reply : describe_status(stop(w, false), "its setup");
+  if (w.pid > 0) stop(w, true);
+  return "the worker process " + exec_->binary.string() + " could not set up: " + why;
 }
 
 int WorkerPool::stop(Worker &w, bool kill_first) {
@@ -153,13 +195,20 @@ void WorkerPool::submit(Task task) {
       idle = &w;
       break;
     }
-  if (idle->pid < 0) start(*idle);
   idle->task = std::move(task);
+  // A worker that cannot set up costs this task (its time: from now).
   idle->started = Clock::now();
+  auto restart = [&] {
+    const auto why = start(*idle);
+    if (why) ready_.push_back(fail(*idle, FailureReason::crash, *why));
+    idle->started = Clock::now();  // the timeout counts from here: setting up is not the evaluation
+    return !why;
+  };
+  if (idle->pid < 0 && !restart()) return;
   if (!protocol::send_frame(idle->fd, protocol::encode(*idle->task))) {
     // The worker died between tasks (nothing of ours was running): a fresh one gets the task.
     stop(*idle, false);
-    start(*idle);
+    if (!restart()) return;
     if (!protocol::send_frame(idle->fd, protocol::encode(*idle->task))) {
       const int status = stop(*idle, true);
       ready_.push_back(fail(*idle, FailureReason::crash, "a fresh worker process could not take the task: " + describe_status(status)));

@@ -2,8 +2,7 @@
 // third-party plugin that crashes, aborts, calls exit() or hangs must cost
 // one evaluation, not the campaign.
 //
-// Each worker is a fork() of this process taken after `system` was built,
-// so its plugins are loaded and created once per worker (not per
+// Each worker's plugins are loaded and created once per worker (not per
 // evaluation), and a restarted worker starts from the same fresh instances.
 // A worker that dies or overruns the timeout is killed and reaped; its task
 // comes back as a failed outcome (crash / timeout, with the signal or exit
@@ -12,32 +11,48 @@
 // (run_guarded), so both evaluators give identical outcomes for a healthy
 // plugin.
 //
-// Caveats of fork without exec: a plugin that starts threads while being
-// created (an interpreter, a thread pool) has no threads in the workers.
-// Such a plugin says so in its manifest ("fork_safe": false, as the Python
-// bridges do); make_evaluator then never builds a pool for its system and
-// check_campaign refuses isolation "process" or a timeout for it. Workers get SIGKILL when the
-// thread that started them ends (PR_SET_PDEATHSIG), so keep a pool on one
-// thread; the pool kills its workers when destroyed.
+// Workers are forked (the default: cheapest, and the worker starts with the
+// plugins already loaded) or exec'ed (ExecWorker: the mfal-worker binary,
+// exec_worker.hpp), which inherit nothing of this process: the way for a
+// plugin that starts threads while being created (an interpreter, a thread
+// pool), which a fork would leave without them. Such a plugin says so in
+// its manifest ("fork_safe": false, as the Python bridges do) and
+// make_evaluator then exec's. An exec'ed worker builds its own System from
+// the setup frame, once per worker; one that cannot is an error at
+// construction and a crash outcome for its task after a restart.
+//
+// Workers get SIGKILL when the thread that started them ends
+// (PR_SET_PDEATHSIG), so keep a pool on one thread; the pool kills its
+// workers when destroyed.
 #pragma once
 
 #include "evaluation/evaluator.hpp"
 
 #include <chrono>
 #include <deque>
+#include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <sys/types.h>
 
 namespace mfal::evaluation {
 
+// How to start exec'ed workers.
+struct ExecWorker {
+  std::filesystem::path binary;  // exec_worker_binary()
+  std::string setup;             // encode_setup() of the system's campaign
+};
+
 class WorkerPool : public Evaluator {
  public:
   // workers: processes (the capacity, at least 1); timeout: seconds one
-  // evaluation may take (nothing: no limit). `system` must outlive the pool
-  // and is never evaluated on in this process.
-  WorkerPool(campaign::System &system, size_t workers, std::optional<double> timeout);
+  // evaluation may take (nothing: no limit); exec: start the workers from
+  // this binary instead of forking. `system` must outlive the pool and is
+  // never evaluated on in this process (exec'ed workers build their own).
+  WorkerPool(campaign::System &system, size_t workers, std::optional<double> timeout,
+             std::optional<ExecWorker> exec = std::nullopt);
   ~WorkerPool() override;
   WorkerPool(const WorkerPool &) = delete;
   WorkerPool &operator=(const WorkerPool &) = delete;
@@ -57,7 +72,12 @@ class WorkerPool : public Evaluator {
     std::optional<Task> task;
     std::chrono::steady_clock::time_point started;
   };
-  void start(Worker &w);
+  // Starts a worker; for an exec'ed one, also its setup: nothing when it is
+  // ready, else why it is not (the worker is then stopped). Throws
+  // RuntimeError when the machine cannot start a process.
+  std::optional<std::string> start(Worker &w);
+  pid_t fork_worker(const int fds[2]);
+  std::optional<std::string> set_up(Worker &w);
   // Kills (if asked) and reaps the worker; returns its wait status.
   int stop(Worker &w, bool kill_first);
   Outcome fail(Worker &w, FailureReason reason, const std::string &message);
@@ -65,6 +85,7 @@ class WorkerPool : public Evaluator {
 
   campaign::System &system_;
   std::optional<std::chrono::duration<double>> timeout_;
+  std::optional<ExecWorker> exec_;
   std::vector<Worker> workers_;
   std::deque<Outcome> ready_;  // outcomes known before wait_any (a worker that could not take its task)
   size_t started_ = 0;

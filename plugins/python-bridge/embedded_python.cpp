@@ -32,9 +32,9 @@ void require_interpreter_process() {
   if (::getpid() == interpreter_process.load()) return;
   throw sdk::Error(MFAL_ERR_STATE,
                    "this Python instance was created in another process (a forked evaluation worker): a fork does not "
-                   "carry a Python interpreter safely, so the Python bridges run in process; give the manifest "
-                   "\"fork_safe\": false (then mfal evaluates in process) or set the campaign's evaluation.isolation "
-                   "to \"in-process\"");
+                   "carry a Python interpreter safely; give the manifest \"fork_safe\": false (then mfal starts its "
+                   "workers from the mfal-worker binary instead of forking) or set the campaign's "
+                   "evaluation.isolation to \"exec\"");
 }
 
 void add_to_sys_path(const std::vector<std::string> &folders, const std::string &resource_dir) {

@@ -1,7 +1,9 @@
 // `mfal run` on a campaign whose simulator crashes, aborts, exits, throws
 // and returns NaN at some points: every seed runs to the end (exit 0), each
 // failure is in the journal with its reason and in the results, the message
-// names x, level and seed; on_failure "counterexample" counts them. And the
+// names x, level and seed; on_failure "counterexample" counts them. The
+// same for a simulator that is not fork-safe, in exec'ed workers, whose
+// healthy runs give the in-process journal and resume like any. And the
 // results folder's lock: a second run on a folder in use is refused (exit 2)
 // naming the holder.
 #include "faulty_system.hpp"
@@ -30,15 +32,17 @@ mfal::test::ProcessResult mfal_cli(const std::vector<std::string> &args) {
   return mfal::test::run_process(argv, {{"MFAL_PLUGIN_PATH", std::string(MFAL_EVALUATION_FIXTURE_DIR)}});
 }
 
-// A random search over fx-faulty with modes in [0, max_mode).
-std::string campaign_file(const fs::path &dir, double max_mode, const json &evaluation) {
+// A random search over `level` (fx-faulty or its unforkable twin) with
+// modes in [min_mode, max_mode).
+std::string campaign_file(const fs::path &dir, double max_mode, const json &evaluation,
+                          const std::string &level = "fx-faulty", double min_mode = 0.0, int seeds = 3) {
   json doc{{"name", "faulty"},
-           {"system", {{"levels", {"fx-faulty"}}, {"specification", {{"formula", "always (y > 0)"}}}}},
-           {"space", {{"params", {{"mode", {{"lower", 0}, {"upper", max_mode}}}, {"y", json::object()}}}}},
+           {"system", {{"levels", {level}}, {"specification", {{"formula", "always (y > 0)"}}}}},
+           {"space", {{"params", {{"mode", {{"lower", min_mode}, {"upper", max_mode}}}, {"y", json::object()}}}}},
            {"method", {{"name", "random"}}},
            {"initial", {{"points", {4}}}},
            {"budget", {{"iterations", 12}}},
-           {"seeds", 3},
+           {"seeds", seeds},
            {"evaluation", evaluation}};
   return mfal::test::write_file(dir, "faulty.json", doc.dump());
 }
@@ -143,6 +147,84 @@ TEST(CampaignWithFaults, TimeoutNeedsWorkerProcesses) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir / "out" / "campaign.json"));  // no partial output
   EXPECT_NE(r.err.find("/evaluation/timeout"), std::string::npos) << r.err;
+}
+
+TEST(ExecedWorkers, CrashAbortExitAndHangOfAnUnforkablePluginAreFailedEvaluations) {
+  const auto dir = mfal::test::scratch_dir("faulty-exec");
+  const auto out = dir / "out";
+  // Modes 3-6 only: segfault, abort, exit(7), hang; fx-faulty-unforkable is "fork_safe": false.
+  const auto r = mfal_cli({"run", campaign_file(dir, 7.0, {{"timeout", 0.5}}, "fx-faulty-unforkable", 3.0, 1), "--out",
+                           out.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = journal(out / "runs" / "random" / "seed-0" / "journal.jsonl");
+  std::map<int, int> per_mode;
+  for (const auto &j : lines) {
+    if (j.at("type") != "evaluation") continue;
+    ASSERT_EQ(j.at("status"), "failed") << j.dump();
+    const int mode = static_cast<int>(j.at("x").at(0).get<double>());
+    const std::string reason = j.at("failure").at("reason"), message = j.at("failure").at("message");
+    ++per_mode[mode];
+    const std::map<int, std::pair<std::string, std::string>> expected{
+        {segfault, {"crash", "signal 11"}},
+        {aborts, {"crash", "signal 6"}},
+        {exits, {"crash", "exited with status 7"}},
+        {hangs, {"timeout", "evaluation timeout of 0.5"}}};
+    ASSERT_EQ(expected.count(mode), 1u) << mode;
+    EXPECT_EQ(reason, expected.at(mode).first) << message;
+    EXPECT_NE(message.find(expected.at(mode).second), std::string::npos) << message;
+  }
+  int evaluations = 0;
+  for (const auto &[mode, n] : per_mode) evaluations += n;
+  EXPECT_EQ(evaluations, 16);  // the run went on to the end
+  EXPECT_GT(per_mode[segfault] * per_mode[exits] * per_mode[hangs], 0);
+}
+
+// Evaluation lines without their times (wall, fit, acquisition: the only fields that may differ).
+std::vector<json> evaluations(const fs::path &journal_file) {
+  std::vector<json> out;
+  for (auto j : journal(journal_file))
+    if (j.at("type") == "evaluation") {
+      for (const char *time : {"wall_time", "fit_time", "acq_time"}) j.erase(time);
+      out.push_back(j);
+    }
+  return out;
+}
+
+TEST(ExecedWorkers, HealthyRunGivesTheInProcessJournalAndResumes) {
+  const auto dir = mfal::test::scratch_dir("faulty-exec-same");
+  json doc{{"name", "same"},
+           {"system", {{"levels", {"fx-faulty-unforkable"}}, {"specification", {{"formula", "always (y > 0)"}}}}},
+           {"space", {{"params", {{"y", json::object()}}}, {"fixed", {{"mode", 0.5}}}}},
+           {"method", {{"name", "bo"}, {"acquisition", "ei"}}},
+           {"initial", {{"points", {4}}}},
+           {"budget", {{"iterations", 6}}},
+           {"seeds", {4}}};
+  const auto journal_of = [](const fs::path &out) { return out / "runs" / "bo" / "seed-4" / "journal.jsonl"; };
+  const std::string exec_file = mfal::test::write_file(dir, "exec.json", doc.dump());
+  doc["evaluation"] = {{"isolation", "in-process"}};
+  const std::string in_process_file = mfal::test::write_file(dir, "in-process.json", doc.dump());
+  const auto in = mfal_cli({"run", in_process_file, "--out", (dir / "in").string(), "--quiet"});
+  ASSERT_EQ(in.exit_code, 0) << in.err;
+  const auto r = mfal_cli({"run", exec_file, "--out", (dir / "exec").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto reference = evaluations(journal_of(dir / "in"));
+  ASSERT_EQ(reference.size(), 10u);
+  EXPECT_EQ(evaluations(journal_of(dir / "exec")), reference);
+
+  // Cut the exec'ed run's journal after its header and 5 evaluations (as a kill would), resume it.
+  std::vector<std::string> kept;
+  {
+    std::ifstream in(journal_of(dir / "exec"));
+    for (std::string line; std::getline(in, line) && kept.size() < 6;) kept.push_back(line);
+  }
+  {
+    std::ofstream cut(journal_of(dir / "exec"), std::ios::trunc);
+    for (const auto &line : kept) cut << line << "\n";
+  }
+  ASSERT_EQ(evaluations(journal_of(dir / "exec")).size(), 5u);
+  const auto resumed = mfal_cli({"run", exec_file, "--out", (dir / "exec").string(), "--resume", "--quiet"});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(evaluations(journal_of(dir / "exec")), reference);
 }
 
 TEST(ResultsFolderLock, SecondRunOnAFolderInUseIsRefusedNamingTheHolder) {

@@ -1,10 +1,13 @@
-// The worker-process evaluator: healthy evaluations give exactly what they
-// give in process; a segfault, abort, exit() or hang costs that evaluation
-// only (reason, signal or status, cost charged), the worker is restarted,
-// and outcomes come back in the order they finish.
+// The worker-process evaluator, with forked and with exec'ed workers (the
+// mfal-worker binary, which rebuilds the system from the setup frame):
+// healthy evaluations give exactly what they give in process; a segfault,
+// abort, exit() or hang costs that evaluation only (reason, signal or
+// status, cost charged), the worker is restarted, and outcomes come back in
+// the order they finish.
 #include "evaluation/worker_pool.hpp"
 
 #include "common/errors.hpp"
+#include "evaluation/exec_worker.hpp"
 #include "evaluation/in_process.hpp"
 #include "faulty_system.hpp"
 
@@ -15,12 +18,27 @@
 namespace mfal::evaluation::test {
 namespace {
 
-struct WorkerPoolTest : ::testing::Test {
-  campaign::System system{faulty_campaign(), faulty_registry()};
+enum class Start { fork, exec };
+
+// The pool under test, its workers started as the parameter says.
+struct Pools {
+  campaign::Campaign campaign = faulty_campaign();
+  campaign::System system{campaign, faulty_registry()};
+  WorkerPool pool(Start start, size_t workers, std::optional<double> timeout) {
+    std::optional<ExecWorker> exec;
+    if (start == Start::exec) exec = ExecWorker{MFAL_WORKER_BINARY, encode_setup(campaign, faulty_registry())};
+    return WorkerPool(system, workers, timeout, exec);
+  }
 };
 
-TEST_F(WorkerPoolTest, HealthyEvaluationsMatchInProcessBitForBit) {
-  WorkerPool pool(system, 1, std::nullopt);
+std::string start_name(Start s) { return s == Start::fork ? "fork" : "exec"; }
+
+struct WorkerPoolTest : ::testing::TestWithParam<Start>, Pools {
+  WorkerPool pool(size_t workers, std::optional<double> timeout) { return Pools::pool(GetParam(), workers, timeout); }
+};
+
+TEST_P(WorkerPoolTest, HealthyEvaluationsMatchInProcessBitForBit) {
+  WorkerPool pool = this->pool(1, std::nullopt);
   campaign::System local(faulty_campaign(), faulty_registry());
   InProcessEvaluator in(local);
   for (double y : {-0.75, 0.125, 0.9}) {
@@ -36,8 +54,8 @@ TEST_F(WorkerPoolTest, HealthyEvaluationsMatchInProcessBitForBit) {
   EXPECT_EQ(pool.started(), 1u);  // plugins loaded once, not per evaluation
 }
 
-TEST_F(WorkerPoolTest, PluginErrorsAreJudgedAsInProcess) {
-  WorkerPool pool(system, 1, std::nullopt);
+TEST_P(WorkerPoolTest, PluginErrorsAreJudgedAsInProcess) {
+  WorkerPool pool = this->pool(1, std::nullopt);
   const auto nan = evaluate(pool, faulty_task(nan_signal));
   ASSERT_FALSE(nan.ok());
   EXPECT_EQ(nan.failure->reason, FailureReason::non_finite);
@@ -53,14 +71,15 @@ struct Fatal {
   std::string words;  // in the failure message
 };
 
-class FatalFault : public WorkerPoolTest, public ::testing::WithParamInterface<Fatal> {};
+class FatalFault : public ::testing::TestWithParam<std::tuple<Start, Fatal>>, public Pools {};
 
 TEST_P(FatalFault, CostsOneEvaluationAndTheWorkerIsRestarted) {
-  WorkerPool pool(system, 1, std::nullopt);
-  const auto r = evaluate(pool, faulty_task(GetParam().mode));
+  const auto [start, fatal] = GetParam();
+  WorkerPool pool = this->pool(start, 1, std::nullopt);
+  const auto r = evaluate(pool, faulty_task(fatal.mode));
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.failure->reason, FailureReason::crash);
-  EXPECT_NE(r.failure->message.find(GetParam().words), std::string::npos) << r.failure->message;
+  EXPECT_NE(r.failure->message.find(fatal.words), std::string::npos) << r.failure->message;
   EXPECT_DOUBLE_EQ(r.cost, 1.0);
   EXPECT_TRUE(std::isnan(r.robustness));
   const auto next = evaluate(pool, faulty_task(behave));
@@ -70,12 +89,16 @@ TEST_P(FatalFault, CostsOneEvaluationAndTheWorkerIsRestarted) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Faults, FatalFault,
-                         ::testing::Values(Fatal{segfault, "signal 11"}, Fatal{aborts, "signal 6"},
-                                           Fatal{exits, "exited with status 7"}),
-                         [](const auto &info) { return std::to_string(info.param.mode); });
+                         ::testing::Combine(::testing::Values(Start::fork, Start::exec),
+                                            ::testing::Values(Fatal{segfault, "signal 11"}, Fatal{aborts, "signal 6"},
+                                                              Fatal{exits, "exited with status 7"})),
+                         [](const auto &info) {
+                           return start_name(std::get<0>(info.param)) + "_" +
+                                  std::to_string(std::get<1>(info.param).mode);
+                         });
 
-TEST_F(WorkerPoolTest, HangIsATimeoutAndTheWorkerIsReplaced) {
-  WorkerPool pool(system, 1, 0.3);
+TEST_P(WorkerPoolTest, HangIsATimeoutAndTheWorkerIsReplaced) {
+  WorkerPool pool = this->pool(1, 0.3);
   const auto r = evaluate(pool, faulty_task(hangs));
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.failure->reason, FailureReason::timeout);
@@ -86,8 +109,8 @@ TEST_F(WorkerPoolTest, HangIsATimeoutAndTheWorkerIsReplaced) {
   EXPECT_EQ(pool.started(), 2u);
 }
 
-TEST_F(WorkerPoolTest, OutcomesComeBackInTheOrderTheyFinish) {
-  WorkerPool pool(system, 2, 0.5);
+TEST_P(WorkerPoolTest, OutcomesComeBackInTheOrderTheyFinish) {
+  WorkerPool pool = this->pool(2, 0.5);
   EXPECT_EQ(pool.capacity(), 2u);
   pool.submit(faulty_task(hangs, 1));
   pool.submit(faulty_task(behave, 2));
@@ -103,13 +126,16 @@ TEST_F(WorkerPoolTest, OutcomesComeBackInTheOrderTheyFinish) {
   EXPECT_EQ(pool.in_flight(), 0u);
 }
 
-TEST_F(WorkerPoolTest, BadTaskIsRefusedBeforeAnythingStarts) {
-  WorkerPool pool(system, 1, std::nullopt);
+TEST_P(WorkerPoolTest, BadTaskIsRefusedBeforeAnythingStarts) {
+  WorkerPool pool = this->pool(1, std::nullopt);
   EXPECT_THROW(pool.submit({0, {0.5, 2.0}, 0, 1}), InputError);
   EXPECT_THROW(pool.submit({0, {0.5, 0.0}, 4, 1}), InputError);
   EXPECT_EQ(pool.in_flight(), 0u);
-  EXPECT_THROW(WorkerPool(system, 1, -1.0), InputError);
+  EXPECT_THROW(this->pool(1, -1.0), InputError);
 }
+
+INSTANTIATE_TEST_SUITE_P(Starts, WorkerPoolTest, ::testing::Values(Start::fork, Start::exec),
+                         [](const auto &info) { return start_name(info.param); });
 
 }  // namespace
 }  // namespace mfal::evaluation::test

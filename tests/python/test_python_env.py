@@ -3,7 +3,8 @@ the native cart-pole plugin step for step (from the mfal binary, whose
 plugin starts the interpreter, and inside this Python process, where the
 plugin uses the running one), and a Python exception in step fails that
 evaluation with the traceback while the interpreter, the instance and the
-campaign carry on."""
+campaign carry on; an env that segfaults, exits or hangs costs its evaluation
+only (exec'ed workers, ForkSafetyTest)."""
 
 import json
 import os
@@ -153,10 +154,12 @@ class PythonExceptionTest(ScratchTest):
 
 class ForkSafetyTest(ScratchTest):
     """The Python bridges never run in a forked worker: their manifests say
-    "fork_safe": false (mfal then evaluates in process and refuses an
-    explicit isolation "process"), and a manifest written without the key
-    fails each evaluation with a message instead of touching the interpreter
-    in the fork."""
+    "fork_safe": false, so mfal starts its workers from the mfal-worker
+    binary (fork+exec, a fresh interpreter per worker); isolation "process"
+    and timeouts work for them, and an env that segfaults, exits or hangs
+    costs its evaluation only. A manifest written without the key fails each
+    evaluation in a forked worker with a message instead of touching the
+    interpreter in the fork."""
 
     def campaign(self, level, evaluation=None):
         doc = {"name": "fork", "system": {"levels": [level], "controller": "policy-cartpole",
@@ -183,15 +186,56 @@ class ForkSafetyTest(ScratchTest):
         shutil.rmtree(self.path("out"))
         return evaluations
 
-    def test_marked_bridge_runs_in_process(self):
+    def test_marked_bridge_runs_in_execed_workers(self):
         evaluations = self.evaluations(self.campaign("python-cartpole"))
         self.assertEqual(len(evaluations), 3)
         self.assertTrue(all(e["status"] == "ok" for e in evaluations))
-        for evaluation in ({"isolation": "process"}, {"timeout": 10}):
+        in_process = self.evaluations(self.campaign("python-cartpole", {"isolation": "in-process"}))
+        strip = lambda es: [{k: v for k, v in e.items() if k != "wall_time"} for e in es]
+        self.assertEqual(strip(evaluations), strip(in_process))
+        for evaluation in ({"isolation": "process"}, {"timeout": 10}, {"isolation": "exec"}):
             p = mfal_cli("validate", self.campaign("python-cartpole", evaluation), check=False)
-            self.assertEqual(p.returncode, 2, p.stderr)
-            pointer = "/evaluation/isolation" if "isolation" in evaluation else "/evaluation/timeout"
-            self.assertIn(pointer + ": plugin 'python-cartpole' (", p.stderr)
+            self.assertEqual(p.returncode, 0, p.stderr)
+
+    def fault_manifest(self):
+        doc = {"id": "fault", "kind": "simulator", "plugin": "python-env",
+               "library": os.path.join(PLUGIN_DIR, "python-env", "libmfal_python-env.so"),
+               "abi": {"major": 1, "minor": 0}, "description": "test env that crashes, exits or hangs in step",
+               "fidelity": 0, "cost": 1, "fork_safe": False,
+               "config": {"env": "fault_env:FaultEnv", "python_path": [os.path.join(HERE, "envs")],
+                          "params": [{"name": "start", "lower": 0.0, "upper": 0.2, "set": "option"},
+                                     {"name": "mode", "lower": 0.0, "upper": 4.0}],
+                          "observations": ["position"], "action": {"discrete": 2},
+                          "signals": ["position", "reward"], "max_steps": 3}}
+        os.makedirs(self.path("plugins"), exist_ok=True)
+        self.write_json(os.path.join("plugins", "fault.plugin.json"), doc)
+        return env_with_plugins(self.path("plugins"))
+
+    def test_a_python_env_that_crashes_exits_or_hangs_costs_its_evaluation(self):
+        env = self.fault_manifest()
+        policy = {"policy": "flaky_env:push_right", "python_path": [os.path.join(HERE, "envs")]}
+        doc = {"name": "fault", "system": {"levels": ["fault"],
+                                           "controller": {"id": "python-policy", "config": policy},
+                                           "specification": {"formula": "always (position <= 0.5)"}},
+               "method": {"name": "random"}, "initial": {"points": [4]}, "budget": {"iterations": 12},
+               "seeds": [1], "evaluation": {"timeout": 1}}
+        mfal_cli("run", self.write_json("fault.json", doc), "--out", self.path("out"), "--quiet", env=env)
+        _, evaluations = read_journal(self.path("out", "runs", "random", "seed-1", "journal.jsonl"))
+        self.assertEqual(len(evaluations), 16)  # the run went on to the end
+        expected = {0: None, 1: ("crash", "signal 11"), 2: ("crash", "exited with status 3"),
+                    3: ("timeout", "evaluation timeout of 1")}
+        seen = set()
+        for e in evaluations:
+            start, mode = e["x"][0], int(e["x"][1])  # the manifest's order
+            seen.add(mode)
+            if expected[mode] is None:
+                self.assertEqual(e["status"], "ok", e)
+                self.assertAlmostEqual(e["robustness"], 0.5 - (start + 0.3), delta=1e-12)  # 3 pushes of 0.1
+            else:
+                self.assertEqual(e["status"], "failed", e)
+                self.assertEqual(e["failure"]["reason"], expected[mode][0])
+                self.assertIn(expected[mode][1], e["failure"]["message"])
+        self.assertEqual(seen, {0, 1, 2, 3})
 
     def test_unmarked_manifest_fails_in_a_forked_worker(self):
         env = self.unmarked_manifest()

@@ -1,0 +1,60 @@
+#include "evaluation/exec_worker.hpp"
+
+#include "campaign/plugin_folders.hpp"
+#include "common/errors.hpp"
+
+#include <unistd.h>
+
+namespace mfal::evaluation {
+
+namespace {
+
+using nlohmann::json;
+
+// What a worker's System is built from, as the host has it.
+json system_of(const campaign::Campaign &c) {
+  const json j = campaign::to_json(c);
+  return {{"system", j.at("system")}, {"space", j.at("space")}};
+}
+
+}  // namespace
+
+std::string encode_setup(const campaign::Campaign &c, const plugin::Registry &registry) {
+  json params = json::array();
+  for (const auto &p : c.params) params.push_back(p.name);
+  return json{{"campaign", c.source},
+              {"file", c.file.string()},
+              {"params", params},
+              {"manifests", campaign::system_manifests(c, registry)},
+              {"expect", system_of(c)}}
+      .dump();
+}
+
+WorkerSetup decode_setup(const std::string &payload) {
+  const json doc = json::parse(payload, nullptr, /*allow_exceptions=*/false);
+  if (!doc.is_object() || !doc.contains("campaign") || !doc.contains("file") || !doc.contains("params") ||
+      !doc.contains("manifests") || !doc.contains("expect") || !doc.at("file").is_string() ||
+      !doc.at("manifests").is_object())
+    throw InputError("worker setup: malformed setup frame");
+  WorkerSetup setup{campaign::parse_campaign(doc.at("campaign"), doc.at("file").get<std::string>()), {}};
+  campaign::order_params(setup.campaign, doc.at("params").get<std::vector<std::string>>());
+  if (system_of(setup.campaign) != doc.at("expect"))
+    throw InputError("worker setup: the campaign parses into another system than the one mfal evaluates (was it "
+                     "changed in memory after parsing?); an exec'ed worker can only rebuild a campaign from its "
+                     "document");
+  for (const auto &[id, path] : doc.at("manifests").items()) setup.registry.add_manifest(path.get<std::string>());
+  return setup;
+}
+
+std::filesystem::path exec_worker_binary(const std::filesystem::path &dir) {
+  const auto path = dir / exec_worker_name;
+  if (::access(path.c_str(), X_OK) != 0)
+    throw RuntimeError("cannot start an exec'ed worker process (isolation \"exec\", or a plugin whose manifest says \"fork_safe\": "
+                       "false): the worker binary " +
+                       path.string() + " is missing or not executable (it is built and installed next to mfal: "
+                       "build the target mfal-worker or reinstall; or set the campaign's evaluation.isolation to "
+                       "\"in-process\")");
+  return path;
+}
+
+}  // namespace mfal::evaluation

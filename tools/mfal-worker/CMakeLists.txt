@@ -1,0 +1,9 @@
+# The exec'ed evaluation worker (core/evaluation/exec_worker.hpp): mfal
+# starts it for plugins that cannot run in a fork. Built and installed next
+# to mfal, which looks for it in its own folder.
+add_executable(mfal-worker main.cpp)
+target_link_libraries(mfal-worker PRIVATE mfal_evaluation)
+set_target_properties(mfal-worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+install(TARGETS mfal-worker RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT mfal_runtime)
+# mfal starts it, so building mfal builds it.
+add_dependencies(mfal mfal-worker)
