@@ -90,6 +90,20 @@ TEST(MaxValueInformation, CdfLogCdfOverPdfIsStable) {
   }
 }
 
+// The batched R (two points per SSE2 register) is the scalar one bit for
+// bit, inside the table, past its edges and for pairs that straddle one.
+TEST(MaxValueInformation, BatchedCdfLogCdfOverPdfIsTheScalarOne) {
+  std::vector<double> t;
+  for (double v = -45.0; v <= 45.0; v += 0.173) t.push_back(v);
+  t.push_back(30.0);
+  t.push_back(-30.0);
+  std::vector<double> out(t.size());
+  for (size_t n : {t.size(), t.size() - 1}) {  // even and odd counts
+    acq::cdf_log_cdf_over_pdf(t.data(), n, out.data());
+    for (size_t i = 0; i < n; ++i) EXPECT_EQ(out[i], acq::cdf_log_cdf_over_pdf(t[i])) << "t " << t[i];
+  }
+}
+
 TEST(MaxValueInformation, Limits) {
   using mfal::plugins::acquisition::max_value_information;
   const acq::Quadrature rule = acq::gauss_hermite(12);

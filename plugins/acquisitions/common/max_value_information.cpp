@@ -2,6 +2,10 @@
 
 #include "gaussian.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 
@@ -71,6 +75,50 @@ double cdf_log_cdf_over_pdf(double t) {
   return x * b1 - b2 + c[0];
 }
 
+namespace {
+
+// R at two points of the table at once, in the two lanes of an SSE2
+// register: the same operations per lane as the scalar recurrence, so the
+// same bits, in half the instructions (Clenshaw's chain is serial per
+// point; two chains share each instruction). Without SSE2, one after the
+// other.
+void cdf_log_cdf_over_pdf_2(double t0, double t1, double &r0, double &r1) {
+#if defined(__SSE2__)
+  const bool both_in_table = std::abs(t0) <= kTableEdge && std::abs(t1) <= kTableEdge;
+#else
+  const bool both_in_table = false;
+#endif
+  if (!both_in_table) {
+    r0 = cdf_log_cdf_over_pdf(t0);
+    r1 = cdf_log_cdf_over_pdf(t1);
+    return;
+  }
+#if defined(__SSE2__)
+  const double s0 = t0 + kTableEdge, s1 = t1 + kTableEdge;
+  const int p0 = std::min(static_cast<int>(s0), kPieces - 1), p1 = std::min(static_cast<int>(s1), kPieces - 1);
+  const double *c0 = chebyshev_table().c[p0], *c1 = chebyshev_table().c[p1];
+  const __m128d x = _mm_set_pd(2.0 * (s1 - p1) - 1.0, 2.0 * (s0 - p0) - 1.0), two_x = _mm_mul_pd(_mm_set1_pd(2.0), x);
+  __m128d b1 = _mm_setzero_pd(), b2 = _mm_setzero_pd();
+  for (int j = kCoefficients - 1; j >= 1; --j) {
+    const __m128d b = _mm_add_pd(_mm_sub_pd(_mm_mul_pd(two_x, b1), b2), _mm_set_pd(c1[j], c0[j]));
+    b2 = b1;
+    b1 = b;
+  }
+  alignas(16) double out[2];
+  _mm_store_pd(out, _mm_add_pd(_mm_sub_pd(_mm_mul_pd(x, b1), b2), _mm_set_pd(c1[0], c0[0])));
+  r0 = out[0];
+  r1 = out[1];
+#endif
+}
+
+}  // namespace
+
+void cdf_log_cdf_over_pdf(const double *t, size_t n, double *out) {
+  size_t i = 0;
+  for (; i + 1 < n; i += 2) cdf_log_cdf_over_pdf_2(t[i], t[i + 1], out[i], out[i + 1]);
+  if (i < n) out[i] = cdf_log_cdf_over_pdf(t[i]);
+}
+
 double max_value_information(double gamma, double rho2, const Quadrature &rule) {
   if (rho2 < 1e-12) return 0.0;  // y independent of f_top(x): no information
   const auto [log_cdf, hazard] = normal_tail(gamma);
@@ -78,9 +126,15 @@ double max_value_information(double gamma, double rho2, const Quadrature &rule) 
   if (rho2 >= 1.0) return closed - log_cdf;
   const double rho = std::sqrt(rho2), kappa = std::sqrt(1.0 - rho2);
   const double r_gamma = cdf_log_cdf_over_pdf(gamma);  // log_cdf / hazard, finite where hazard underflows
-  double expectation = 0.0;
-  for (size_t j = 0; j < rule.nodes.size(); ++j)
-    expectation += rule.weights[j] * (cdf_log_cdf_over_pdf(gamma * kappa + rho * rule.nodes[j]) - r_gamma);
+  // R at the nodes a chunk at a time, then summed in the nodes' order.
+  constexpr size_t kChunk = 16;
+  double t[kChunk], r[kChunk], expectation = 0.0;
+  for (size_t first = 0; first < rule.nodes.size(); first += kChunk) {
+    const size_t count = std::min(kChunk, rule.nodes.size() - first);
+    for (size_t k = 0; k < count; ++k) t[k] = gamma * kappa + rho * rule.nodes[first + k];
+    cdf_log_cdf_over_pdf(t, count, r);
+    for (size_t k = 0; k < count; ++k) expectation += rule.weights[first + k] * (r[k] - r_gamma);
+  }
   return closed - rho2 / (1.0 + kappa) * log_cdf + kappa * hazard * expectation;
 }
 

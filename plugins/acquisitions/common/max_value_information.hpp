@@ -5,6 +5,8 @@
 
 #include "quadrature.hpp"
 
+#include <cstddef>
+
 namespace mfal::plugins::acquisition {
 
 // I = H[y] - H[y | f_top(x) >= f*] for y jointly Gaussian with f_top(x) with
@@ -30,5 +32,8 @@ double max_value_information(double gamma, double rho2, const Quadrature &rule);
 // R(t) = Phi(t) log Phi(t) / phi(t) for every t, within 2e-14 relative:
 // a Chebyshev table on [-30, 30], the Mills ratio's series beyond.
 double cdf_log_cdf_over_pdf(double t);
+// R at n points, out[i] = R(t[i]) bit for bit, two at a time in the lanes
+// of an SSE2 register where there is one.
+void cdf_log_cdf_over_pdf(const double *t, size_t n, double *out);
 
 }  // namespace mfal::plugins::acquisition
