@@ -1,7 +1,7 @@
 // The failure-search acquisition (plugins/acquisitions/failure-search): its
 // lookahead against Monte Carlo, its value on hand-made models (the sign of
 // rho at the threshold, confirmed neighbourhoods, a lower level that does
-// not tell the top level's sign), scale invariance, determinism, and the
+// not tell the top level's sign, the evidence gate), scale invariance, determinism, and the
 // confirmed set the host serves it (ABI 1.1).
 #include "fixture.hpp"
 #include "hand_made_model.hpp"
@@ -94,7 +94,8 @@ TEST(FailureSearchLookahead, LimitsOfThePerfectAndTheUselessProbe) {
 TEST(FailureSearch, LoadsWithItsFlagsAndRejectsBadConfig) {
   EXPECT_EQ(bundled().create_acquisition("failure-search").flags(), static_cast<uint32_t>(MFAL_ACQ_COST_AWARE));
   for (const auto &bad : {nlohmann::json{{"confirm_threshold", 0.2}}, nlohmann::json{{"penalty_radius", -1}},
-                          nlohmann::json{{"penalty_depth", 1.5}}, nlohmann::json{{"quadrature_intervals", 7}}, nlohmann::json{{"radius", 0.1}}})
+                          nlohmann::json{{"penalty_depth", 1.5}}, nlohmann::json{{"quadrature_intervals", 7}}, nlohmann::json{{"radius", 0.1}},
+                          nlohmann::json{{"evidence_radius", -0.1}}})
     EXPECT_THROW(bundled().create_acquisition("failure-search", bad), std::exception) << bad.dump();
 }
 
@@ -167,6 +168,35 @@ TEST(FailureSearch, LowerLevelThatDisagreesWithTheTopIsWorthLess) {
   EXPECT_GT(value(likely, 0.3, 1), value(likely, 0.3, 0));
 }
 
+// The opt-in evidence gate (evidence_radius s): a top-level run is worth
+// P_T / c_T times exp(-d^2 / 2 s^2) (1-D box [0, 1]), d the distance to the
+// nearest FAILING observation of any level; safe observations are no
+// evidence, and neither the lower level's value nor a one-level model (BO)
+// is gated. Off by default: the same values as without the key.
+TEST(FailureSearch, EvidenceGateValuesTopRunsNearObservedFailuresOnly) {
+  HandMadeModel m = two_levels(-0.5, 0.95);
+  m.observations = {{0.2, 0, -0.1}, {0.8, 0, 0.4}, {0.6, 1, 0.3}};
+  const nlohmann::json gate = {{"evidence_radius", 0.1}};
+  const double top = normal_cdf(0.5) / 5.0, low = value(m, 0.5, 0);
+  EXPECT_NEAR(value(m, 0.5, 1), top, 1e-15);  // off by default
+  EXPECT_EQ(value(m, 0.5, 1, {{"evidence_radius", 0.0}}), value(m, 0.5, 1));
+  EXPECT_NEAR(value(m, 0.2, 1, gate), top, 1e-15);  // at the failing cheap observation
+  for (double x : {0.25, 0.5, 0.8})  // 0.8 and 0.6 are safe observations: no evidence
+    EXPECT_NEAR(value(m, x, 1, gate), top * std::exp(-0.5 * (x - 0.2) * (x - 0.2) / 0.01), 1e-15) << x;
+  EXPECT_LT(value(m, 0.8, 1, gate), 1e-7 * top);
+  EXPECT_EQ(value(m, 0.5, 0, gate), low);  // the probe-then-confirm plan is not gated
+  EXPECT_GT(value(m, 0.8, 0, gate), value(m, 0.8, 1, gate));  // so far from failures the cheap level goes first
+  // A failing top-level observation is evidence too; before any failure there is none.
+  m.observations.push_back({0.7, 1, -0.2});
+  EXPECT_NEAR(value(m, 0.75, 1, gate), top * std::exp(-0.5 * 0.05 * 0.05 / 0.01), 1e-15);
+  m.observations = {{0.8, 0, 0.4}};
+  EXPECT_EQ(value(m, 0.8, 1, gate), 0.0);
+  // One level (BO): no gate.
+  HandMadeModel single = single_level({-0.5, 1.0});
+  single.observations = {{0.9, 0, 0.3}};
+  EXPECT_EQ(value(single, 0.1, 0, gate), value(single, 0.1, 0));
+}
+
 // The same on the AR1 GP: a lower level with eta = 0 (independent of the
 // top) is worth less than the top level; with eta = 1 and a small gap, more.
 TEST(FailureSearch, IndependentLowerLevelOfTheGpIsWorthLess) {
@@ -195,19 +225,24 @@ TEST(FailureSearch, InvariantUnderTheScaleOfRobustness) {
   m.costs = {1.0, 5.0};
   m.noise = {0.01, 0.0};
   m.confirmed = {0.95};
-  std::vector<double> reference;
-  for (double x : {0.05, 0.3, 0.6, 0.9})
-    for (uint32_t level : {0u, 1u}) reference.push_back(value(m, x, level));
-  for (double scale : {1e-6, 1e-3, 1e3, 1e6}) {
-    m.scale = scale;
-    size_t k = 0;
+  m.observations = {{0.4, 0, -0.3}, {0.7, 1, 0.2}};  // the evidence gate reads their signs
+  for (const nlohmann::json &config : {nlohmann::json{}, nlohmann::json{{"evidence_radius", 0.3}}}) {
+    m.scale = 1.0;
+    std::vector<double> reference;
     for (double x : {0.05, 0.3, 0.6, 0.9})
-      for (uint32_t level : {0u, 1u}) {
-        EXPECT_NEAR(value(m, x, level), reference[k], 1e-12 * reference[k]) << scale << " " << x << " " << level;
-        ++k;
-      }
+      for (uint32_t level : {0u, 1u}) reference.push_back(value(m, x, level, config));
+    for (double scale : {1e-6, 1e-3, 1e3, 1e6}) {
+      m.scale = scale;
+      size_t k = 0;
+      for (double x : {0.05, 0.3, 0.6, 0.9})
+        for (uint32_t level : {0u, 1u}) {
+          EXPECT_NEAR(value(m, x, level, config), reference[k], 1e-12 * reference[k])
+              << config.dump() << " " << scale << " " << x << " " << level;
+          ++k;
+        }
+    }
+    for (double r : reference) EXPECT_GT(r, 0.0);
   }
-  for (double r : reference) EXPECT_GT(r, 0.0);
 }
 
 TEST(FailureSearch, DeterministicAndIndependentOfTheSeed) {

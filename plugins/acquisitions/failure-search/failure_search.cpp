@@ -18,15 +18,26 @@
 // go to other failure modes. Why this and not mfEGRA's two stages: see
 // README.md. Deterministic (no random draw), invariant under y -> a y.
 //
+// Opt-in evidence gate (evidence_radius s > 0, with lower levels only): a
+// top-level run directly at x is worth phi P_T e(x) / c_T, e(x) = max_i
+// exp(-|x - x_i|^2 / 2 d s^2) over the FAILING observations x_i of any level
+// (box fractions, d dimensions: s is an RMS distance per dimension; e = 0
+// before any failure). Away from every observed failure the fit's P_T is an
+// extrapolation (cart-pole, 7-D, from 4 cheap points: means below the
+// smallest robustness observed, P ~ 1 at box corners that turn out safe at
+// +0.9); the probe-then-confirm plan is not gated, so there the cheap level
+// is asked first. Measured in README.md: it helps on cart-pole, costs on the
+// analytic benchmarks, hence off by default.
 // Config: confirm_threshold (0.5, in [0.5, 0.99]), penalty_radius (0.2),
 // penalty_depth w (1: nothing left at a confirmed point; below 1 a share of
 // the value stays, trading regions for counterexamples per cost),
-// quadrature_intervals (48, even).
+// quadrature_intervals (48, even), evidence_radius (0: no gate).
 #include "config.hpp"
 #include "lookahead.hpp"
 
 #include <mfal/plugin.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -36,11 +47,13 @@ class FailureSearch : public mfal::sdk::Acquisition {
  public:
   explicit FailureSearch(const mfal::sdk::CreateContext &ctx) {
     const mfal::plugins::acquisition::Config c(ctx.config_json(),
-                                              {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals"});
+                                              {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals",
+                                               "evidence_radius"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
     radius_ = c.number("penalty_radius", 0.2, 0.0, 10.0);
     depth_ = c.number("penalty_depth", 1.0, 0.0, 1.0);
+    evidence_radius_ = c.number("evidence_radius", 0.0, 0.0, 10.0);
     intervals_ = static_cast<int>(c.count("quadrature_intervals", 48, 2, 100000));
     if (intervals_ % 2) throw mfal::sdk::InvalidArgument("config: /quadrature_intervals must be even");
   }
@@ -52,8 +65,17 @@ class FailureSearch : public mfal::sdk::Acquisition {
     model.bounds(lower_, width_);
     for (size_t k = 0; k < width_.size(); ++k) width_[k] -= lower_[k];
     confirmed_.clear();
+    failures_.clear();
+    gated_ = model.num_levels() > 1 && evidence_radius_ > 0.0;
     std::vector<double> x;
     double y;
+    if (gated_) {
+      uint32_t level;
+      for (size_t i = 0; i < model.num_observations(); ++i) {
+        model.observation(i, x, level, y);
+        if (y < 0.0) failures_.push_back(x);
+      }
+    }
     if (model.has_confirmed()) {
       for (size_t i = 0; i < model.num_confirmed(); ++i) {
         model.confirmed(i, x, y);
@@ -75,7 +97,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     model_.predict(x, top_, mean, var);
     const double sd = std::sqrt(std::max(var, 0.0));
     const double top_cost = model_.cost(top_);
-    if (level == top_) return penalty * failure_probability(mean, sd) / top_cost;
+    if (level == top_) return penalty * evidence(x) * failure_probability(mean, sd) / top_cost;
 
     double cov, level_mean, level_var;
     model_.cross_covariance(x, top_, x, &level, 1, &cov);
@@ -90,23 +112,36 @@ class FailureSearch : public mfal::sdk::Acquisition {
   double neighbourhood_penalty(const double *x) const {
     if (!(radius_ > 0.0)) return 1.0;
     double penalty = 1.0;
-    for (const auto &c : confirmed_) {
-      double d2 = 0.0;
-      for (size_t k = 0; k < c.size(); ++k) {
-        const double u = (x[k] - c[k]) / (radius_ * width_[k]);
-        d2 += u * u;
-      }
-      penalty *= 1.0 - depth_ * std::exp(-0.5 * d2);
-    }
+    for (const auto &c : confirmed_) penalty *= 1.0 - depth_ * std::exp(-0.5 * box_distance2(x, c, radius_));
     return penalty;
   }
 
-  double threshold_ = 0.5, quantile_ = 0.0, radius_ = 0.2, depth_ = 1.0;
+  // e(x) of the evidence gate (1 when it is off).
+  double evidence(const double *x) const {
+    if (!gated_) return 1.0;
+    double nearest = INFINITY;
+    for (const auto &f : failures_) nearest = std::min(nearest, box_distance2(x, f, 1.0));
+    return std::exp(-nearest / (2.0 * static_cast<double>(width_.size()) * evidence_radius_ * evidence_radius_));
+  }
+
+  // |x - c|^2 in units of scale times each box width.
+  double box_distance2(const double *x, const std::vector<double> &c, double scale) const {
+    double d2 = 0.0;
+    for (size_t k = 0; k < c.size(); ++k) {
+      const double u = (x[k] - c[k]) / (scale * width_[k]);
+      d2 += u * u;
+    }
+    return d2;
+  }
+
+  double threshold_ = 0.5, quantile_ = 0.0, radius_ = 0.2, depth_ = 1.0, evidence_radius_ = 0.0;
+  bool gated_ = false;
   int intervals_ = 48;
   mfal::sdk::ModelView model_;
   uint32_t top_ = 0;
   std::vector<double> lower_, width_;
   std::vector<std::vector<double>> confirmed_;
+  std::vector<std::vector<double>> failures_;  // failing observations of any level, when gated
 };
 
 }  // namespace mfal::plugins::failure_search
