@@ -20,6 +20,8 @@ namespace {
 
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
+const nlohmann::json kUngated = {{"evidence_radius", 0.0}};
+
 double value(HandMadeModel &model, double x, uint32_t level, const nlohmann::json &config = {}) {
   AcquisitionInstance acq = bundled().create_acquisition("failure-search", config);
   acq.prepare(*model.api(), 1);
@@ -95,7 +97,7 @@ TEST(FailureSearch, LoadsWithItsFlagsAndRejectsBadConfig) {
   EXPECT_EQ(bundled().create_acquisition("failure-search").flags(), static_cast<uint32_t>(MFAL_ACQ_COST_AWARE));
   for (const auto &bad : {nlohmann::json{{"confirm_threshold", 0.2}}, nlohmann::json{{"penalty_radius", -1}},
                           nlohmann::json{{"penalty_depth", 1.5}}, nlohmann::json{{"quadrature_intervals", 7}}, nlohmann::json{{"radius", 0.1}},
-                          nlohmann::json{{"evidence_radius", -0.1}}})
+                          nlohmann::json{{"evidence_radius", -0.1}}, nlohmann::json{{"evidence_floor", 1.5}}})
     EXPECT_THROW(bundled().create_acquisition("failure-search", bad), std::exception) << bad.dump();
 }
 
@@ -154,47 +156,61 @@ TEST(FailureSearch, PartialPenaltyDepth) {
 
 // A lower level that tells the top level's sign is worth more than going to
 // the top directly (it costs 1, the top 5); one that does not (covariance
-// 0.1 of 1) is worth less than the top level.
+// 0.1 of 1) is worth less than the top level. (Without the evidence gate:
+// these models have no observations.)
 TEST(FailureSearch, LowerLevelThatDisagreesWithTheTopIsWorthLess) {
   HandMadeModel agrees = two_levels(0.5, 0.95), disagrees = two_levels(0.5, 0.1);
-  const double top = value(agrees, 0.3, 1);
+  const double top = value(agrees, 0.3, 1, kUngated);
   EXPECT_NEAR(top, normal_cdf(-0.5) / 5.0, 1e-15);
-  EXPECT_EQ(value(disagrees, 0.3, 1), top);
-  EXPECT_GT(value(agrees, 0.3, 0), 1.5 * top);
-  EXPECT_LT(value(disagrees, 0.3, 0), 1e-3 * top);
+  EXPECT_EQ(value(disagrees, 0.3, 1, kUngated), top);
+  EXPECT_GT(value(agrees, 0.3, 0, kUngated), 1.5 * top);
+  EXPECT_LT(value(disagrees, 0.3, 0, kUngated), 1e-3 * top);
   // A likely counterexample (P = 0.93) is worth confirming on the top level
   // directly rather than probing first, even through the agreeing level.
   HandMadeModel likely = two_levels(-1.5, 0.95);
-  EXPECT_GT(value(likely, 0.3, 1), value(likely, 0.3, 0));
+  EXPECT_GT(value(likely, 0.3, 1, kUngated), value(likely, 0.3, 0, kUngated));
 }
 
-// The opt-in evidence gate (evidence_radius s): a top-level run is worth
-// P_T / c_T times exp(-d^2 / 2 s^2) (1-D box [0, 1]), d the distance to the
-// nearest FAILING observation of any level; safe observations are no
-// evidence, and neither the lower level's value nor a one-level model (BO)
-// is gated. Off by default: the same values as without the key.
+// The evidence gate (evidence_radius s, evidence_floor 0): a top-level run
+// is worth P_T / c_T times exp(-d^2 / 2 s^2) (1-D box [0, 1]), d the
+// distance to the nearest FAILING observation of any level; a safe
+// observation is evidence only for the confirmation at its own point (the
+// probe-then-confirm plan's; within the distinct tolerance, 0.01 here) if
+// it is a lower level's; neither the lower level's value nor a one-level
+// model (BO) is gated. Defaults s = 1, floor 0.05; s = 0 turns it off.
 TEST(FailureSearch, EvidenceGateValuesTopRunsNearObservedFailuresOnly) {
   HandMadeModel m = two_levels(-0.5, 0.95);
   m.observations = {{0.2, 0, -0.1}, {0.8, 0, 0.4}, {0.6, 1, 0.3}};
-  const nlohmann::json gate = {{"evidence_radius", 0.1}};
+  const nlohmann::json gate = {{"evidence_radius", 0.1}, {"evidence_floor", 0.0}};
   const double top = normal_cdf(0.5) / 5.0, low = value(m, 0.5, 0);
-  EXPECT_NEAR(value(m, 0.5, 1), top, 1e-15);  // off by default
-  EXPECT_EQ(value(m, 0.5, 1, {{"evidence_radius", 0.0}}), value(m, 0.5, 1));
+  EXPECT_NEAR(value(m, 0.5, 1, kUngated), top, 1e-15);
+  EXPECT_NEAR(value(m, 0.5, 1), top * (0.05 + 0.95 * std::exp(-0.5 * 0.09)), 1e-15);  // the defaults
   EXPECT_NEAR(value(m, 0.2, 1, gate), top, 1e-15);  // at the failing cheap observation
-  for (double x : {0.25, 0.5, 0.8})  // 0.8 and 0.6 are safe observations: no evidence
+  for (double x : {0.25, 0.5, 0.6, 0.6095, 0.82})  // 0.6 (top) and 0.8 (cheap) are safe: no evidence here
     EXPECT_NEAR(value(m, x, 1, gate), top * std::exp(-0.5 * (x - 0.2) * (x - 0.2) / 0.01), 1e-15) << x;
-  EXPECT_LT(value(m, 0.8, 1, gate), 1e-7 * top);
+  EXPECT_LT(value(m, 0.82, 1, gate), 1e-7 * top);
+  for (double x : {0.8, 0.809, 0.791})  // the confirmation of the cheap probe at 0.8
+    EXPECT_NEAR(value(m, x, 1, gate), top, 1e-15) << x;
   EXPECT_EQ(value(m, 0.5, 0, gate), low);  // the probe-then-confirm plan is not gated
+  EXPECT_EQ(value(m, 0.5, 0, kUngated), low);
   EXPECT_GT(value(m, 0.8, 0, gate), value(m, 0.8, 1, gate));  // so far from failures the cheap level goes first
   // A failing top-level observation is evidence too; before any failure there is none.
   m.observations.push_back({0.7, 1, -0.2});
   EXPECT_NEAR(value(m, 0.75, 1, gate), top * std::exp(-0.5 * 0.05 * 0.05 / 0.01), 1e-15);
   m.observations = {{0.8, 0, 0.4}};
-  EXPECT_EQ(value(m, 0.8, 1, gate), 0.0);
+  EXPECT_EQ(value(m, 0.5, 1, gate), 0.0);
+  // evidence_floor f keeps a share of the value everywhere, so a campaign
+  // whose cheap level never fails still runs the top level: f + (1 - f) e.
+  const nlohmann::json floor = {{"evidence_radius", 0.1}, {"evidence_floor", 0.2}};
+  EXPECT_NEAR(value(m, 0.5, 1, floor), 0.2 * top, 1e-15);
+  m.observations = {{0.2, 0, -0.1}};
+  EXPECT_NEAR(value(m, 0.5, 1, floor), top * (0.2 + 0.8 * std::exp(-0.5 * 0.09 / 0.01)), 1e-15);
+  EXPECT_NEAR(value(m, 0.2, 1, floor), top, 1e-15);
   // One level (BO): no gate.
   HandMadeModel single = single_level({-0.5, 1.0});
   single.observations = {{0.9, 0, 0.3}};
-  EXPECT_EQ(value(single, 0.1, 0, gate), value(single, 0.1, 0));
+  EXPECT_EQ(value(single, 0.1, 0, gate), value(single, 0.1, 0, kUngated));
+  EXPECT_EQ(value(single, 0.1, 0), value(single, 0.1, 0, kUngated));
 }
 
 // The same on the AR1 GP: a lower level with eta = 0 (independent of the
@@ -206,7 +222,7 @@ TEST(FailureSearch, IndependentLowerLevelOfTheGpIsWorthLess) {
   independent.eta = 0.0;
   independent.gap_variance = 1.0;
   const FixedModel a(1, 2, data, coupled, {1.0, 5.0}, {0.0}, {1.0}), b(1, 2, data, independent, {1.0, 5.0}, {0.0}, {1.0});
-  AcquisitionInstance acq = bundled().create_acquisition("failure-search");
+  AcquisitionInstance acq = bundled().create_acquisition("failure-search", kUngated);  // no failure observed
   const double x = 0.7;
   acq.prepare(a.api(), 0);
   const double coupled_low = acq.evaluate(&x, 1, 0, nullptr), coupled_top = acq.evaluate(&x, 1, 1, nullptr);

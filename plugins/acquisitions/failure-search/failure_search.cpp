@@ -18,20 +18,23 @@
 // go to other failure modes. Why this and not mfEGRA's two stages: see
 // README.md. Deterministic (no random draw), invariant under y -> a y.
 //
-// Opt-in evidence gate (evidence_radius s > 0, with lower levels only): a
-// top-level run directly at x is worth phi P_T e(x) / c_T, e(x) = max_i
-// exp(-|x - x_i|^2 / 2 d s^2) over the FAILING observations x_i of any level
-// (box fractions, d dimensions: s is an RMS distance per dimension; e = 0
-// before any failure). Away from every observed failure the fit's P_T is an
-// extrapolation (cart-pole, 7-D, from 4 cheap points: means below the
-// smallest robustness observed, P ~ 1 at box corners that turn out safe at
-// +0.9); the probe-then-confirm plan is not gated, so there the cheap level
-// is asked first. Measured in README.md: it helps on cart-pole, costs on the
-// analytic benchmarks, hence off by default.
+// The evidence gate (with lower levels only): a top-level run directly at x
+// is worth phi P_T e(x) / c_T, e(x) = f + (1 - f) max_i exp(-|x - x_i|^2 /
+// 2 d s^2) over the FAILING observations x_i of any level (box fractions, d
+// dimensions: s = evidence_radius is an RMS distance per dimension; f =
+// evidence_floor). Before any observed failure, and far from every one, the
+// fit's P_T is an extrapolation (cart-pole, 7-D, from 4 cheap points: means
+// below the smallest robustness observed, P ~ 1 at box corners that run safe
+// at +0.9); the probe-then-confirm plan is not gated, so there the cheap
+// level is asked first, and the plan's confirmation (the top level within the
+// campaign's distinct tolerance of a lower-level observation) has e = 1. The
+// floor keeps the rest of the box reachable when no level ever fails.
+// Measured in README.md.
 // Config: confirm_threshold (0.5, in [0.5, 0.99]), penalty_radius (0.2),
 // penalty_depth w (1: nothing left at a confirmed point; below 1 a share of
 // the value stays, trading regions for counterexamples per cost),
-// quadrature_intervals (48, even), evidence_radius (0: no gate).
+// quadrature_intervals (48, even), evidence_radius (1; 0: no gate),
+// evidence_floor (0.05, in [0, 1]).
 #include "config.hpp"
 #include "lookahead.hpp"
 
@@ -48,12 +51,13 @@ class FailureSearch : public mfal::sdk::Acquisition {
   explicit FailureSearch(const mfal::sdk::CreateContext &ctx) {
     const mfal::plugins::acquisition::Config c(ctx.config_json(),
                                               {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals",
-                                               "evidence_radius"});
+                                               "evidence_radius", "evidence_floor"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
     radius_ = c.number("penalty_radius", 0.2, 0.0, 10.0);
     depth_ = c.number("penalty_depth", 1.0, 0.0, 1.0);
-    evidence_radius_ = c.number("evidence_radius", 0.0, 0.0, 10.0);
+    evidence_radius_ = c.number("evidence_radius", 1.0, 0.0, 10.0);
+    evidence_floor_ = c.number("evidence_floor", 0.05, 0.0, 1.0);
     intervals_ = static_cast<int>(c.count("quadrature_intervals", 48, 2, 100000));
     if (intervals_ % 2) throw mfal::sdk::InvalidArgument("config: /quadrature_intervals must be even");
   }
@@ -69,12 +73,15 @@ class FailureSearch : public mfal::sdk::Acquisition {
     gated_ = model.num_levels() > 1 && evidence_radius_ > 0.0;
     std::vector<double> x;
     double y;
+    probed_.clear();
     if (gated_) {
       uint32_t level;
       for (size_t i = 0; i < model.num_observations(); ++i) {
         model.observation(i, x, level, y);
         if (y < 0.0) failures_.push_back(x);
+        else if (level != top_) probed_.push_back(x);
       }
+      tolerance_ = model.distinct_tolerance();
     }
     if (model.has_confirmed()) {
       for (size_t i = 0; i < model.num_confirmed(); ++i) {
@@ -116,12 +123,22 @@ class FailureSearch : public mfal::sdk::Acquisition {
     return penalty;
   }
 
-  // e(x) of the evidence gate (1 when it is off).
+  // e(x) of the evidence gate (1 when it is off or with one level).
   double evidence(const double *x) const {
     if (!gated_) return 1.0;
+    for (const auto &p : probed_)  // the probe-then-confirm plan's confirmation
+      if (within_tolerance(x, p)) return 1.0;
     double nearest = INFINITY;
     for (const auto &f : failures_) nearest = std::min(nearest, box_distance2(x, f, 1.0));
-    return std::exp(-nearest / (2.0 * static_cast<double>(width_.size()) * evidence_radius_ * evidence_radius_));
+    const double e = std::exp(-nearest / (2.0 * static_cast<double>(width_.size()) * evidence_radius_ * evidence_radius_));
+    return evidence_floor_ + (1.0 - evidence_floor_) * e;
+  }
+
+  // |x_k - p_k| <= tolerance * width_k in every dimension.
+  bool within_tolerance(const double *x, const std::vector<double> &p) const {
+    for (size_t k = 0; k < p.size(); ++k)
+      if (std::abs(x[k] - p[k]) > tolerance_ * width_[k]) return false;
+    return true;
   }
 
   // |x - c|^2 in units of scale times each box width.
@@ -134,7 +151,9 @@ class FailureSearch : public mfal::sdk::Acquisition {
     return d2;
   }
 
-  double threshold_ = 0.5, quantile_ = 0.0, radius_ = 0.2, depth_ = 1.0, evidence_radius_ = 0.0;
+  double threshold_ = 0.5, quantile_ = 0.0, radius_ = 0.2, depth_ = 1.0, evidence_radius_ = 1.0,
+         evidence_floor_ = 0.05;
+  double tolerance_ = 0.0;  // the campaign's distinct tolerance (box fractions)
   bool gated_ = false;
   int intervals_ = 48;
   mfal::sdk::ModelView model_;
@@ -142,6 +161,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
   std::vector<double> lower_, width_;
   std::vector<std::vector<double>> confirmed_;
   std::vector<std::vector<double>> failures_;  // failing observations of any level, when gated
+  std::vector<std::vector<double>> probed_;    // the other lower-level observations, when gated
 };
 
 }  // namespace mfal::plugins::failure_search
