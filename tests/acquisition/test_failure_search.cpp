@@ -263,6 +263,7 @@ TEST(FailureSearch, InvariantUnderTheScaleOfRobustness) {
 
 TEST(FailureSearch, DeterministicAndIndependentOfTheSeed) {
   HandMadeModel m = two_levels(0.2, 0.8);
+  m.observations = {{0.3, 0, -0.1}, {0.8, 0, 0.5}};  // the evidence gate in play
   AcquisitionInstance a = bundled().create_acquisition("failure-search"),
                       b = bundled().create_acquisition("failure-search");
   a.prepare(*m.api(), 3);
