@@ -23,20 +23,29 @@ FrozenPmin::FrozenPmin(const PminResult &ep, const Eigen::VectorXd &mu, const Ei
     const int m = static_cast<int>(f.l.size());
     f.sqrt_p.resize(m);
     f.mp.resize(m);
-    Eigen::MatrixXd r = Eigen::MatrixXd::Zero(n_, m);  // R's live columns
     for (int i = 0; i < m; ++i) {
       const int j = f.l[i] < k ? f.l[i] : f.l[i] - 1;
       f.sqrt_p[i] = std::sqrt(s.precision[j]) / kSqrt2;
       f.mp[i] = s.precision_mean[j] / kSqrt2;
-      r(f.l[i], i) = f.sqrt_p[i];
-      r(k, i) = -f.sqrt_p[i];
     }
-    Eigen::MatrixXd g = r.transpose() * sigma * r;
+    // R's live column i is sqrt_p[i] (e_l - e_k), two entries: G and R'b
+    // element by element, O(m²) instead of two O(N m²) products.
+    Eigen::MatrixXd g(m, m);
+    for (int b = 0; b < m; ++b) {
+      const int lb = f.l[b];
+      for (int a = 0; a < m; ++a) {
+        const int la = f.l[a];
+        g(a, b) = f.sqrt_p[a] * f.sqrt_p[b] * ((sigma(la, lb) - sigma(la, k)) - (sigma(k, lb) - sigma(k, k)));
+      }
+    }
     g.diagonal().array() += 1.0;
     const Eigen::LLT<Eigen::MatrixXd> llt(g);
     f.w = Eigen::MatrixXd::Identity(m, m);
     llt.matrixL().solveInPlace(f.w);
-    f.r0 = f.w * (r.transpose() * (mu + sigma * site_h_vector(s, n_)));
+    const Eigen::VectorXd b = mu + sigma * site_h_vector(s, n_);
+    Eigen::VectorXd rb(m);
+    for (int i = 0; i < m; ++i) rb[i] = f.sqrt_p[i] * (b[f.l[i]] - b[k]);
+    f.r0 = f.w * rb;
   }
 }
 
