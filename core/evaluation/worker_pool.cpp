@@ -79,8 +79,10 @@ WorkerPool::WorkerPool(campaign::System &system, size_t workers, std::optional<d
     timeout_ = std::chrono::duration<double>(*timeout);
   }
   try {
+    // All at once: exec'ed workers set up (an interpreter starts) in parallel.
+    for (auto &w : workers_) launch(w);
     for (auto &w : workers_)
-      if (const auto why = start(w)) throw RuntimeError(*why);
+      if (const auto why = await_ready(w)) throw RuntimeError(*why);
   } catch (...) {
     for (auto &w : workers_)  // no destructor runs for a pool that was never made
       if (w.pid > 0) stop(w, true);
@@ -100,6 +102,11 @@ size_t WorkerPool::in_flight() const {
 }
 
 std::optional<std::string> WorkerPool::start(Worker &w) {
+  launch(w);
+  return await_ready(w);
+}
+
+void WorkerPool::launch(Worker &w) {
   int fds[2];
   pid_t pid = -1;
   {
@@ -118,7 +125,8 @@ std::optional<std::string> WorkerPool::start(Worker &w) {
   w.pid = pid;
   w.fd = fds[0];
   ++started_;
-  return exec_ ? set_up(w) : std::nullopt;
+  // A worker that died already is seen by await_ready.
+  if (exec_) protocol::send_frame(w.fd, exec_->setup);
 }
 
 pid_t WorkerPool::fork_worker(const int fds[2]) {
@@ -137,9 +145,9 @@ pid_t WorkerPool::fork_worker(const int fds[2]) {
   return pid;
 }
 
-std::optional<std::string> WorkerPool::set_up(Worker &w) {
-  const bool sent = protocol::send_frame(w.fd, exec_->setup);
-  const auto reply = sent ? protocol::receive_frame(w.fd, Clock::now() + setup_timeout) : std::nullopt;
+std::optional<std::string> WorkerPool::await_ready(Worker &w) {
+  if (!exec_) return std::nullopt;
+  const auto reply = protocol::receive_frame(w.fd, Clock::now() + setup_timeout);
   if (reply && reply->empty()) return std::nullopt;
   // The worker's own message, or how it ended (a crash while loading a plugin).
   const std::string why = reply ? *reply : describe_status(stop(w, false), "its setup");

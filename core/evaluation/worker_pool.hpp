@@ -72,12 +72,14 @@ class WorkerPool : public Evaluator {
     std::optional<Task> task;
     std::chrono::steady_clock::time_point started;
   };
-  // Starts a worker; for an exec'ed one, also its setup: nothing when it is
-  // ready, else why it is not (the worker is then stopped). Throws
+  // Starts a worker process and sends an exec'ed one its setup. Throws
   // RuntimeError when the machine cannot start a process.
-  std::optional<std::string> start(Worker &w);
+  void launch(Worker &w);
   pid_t fork_worker(const int fds[2]);
-  std::optional<std::string> set_up(Worker &w);
+  // Nothing when the launched worker is ready (a forked one always is),
+  // else why it is not (the worker is then stopped).
+  std::optional<std::string> await_ready(Worker &w);
+  std::optional<std::string> start(Worker &w);
   // Kills (if asked) and reaps the worker; returns its wait status.
   int stop(Worker &w, bool kill_first);
   Outcome fail(Worker &w, FailureReason reason, const std::string &message);
