@@ -1,8 +1,8 @@
 // The closed sets a campaign names by string — the method's kind, a
 // request's phase, when confirmations run, how and when the model's
-// hyperparameters are fitted, where evaluations run — as enums. The parser (and the
-// journal reader) turn the strings into these once; the strings come back
-// only at output (journal, summary.json, report), through to_string.
+// hyperparameters are fitted, where evaluations run — as enums. The parser
+// (and the journal reader) turn the strings into these once; the strings
+// come back only at output (journal, summary.json, report), via to_string.
 // Header-only pure data, like evaluation/failure.hpp.
 #pragma once
 
