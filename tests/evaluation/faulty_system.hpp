@@ -12,7 +12,7 @@
 namespace mfal::evaluation::test {
 
 // Fault modes of fx-faulty.
-enum Mode { behave = 0, nan_signal, throws, segfault, aborts, exits, hangs };
+enum Mode { behave = 0, nan_signal, throws, segfault, aborts, exits, hangs, count_descriptors };
 
 inline const plugin::Registry &faulty_registry() {
   static const plugin::Registry registry({MFAL_EVALUATION_FIXTURE_DIR, MFAL_PLUGIN_DIR});

@@ -17,6 +17,9 @@
 
 #include <filesystem>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 namespace mfal::evaluation::test {
 namespace {
 
@@ -91,6 +94,22 @@ TEST_F(ForkSafety, ExecIsolationExecsEveryPlugin) {
   EXPECT_EQ(hung.failure->reason, FailureReason::timeout);
   EXPECT_EQ(evaluate(*evaluator, faulty_task(behave)).robustness, 0.25);
   EXPECT_EQ(campaign::to_json(c).at("evaluation").at("isolation"), "exec");
+}
+
+TEST_F(ForkSafety, AnExecedWorkerInheritsNoDescriptorButItsSocket) {
+  // Open here without close-on-exec, as a results folder's lock might be.
+  const auto file = std::filesystem::temp_directory_path() / "mfal-17b-inherited-descriptor";
+  const int fd = ::open(file.c_str(), O_CREAT | O_WRONLY, 0600);
+  ASSERT_GE(fd, 0);
+  const auto c = with_levels({"fx-faulty"});
+  campaign::System system(c, faulty_registry());
+  Task t{0, {static_cast<double>(count_descriptors), 1.0}, 0, 1};  // robustness: min(y = 1, the count)
+  WorkerPool forked(system, 1, std::nullopt);
+  EXPECT_EQ(evaluate(forked, t).robustness, 1.0);  // a fork keeps them all: the test can fail
+  WorkerPool execed(system, 1, std::nullopt, ExecWorker{MFAL_WORKER_BINARY, encode_setup(c, faulty_registry())});
+  EXPECT_EQ(evaluate(execed, t).robustness, 0.0);
+  ::close(fd);
+  std::filesystem::remove(file);
 }
 
 TEST_F(ForkSafety, AMissingWorkerBinaryIsNamed) {

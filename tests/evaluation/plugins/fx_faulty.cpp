@@ -1,11 +1,14 @@
 // Fixture: a simulator that misbehaves on request. Parameter "mode" picks
 // what step() does (its integer part): 0 behave (signal = y), 1 a NaN
-// signal, 2 throw, 3 SIGSEGV, 4 abort(), 5 exit(7), 6 hang. A parameter,
-// not a config, so one campaign meets every fault.
+// signal, 2 throw, 3 SIGSEGV, 4 abort(), 5 exit(7), 6 hang, and exactly 7
+// (the box's edge, which sampling never hits) signal = the number of open
+// file descriptors above 3 (what a worker inherited). A parameter, not a
+// config, so one campaign meets every fault.
 #include <mfal/plugin.hpp>
 
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
@@ -38,6 +41,7 @@ class Faulty : public mfal::sdk::Simulator {
       case 4: std::abort();
       case 5: std::exit(7);
       case 6: for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+      case 7: y_ = static_cast<double>(descriptors_above_3()); break;
       default: break;
     }
     obs[0] = 0.0;
@@ -46,6 +50,14 @@ class Faulty : public mfal::sdk::Simulator {
   void signals(double *out) const override { out[0] = y_; }
 
  private:
+  // Entries of /proc/self/fd above 3, less the one the listing itself opens.
+  static int descriptors_above_3() {
+    int n = 0;
+    for (const auto &entry : std::filesystem::directory_iterator("/proc/self/fd"))
+      n += std::stoi(entry.path().filename().string()) > 3;
+    return n - 1;
+  }
+
   int mode_ = 0;
   double y_ = 0.0;
 };
