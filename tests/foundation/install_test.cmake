@@ -33,7 +33,7 @@ set(mfal "${PREFIX}/bin/mfal")
 if(STEP STREQUAL "install")
   file(REMOVE_RECURSE "${PREFIX}")
   run("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}")
-  foreach(f bin/mfal include/mfal/base.h include/mfal/plugin.hpp include/mfal/cpp/simulator.hpp
+  foreach(f bin/mfal bin/mfal-worker include/mfal/base.h include/mfal/plugin.hpp include/mfal/cpp/simulator.hpp
           include/mfal/c/plugin.h include/mfal/c/config.h share/mfal/tools/convert_policy.py
           share/mfal/schemas/plugin-manifest.schema.json share/mfal/schemas/campaign.schema.json)
     if(NOT EXISTS "${PREFIX}/${f}")
