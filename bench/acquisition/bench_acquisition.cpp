@@ -12,7 +12,9 @@
 // same run: "ratio" = baseline CPU time / this CPU time (> 1 is a speed-up)
 // and "same_proposals" = the share of seeds whose proposals are equal bit
 // for bit ("same_level": on the same level; "max_dx": the largest
-// coordinate difference, box width 1).
+// coordinate difference, box width 1; "max_dvalue": the largest relative
+// difference of the two proposals' acquisition values, which tells a
+// near-tied maximum reached by either from a real change).
 #include "acquisition/next_point.hpp"
 #include "acquisition/space_filling.hpp"
 #include "model/fit.hpp"
@@ -126,6 +128,7 @@ void optimise(benchmark::State &state, const char *id) {
   double t_new = 0.0, t_old = 0.0;
   int same = 0, same_level = 0;
   double max_dx = 0.0;  // largest coordinate difference of the proposals (box width 1)
+  double max_dv = 0.0;  // largest relative difference of the proposals' acquisition values
   for (int seed = 1; seed <= kSeeds; ++seed) {
     options.seed = static_cast<uint64_t>(seed);
     double t0 = thread_cpu_seconds();
@@ -137,9 +140,12 @@ void optimise(benchmark::State &state, const char *id) {
     same += p.level == q.level && std::memcmp(p.x.data(), q.x.data(), p.x.size() * sizeof(double)) == 0;
     same_level += p.level == q.level;
     for (size_t j = 0; j < p.x.size(); ++j) max_dx = std::max(max_dx, std::abs(p.x[j] - q.x[j]));
+    const double scale = std::max(std::abs(p.value), std::abs(q.value));
+    if (scale > 0.0) max_dv = std::max(max_dv, std::abs(p.value - q.value) / scale);
   }
   state.counters["same_level"] = static_cast<double>(same_level) / kSeeds;
   state.counters["max_dx"] = max_dx;
+  state.counters["max_dvalue"] = max_dv;
   state.counters["baseline_ms"] = 1e3 * t_old / kSeeds;
   state.counters["ratio"] = t_old / t_new;
   state.counters["same_proposals"] = static_cast<double>(same) / kSeeds;
