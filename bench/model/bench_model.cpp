@@ -1,8 +1,8 @@
 // Speed of the Gaussian-process core, 7-D inputs, two levels (two thirds of
 // the points on the low level, one third on the high level, not nested):
-//   Fit/n            refit with restarts (the default FitOptions); the
-//                    counters: evaluations, and those of the final polish
-//   FitUnpolished/n  the same without the polish (its baseline)
+//   Fit/n            refit with restarts (the default FitOptions)
+//   FitPolished/n    the same with the polish campaigns use (fit.hpp); the
+//                    counters: evaluations, and those of the polish
 //   Refit/n          one point more than a fitted model, refit with restarts
 //                    (the previous optimum plus screened random starts)
 //   FitWarm/n        refit from the previous optimum only
@@ -75,9 +75,9 @@ void fit_with(benchmark::State &state, const FitOptions &options) {
 
 void Fit(benchmark::State &state) { fit_with(state, FitOptions{}); }
 
-void FitUnpolished(benchmark::State &state) {
+void FitPolished(benchmark::State &state) {
   FitOptions options;
-  options.polish_evaluations = 0;
+  options.polish_evaluations = 200;
   fit_with(state, options);
 }
 
@@ -150,7 +150,7 @@ void Predict1000(benchmark::State &state) {
 
 #define MFAL_SIZES ->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)
 BENCHMARK(Fit) MFAL_SIZES;
-BENCHMARK(FitUnpolished) MFAL_SIZES;
+BENCHMARK(FitPolished) MFAL_SIZES;
 BENCHMARK(Refit) MFAL_SIZES;
 BENCHMARK(FitWarm) MFAL_SIZES;
 BENCHMARK(Likelihood) MFAL_SIZES;

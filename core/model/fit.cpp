@@ -144,13 +144,9 @@ FitResult fit_hyperparameters(MultiFidelityGp &gp, const Eigen::VectorXd &box_wi
   // stops depends on the data and not on the path the search took there.
   // At the loose tolerance alone, data 1 ulp apart (the same campaign at
   // another unit of the output) stopped up to 2e-3 apart in the
-  // hyperparameters, and every later proposal differed. Only under the
-  // priors: plain maximum likelihood's optimum can lie on a ridge flat to
-  // rounding (the noise at its floor, cond(K) near 1e6), and there a tight
-  // stop lands where the rounding of the data puts it: the Forrester ML fit
-  // at 1e-6 … 1e6 then drifted 1.8e-5 in a log lengthscale, against < 1e-5
-  // for the loose stop (tests/model/test_fit_edges.cpp).
-  if (best.size() > 0 && options.polish_evaluations > 0 && options.priors) {
+  // hyperparameters, and every later proposal differed. Off by default
+  // (fit.hpp says why).
+  if (best.size() > 0 && options.polish_evaluations > 0) {
     Eigen::VectorXd x = best;
     BoxLbfgsSettings polish;
     polish.relative_tolerance = options.polish_tolerance;

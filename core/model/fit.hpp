@@ -3,9 +3,9 @@
 // analytic gradient of likelihood.hpp, from the current hyperparameters (the
 // previous optimum) plus the best of a seeded random start set (screened by
 // the objective's value); each start runs up to a probe budget and only the
-// best continues (successive halving, off by default); the best is then
+// best continues (successive halving, off by default); the best may then be
 // polished to a tight relative tolerance, so that where the fit stops does
-// not depend on the path it took (polish_tolerance). Inside bounds, under weak
+// not depend on the path it took (polish_evaluations). Inside bounds, under weak
 // priors that keep 2–10-point data sets from collapsing:
 //   log ℓ_k   ~ N(log(width_k / 2), 1), below the mean only   ℓ_k ∈ [0.01, 100]·width_k
 //   log σ²    ~ N(0, 3²)                                      σ²  ∈ [1e-6, 1e3]
@@ -38,15 +38,23 @@ struct FitOptions {
   unsigned probe_evaluations = 150;
   unsigned max_evaluations = 150;   // for the best start, probe included
   double relative_tolerance = 1e-4;  // on the log posterior, for every start; tighter buys little prediction accuracy
-  // Then, under the priors (fit.cpp says why not without), the best start
-  // is polished to this relative tolerance (0 evaluations: no polish), so
-  // that the stopping point is the optimum's and not the search path's. At 1e-8 a rescaled campaign (tests/campaign/
-  // test_rescale.cpp) still drifted by 3e-4 of the box; at 1e-10 and 1e-12
-  // it agrees to 4e-7. The polish starts with fresh curvature memory, so it
-  // costs about 3 evaluations per hyperparameter: 43–113 on 7-D two-level
-  // data (bench Fit/n, Refit/n), +33–78 % on the fit.
+  // Then the best start may be polished to polish_tolerance (relative), so
+  // that the stopping point is the optimum's and not the search path's.
+  // Campaigns do (model_step.cpp): their later fits start from paths that
+  // split, and at the loose stop alone data 1 ulp apart (the same campaign
+  // at another unit of the output) ended up to 2e-3 apart in the
+  // hyperparameters. At 1e-8 a rescaled campaign still drifted by 3e-4 of
+  // the box (tests/campaign/test_rescale.cpp); at 1e-10 and 1e-12 it agrees
+  // to 4e-7. Off by default: where the optimum is flat to rounding (9
+  // single-level points in tests/python/test_model.py, the plain-ML
+  // Forrester fit in tests/model/test_fit_edges.cpp) the tight stop lands
+  // where the data's rounding puts it, and rescaled fits agree worse
+  // (6.5e-7 relative in the predictions, 1.8e-5 in a log lengthscale) than
+  // the loose stop's, whose paths coincide there. The polish starts with
+  // fresh curvature memory, about 3 evaluations per hyperparameter: 43–113
+  // on 7-D two-level data, +33–78 % on the fit (bench FitPolished/n).
   double polish_tolerance = 1e-12;
-  unsigned polish_evaluations = 200;
+  unsigned polish_evaluations = 0;
   double noise_floor = 1e-6;
   bool priors = true;
 };
