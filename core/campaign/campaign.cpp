@@ -141,8 +141,8 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
 
   if (doc.contains("model")) {
     const json &m = doc.at("model");
-    c.model.type = m.value("type", c.model.type);
-    c.model.kernel = m.value("kernel", c.model.kernel);
+    if (m.contains("type")) c.model.type = *parse_model_type(m.at("type").get<std::string>());  // schema: one of two
+    if (m.contains("kernel")) c.model.kernel = model::parse_kernel_type(m.at("kernel").get<std::string>());  // schema: one of two
     if (m.contains("refit")) c.model.refit = *parse_refit_policy(m.at("refit").get<std::string>());  // schema: one of two
     if (c.model.refit == RefitPolicy::when_moved) c.model.refit_every = 10;
     c.model.refit_every = m.value("refit_every", c.model.refit_every);
@@ -153,7 +153,8 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
 
   const json initial = doc.value("initial", json::object());
   c.initial.nested = initial.value("nested", c.initial.nested);
-  c.initial.design = initial.value("design", c.initial.design);
+  if (initial.contains("design"))
+    c.initial.design = *parse_initial_design(initial.at("design").get<std::string>());  // schema: one of two
   if (initial.contains("points")) {
     c.initial.points = initial.at("points").get<std::vector<int>>();
     if (c.initial.points.size() != c.levels.size())
@@ -259,12 +260,12 @@ json system_json(const Campaign &c) {
   json out{{"system", sys},
           {"space", {{"params", params}, {"fixed", c.fixed}}},
           {"model",
-           {{"type", c.model.type},
-            {"kernel", c.model.kernel},
+           {{"type", to_string(c.model.type)},
+            {"kernel", model::kernel_name(c.model.kernel)},
             {"refit_every", c.model.refit_every},
             {"restarts", c.model.restarts},
             {"fit", to_string(c.model.fit)}}},
-          {"initial", {{"points", c.initial.points}, {"nested", c.initial.nested}, {"design", c.initial.design}}},
+          {"initial", {{"points", c.initial.points}, {"nested", c.initial.nested}, {"design", to_string(c.initial.design)}}},
           {"budget", {{"iterations", c.budget.iterations}, {"cost", c.budget.cost ? json(*c.budget.cost) : json()}}},
           {"confirm", to_string(c.confirm)},
           {"distinct_tolerance", c.distinct_tolerance}};

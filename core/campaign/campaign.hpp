@@ -5,6 +5,7 @@
 
 #include "campaign/kinds.hpp"
 #include "evaluation/failure.hpp"
+#include "model/kernel_type.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -52,8 +53,8 @@ struct MethodSpec {
 };
 
 struct ModelSpec {
-  std::string type = "whole";  // "whole" | "per-predicate"
-  std::string kernel = "rbf";  // "rbf" | "matern52"
+  ModelType type = ModelType::whole;
+  model::KernelType kernel = model::KernelType::Rbf;
   RefitPolicy refit = RefitPolicy::always;
   int refit_every = 1;  // when_moved: 10 unless given
   double refit_gain = 0.5;  // when_moved: refit above this expected gain, in nats
@@ -64,7 +65,7 @@ struct ModelSpec {
 struct InitialSpec {
   std::vector<int> points;  // per level, lowest first (filled to num_levels)
   bool nested = true;
-  std::string design = "lhs";  // "lhs" | "uniform"
+  InitialDesign design = InitialDesign::lhs;
 };
 
 struct BudgetSpec {

@@ -65,7 +65,7 @@ std::vector<double> uniform_point(const EngineConfig &cfg, int iteration) {
 }  // namespace
 
 std::vector<std::pair<uint32_t, std::vector<double>>> initial_design(const EngineConfig &cfg) {
-  const bool lhs = cfg.initial.design == "lhs";
+  const bool lhs = cfg.initial.design == InitialDesign::lhs;
   const uint32_t top = cfg.top_level();
   std::vector<std::pair<uint32_t, std::vector<double>>> out;
   if (cfg.method != MethodKind::mfbo) {

@@ -1,6 +1,7 @@
 // The closed sets a campaign names by string — the method's kind, a
-// request's phase, when confirmations run, how and when the model's
-// hyperparameters are fitted — as enums. The parser (and the
+// request's phase, when confirmations run, what the model covers, how and
+// when its hyperparameters are fitted, the initial design, a
+// counterexample's status — as enums (the kernel is model::KernelType). The parser (and the
 // journal reader) turn the strings into these once; the strings come back
 // only at output (journal, summary.json, report), through to_string.
 // Header-only pure data, like evaluation/failure.hpp.
@@ -45,6 +46,27 @@ enum class RefitPolicy {
   when_moved,  // "when-moved": when the new data move the optimum (model/refit_gain.hpp), at the latest every refit_every
 };
 
+// Campaign key "model.type": what one GP models.
+enum class ModelType {
+  whole,          // "whole": the whole robustness
+  per_predicate,  // "per-predicate": each predicate, combined by the specification's min/max tree
+};
+
+// Campaign key "initial.design".
+enum class InitialDesign {
+  lhs,      // "lhs": a Latin hypercube per level
+  uniform,  // "uniform": independent uniform points
+};
+
+// A counterexample's status (counterexamples.json "status"; results.hpp).
+enum class CounterexampleStatus {
+  top_level,    // "top-level": found on the top level
+  confirmed,    // "confirmed": a lower-level one whose top-level confirmation is a counterexample
+  refuted,      // "refuted": ... whose top-level confirmation is not
+  duplicate,    // "duplicate": shares the confirmation of a counterexample within distinct_tolerance
+  unconfirmed,  // "unconfirmed": lower level, never run on the top level
+};
+
 inline const char *to_string(MethodKind k) {
   switch (k) {
     case MethodKind::mfbo: return "mfbo";
@@ -78,6 +100,21 @@ inline const char *to_string(HyperparameterFit f) {
 
 inline const char *to_string(RefitPolicy r) { return r == RefitPolicy::when_moved ? "when-moved" : "always"; }
 
+inline const char *to_string(ModelType t) { return t == ModelType::per_predicate ? "per-predicate" : "whole"; }
+
+inline const char *to_string(InitialDesign d) { return d == InitialDesign::uniform ? "uniform" : "lhs"; }
+
+inline const char *to_string(CounterexampleStatus s) {
+  switch (s) {
+    case CounterexampleStatus::top_level: return "top-level";
+    case CounterexampleStatus::confirmed: return "confirmed";
+    case CounterexampleStatus::refuted: return "refuted";
+    case CounterexampleStatus::duplicate: return "duplicate";
+    case CounterexampleStatus::unconfirmed: return "unconfirmed";
+  }
+  return "unconfirmed";
+}
+
 // The one of `values` that to_string names `name`, or nothing.
 template <class Kind, size_t N>
 std::optional<Kind> parse_kind(const std::string &name, const Kind (&values)[N]) {
@@ -104,6 +141,14 @@ inline std::optional<HyperparameterFit> parse_hyperparameter_fit(const std::stri
 
 inline std::optional<RefitPolicy> parse_refit_policy(const std::string &name) {
   return parse_kind(name, {RefitPolicy::always, RefitPolicy::when_moved});
+}
+
+inline std::optional<ModelType> parse_model_type(const std::string &name) {
+  return parse_kind(name, {ModelType::whole, ModelType::per_predicate});
+}
+
+inline std::optional<InitialDesign> parse_initial_design(const std::string &name) {
+  return parse_kind(name, {InitialDesign::lhs, InitialDesign::uniform});
 }
 
 }  // namespace mfal::campaign

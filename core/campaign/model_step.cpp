@@ -55,10 +55,10 @@ class BoProposer final : public Proposer {
              plugin::AcquisitionInstance acquisition, uint64_t seed)
       : multi_(m.kind == MethodKind::mfbo), top_(static_cast<uint32_t>(space.costs.size() - 1)), seed_(seed),
         lower_(space.lower), upper_(space.upper),
-        kernel_(c.model.kernel == "matern52" ? model::KernelType::Matern52 : model::KernelType::Rbf),
+        kernel_(c.model.kernel),
         refit_(c.model.refit), refit_every_(c.model.refit_every), restarts_(c.model.restarts),
         refit_gain_(c.model.refit_gain),
-        priors_(c.model.fit == HyperparameterFit::map), per_predicate_(c.model.type == "per-predicate"),
+        priors_(c.model.fit == HyperparameterFit::map), per_predicate_(c.model.type == ModelType::per_predicate),
         tree_(space.tree), num_predicates_(space.num_predicates), acquisition_(std::move(acquisition)),
         optimizer_(m.optimizer), fallback_kappa_(configured_kappa(m)), batch_(static_cast<size_t>(m.batch)) {
     distinct_rule_.lower = lower_;

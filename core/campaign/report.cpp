@@ -273,7 +273,7 @@ std::string counterexample_table(const std::vector<const ReportInput *> &inputs)
            << xml_escape(r.label) << "</td><td>" << r.seed << "</td>";
         for (double v : c.x) os << "<td>" << fixed_number(v, 4) << "</td>";
         os << "<td>" << c.level << "</td><td>" << fixed_number(c.robustness, 4) << "</td><td>"
-           << (c.top_robustness ? fixed_number(*c.top_robustness, 4) : "-") << "</td><td class=\"l\">" << c.status
+           << (c.top_robustness ? fixed_number(*c.top_robustness, 4) : "-") << "</td><td class=\"l\">" << to_string(c.status)
            << "</td><td class=\"l\"><code>mfal replay DIR --counterexample " << this_id << "</code></td></tr>\n";
       }
   }

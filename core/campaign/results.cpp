@@ -95,9 +95,10 @@ std::vector<Counterexample> counterexamples(const RunRecord &run, const Campaign
           if (c.index == *e.request.confirms) c.distinct_top = fresh;
         continue;
       }
-      out.push_back({e.index, top, e.request.x, e.result.robustness, "top-level", std::nullopt, e.result.robustness, fresh});
+      out.push_back({e.index, top, e.request.x, e.result.robustness, CounterexampleStatus::top_level, std::nullopt,
+                     e.result.robustness, fresh});
     } else if (negative && e.request.phase != Phase::confirm) {
-      out.push_back({e.index, e.request.level, e.request.x, e.result.robustness, "unconfirmed", std::nullopt,
+      out.push_back({e.index, e.request.level, e.request.x, e.result.robustness, CounterexampleStatus::unconfirmed, std::nullopt,
                      std::nullopt, false});
     }
   }
@@ -117,9 +118,10 @@ std::vector<Counterexample> counterexamples(const RunRecord &run, const Campaign
     if (!e) continue;
     c.confirmation = e->index;
     c.top_robustness = e->result.robustness;
-    c.status = is_counterexample(e->result, cfg.on_failure) ? "confirmed" : "refuted";
+    c.status =
+        is_counterexample(e->result, cfg.on_failure) ? CounterexampleStatus::confirmed : CounterexampleStatus::refuted;
     if (!own && e->request.phase == Phase::confirm) {
-      c.status = "duplicate";
+      c.status = CounterexampleStatus::duplicate;
       c.duplicate_of = *e->request.confirms;
     }
   }
@@ -327,11 +329,11 @@ static nlohmann::ordered_json counterexamples_json(const CampaignRecord &rec, co
       ordered params = ordered::object();
       for (size_t i = 0; i < c.x.size(); ++i) params[rec.system.param_names[i]] = c.x[i];
       const std::string how =
-          c.status == "top-level" ? "found on the top level"
-          : c.status == "unconfirmed"
+          c.status == CounterexampleStatus::top_level ? "found on the top level"
+          : c.status == CounterexampleStatus::unconfirmed
               ? (limit_reached(r, rec) ? "not run on the top level: confirm_limit " + std::to_string(*rec.campaign.confirm_limit) + " reached"
                                        : "not run on the top level")
-          : c.status == "duplicate"
+          : c.status == CounterexampleStatus::duplicate
               ? "skipped: within distinct_tolerance of counterexample at evaluation " + std::to_string(*c.duplicate_of) +
                     ", whose top-level evaluation " + std::to_string(*c.confirmation) + " gave robustness " + number(*c.top_robustness)
               : "top-level evaluation " + std::to_string(*c.confirmation) + " gave robustness " + number(*c.top_robustness);
@@ -343,7 +345,7 @@ static nlohmann::ordered_json counterexamples_json(const CampaignRecord &rec, co
                 {"simulator", rec.system.simulators.at(c.level)},
                 {"params", params},
                 {"robustness", c.robustness},
-                {"status", c.status},
+                {"status", to_string(c.status)},
                 {"how", how},
                 {"distinct_top_level", c.distinct_top},
                 {"replay", "mfal replay " + shell_quote(out.string()) + " --counterexample " + std::to_string(list.size())}};

@@ -56,21 +56,21 @@ struct CampaignRecord {
 std::filesystem::path run_dir(const std::filesystem::path &out, const std::string &label, uint64_t seed);
 std::string slug(const std::string &label);
 
-// The counterexamples of one run, in journal order, with their status:
-// "top-level" (found on the top level), "confirmed" / "refuted" (a
-// lower-level one after its top-level confirmation), "duplicate" (not
+// The counterexamples of one run, in journal order, with their status
+// (kinds.hpp): top_level (found on the top level), confirmed / refuted (a
+// lower-level one after its top-level confirmation), duplicate (not
 // confirmed itself: within distinct_tolerance of the counterexample
-// `duplicate_of`, whose confirmation it shares), "unconfirmed".
+// `duplicate_of`, whose confirmation it shares), unconfirmed.
 struct Counterexample {
   size_t index;  // evaluation index in the run's journal
   uint32_t level;
   std::vector<double> x;
   double robustness;
-  std::string status;
+  CounterexampleStatus status;
   std::optional<size_t> confirmation;  // index of the confirming evaluation
   std::optional<double> top_robustness;
   bool distinct_top = false;  // counted in "confirmed"
-  std::optional<size_t> duplicate_of;  // "duplicate": evaluation index of the confirmed one
+  std::optional<size_t> duplicate_of;  // duplicate: evaluation index of the confirmed one
 };
 std::vector<Counterexample> counterexamples(const RunRecord &run, const CampaignRecord &rec);
 

@@ -10,14 +10,6 @@ namespace {
 const double kSqrt5 = std::sqrt(5.0);
 }
 
-KernelType parse_kernel_type(const std::string &name) {
-  if (name == "rbf") return KernelType::Rbf;
-  if (name == "matern52") return KernelType::Matern52;
-  throw sdk::InvalidArgument("unknown kernel \"" + name + "\" (expected \"rbf\" or \"matern52\")");
-}
-
-const char *kernel_name(KernelType type) { return type == KernelType::Rbf ? "rbf" : "matern52"; }
-
 Kernel::Kernel(KernelType type, size_t dim)
     : type_(type), lengthscales_(Eigen::VectorXd::Ones(static_cast<Eigen::Index>(dim))),
       inv_ls2_(Eigen::VectorXd::Ones(static_cast<Eigen::Index>(dim))) {

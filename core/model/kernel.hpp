@@ -4,18 +4,14 @@
 // [log variance, log ℓ_1, ..., log ℓ_d].
 #pragma once
 
+#include "model/kernel_type.hpp"
+
 #include <Eigen/Core>
 
 #include <cstddef>
 #include <string>
 
 namespace mfal::model {
-
-enum class KernelType { Rbf, Matern52 };
-
-// "rbf" / "matern52"; throws sdk::InvalidArgument on anything else.
-KernelType parse_kernel_type(const std::string &name);
-const char *kernel_name(KernelType type);
 
 class Kernel {
  public:

@@ -147,7 +147,7 @@ class PyEngine {
 
   void start(const campaign::ProposerSpace &space, const std::optional<fs::path> &out, bool resume) {
     costs_ = space.costs;
-    num_predicates_ = campaign_.model.type == "per-predicate" ? space.num_predicates : 0;
+    num_predicates_ = campaign_.model.type == campaign::ModelType::per_predicate ? space.num_predicates : 0;
     std::unique_ptr<campaign::Proposer> proposer;
     if (method_->kind != campaign::MethodKind::random) proposer = campaign::make_proposer(campaign_, *method_, space, registry_, seed_);
     engine_ = std::make_unique<campaign::Engine>(

@@ -204,13 +204,13 @@ TEST(Engine, ResultsNameTheDuplicateAndWhatItDuplicates) {
     ASSERT_EQ(cx.size(), 4u);
     std::map<size_t, const Counterexample *> by_index;
     for (const auto &c : cx) by_index[c.index] = &c;
-    EXPECT_EQ(by_index.at(1)->status, "confirmed");
-    EXPECT_EQ(by_index.at(2)->status, "duplicate");
+    EXPECT_EQ(by_index.at(1)->status, CounterexampleStatus::confirmed);
+    EXPECT_EQ(by_index.at(2)->status, CounterexampleStatus::duplicate);
     ASSERT_TRUE(by_index.at(2)->duplicate_of.has_value());
     EXPECT_EQ(*by_index.at(2)->duplicate_of, 1u);
     EXPECT_EQ(by_index.at(2)->confirmation, by_index.at(1)->confirmation);
-    EXPECT_EQ(by_index.at(3)->status, "confirmed");
-    EXPECT_EQ(by_index.at(0)->status, limit ? "unconfirmed" : "confirmed");
+    EXPECT_EQ(by_index.at(3)->status, CounterexampleStatus::confirmed);
+    EXPECT_EQ(by_index.at(0)->status, limit ? CounterexampleStatus::unconfirmed : CounterexampleStatus::confirmed);
   }
 }
 

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 namespace mfal::campaign {
 namespace {
 
@@ -37,14 +39,14 @@ TEST(CampaignLoader, DefaultsAreFilledIn) {
   EXPECT_EQ(c.methods[0].kind, MethodKind::mfbo);
   EXPECT_EQ(c.methods[0].label, "MF-BO");
   EXPECT_EQ(c.methods[0].acquisition, "entropy-search");
-  EXPECT_EQ(c.model.type, "whole");
-  EXPECT_EQ(c.model.kernel, "rbf");
+  EXPECT_EQ(c.model.type, ModelType::whole);
+  EXPECT_EQ(c.model.kernel, model::KernelType::Rbf);
   EXPECT_EQ(c.model.refit_every, 1);
   EXPECT_EQ(c.model.fit, HyperparameterFit::map);
   EXPECT_EQ(to_json(c).at("model").at("fit"), "map");
   EXPECT_EQ(c.initial.points, (std::vector<int>{6, 3}));
   EXPECT_TRUE(c.initial.nested);
-  EXPECT_EQ(c.initial.design, "lhs");
+  EXPECT_EQ(c.initial.design, InitialDesign::lhs);
   EXPECT_EQ(c.budget.iterations, 30);
   EXPECT_FALSE(c.budget.cost.has_value());
   EXPECT_EQ(c.seeds, (std::vector<uint64_t>{0}));
@@ -92,6 +94,30 @@ TEST(CampaignLoader, MethodsAndConfirmModesRoundTripThroughTheirEnums) {
       EXPECT_EQ(to_json(c.methods[0]).at("name"), name);
       EXPECT_EQ(to_json(c).at("confirm"), when);
     }
+}
+
+// So do the model's type and kernel and the initial design, and every
+// counterexample status has its own string.
+TEST(CampaignLoader, ModelAndDesignRoundTripThroughTheirEnums) {
+  for (const bool other : {false, true}) {
+    json doc = minimal();
+    doc["model"] = {{"type", other ? "per-predicate" : "whole"}, {"kernel", other ? "matern52" : "rbf"}};
+    doc["initial"] = {{"design", other ? "uniform" : "lhs"}};
+    const Campaign c = parse_campaign(doc, "c.json");
+    EXPECT_EQ(c.model.type, other ? ModelType::per_predicate : ModelType::whole);
+    EXPECT_EQ(c.model.kernel, other ? model::KernelType::Matern52 : model::KernelType::Rbf);
+    EXPECT_EQ(c.initial.design, other ? InitialDesign::uniform : InitialDesign::lhs);
+    const json j = to_json(c);
+    EXPECT_EQ(j.at("model").at("type"), doc["model"]["type"]);
+    EXPECT_EQ(j.at("model").at("kernel"), doc["model"]["kernel"]);
+    EXPECT_EQ(j.at("initial").at("design"), doc["initial"]["design"]);
+  }
+  std::set<std::string> names;
+  for (CounterexampleStatus s : {CounterexampleStatus::top_level, CounterexampleStatus::confirmed,
+                                 CounterexampleStatus::refuted, CounterexampleStatus::duplicate,
+                                 CounterexampleStatus::unconfirmed})
+    names.insert(to_string(s));
+  EXPECT_EQ(names, (std::set<std::string>{"top-level", "confirmed", "refuted", "duplicate", "unconfirmed"}));
 }
 
 TEST(CampaignLoader, ThreeLevelDefaultDesignHalvesUpwards) {
