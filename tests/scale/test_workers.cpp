@@ -51,10 +51,13 @@ fs::path campaign(const fs::path &dir, const std::string &name, int q, double de
   return file;
 }
 
-// Recorded with the engine before batches (commit 615b94e, `mfal run
-// campaigns/test/forrester.json --out DIR`): BO with EI and random search.
-// (Its MF-BO runs used entropy search, whose values main has changed since,
-// so they are no reference any more.)
+// Recorded without workers (`mfal run campaigns/test/forrester.json --out
+// DIR`): random search with the engine before batches (commit 615b94e); BO
+// with EI again at issue 13's fit polish and relative local-search stop
+// (after 3fc6864), which moved EI's proposals by up to 4.3e-5 from the first
+// search step on (until then it matched 615b94e's record bit for bit). (The
+// MF-BO runs use entropy search, whose values have changed since 615b94e,
+// so they are no reference.)
 TEST(Workers, QOneGivesTheSequentialEnginesEvaluations) {
   const auto dir = test::scratch_dir("scale-q1");
   for (const char *workers : {"1", "3"}) {
@@ -65,7 +68,7 @@ TEST(Workers, QOneGivesTheSequentialEnginesEvaluations) {
     for (const std::string label : {"bo", "random"})
       for (int seed : {0, 1}) {
         const fs::path reference =
-            fs::path(MFAL_TESTDATA_DIR) / "scale" / "forrester-before-batches" / label / ("seed-" + std::to_string(seed) + ".jsonl");
+            fs::path(MFAL_TESTDATA_DIR) / "scale" / "forrester-sequential" / label / ("seed-" + std::to_string(seed) + ".jsonl");
         const auto expected = evaluations_of(reference);
         ASSERT_FALSE(expected.empty()) << reference;
         EXPECT_EQ(evaluations_of(journal_of(out, label, seed)), expected) << label << " seed " << seed;
