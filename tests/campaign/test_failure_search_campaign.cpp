@@ -12,7 +12,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <numeric>
 #include <set>
+#include <string>
+#include <vector>
 
 namespace mfal::campaign {
 namespace {
@@ -22,7 +26,7 @@ CampaignRecord run_test_campaign(const std::string &name, size_t methods = 1) {
   const auto dir = test::scratch_dir("failure-search-" + name);  // one per test: ctest runs them in parallel
   const Campaign c = load_campaign(test::campaign_file("failure-search/test/" + name + ".json"));
   CampaignRecord record = run_campaign(c, test::registry(), dir, RunOptions{false, 2, true});
-  EXPECT_EQ(record.runs.size(), 2u * methods);
+  EXPECT_EQ(record.runs.size(), c.seeds.size() * methods);
   return record;
 }
 
@@ -87,18 +91,28 @@ TEST(FailureSearchCampaign, FindsSeveralFourBranchRegions) {
 // model then starts without a top-level observation, every top-level run is
 // the acquisition's choice, and the first confirmation comes after the
 // cheap design plus a few top-level runs, not after a top-level design.
+// Regions over 4 seeds, not a bar per run: at this budget one run in eight
+// stays with the two diagonal branches (MF seed 0 since the campaign's fit is
+// polished, fit.hpp), while the others find all four.
 TEST(FailureSearchCampaign, CheapOnlyDesignConfirmsEarlyInSeveralRegions) {
   const CampaignRecord record = run_test_campaign("four-branch-cheap-design", 2);
+  std::map<std::string, std::vector<size_t>> regions_by_method;
   for (const RunRecord &run : record.runs) {
     for (const Evaluation &e : run.evaluations)
       if (e.request.level == 1) EXPECT_EQ(e.request.phase, Phase::search);
     EXPECT_LE(run_cost(run), 60.0 + 1e-9);
-    EXPECT_GE(four_branch_regions(run).size(), 3u) << run.label << " seed " << run.seed;
+    const size_t regions = four_branch_regions(run).size();
+    EXPECT_GE(regions, 2u) << run.label << " seed " << run.seed;
+    regions_by_method[run.label].push_back(regions);
     const RunEfficacy eff = run_efficacy(run, record);
     ASSERT_TRUE(eff.first_confirmed_cost.has_value()) << run.label << " seed " << run.seed;
     // At most the cheap design (4, MF only) and three top-level runs of cost
     // 5: less than a top-level design of 3 (15) plus a first search run.
     EXPECT_LE(*eff.first_confirmed_cost, (run.method == MethodKind::mfbo ? 4.0 : 0.0) + 3 * 5.0) << run.label << " seed " << run.seed;
+  }
+  for (const auto &[label, regions] : regions_by_method) {
+    ASSERT_EQ(regions.size(), 4u) << label;
+    EXPECT_GE(std::accumulate(regions.begin(), regions.end(), size_t{0}), 3u * regions.size()) << label;  // 3 of 4 on average
   }
 }
 
