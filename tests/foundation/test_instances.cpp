@@ -156,7 +156,9 @@ TEST_F(Instances, AcquisitionSeesTheModelThroughTheHostApi) {
   EXPECT_DOUBLE_EQ(acq.evaluate(x, 2, 1, g), -(1 + 0.25 - 0.75));
   EXPECT_DOUBLE_EQ(g[0], -1.0);
   EXPECT_DOUBLE_EQ(g[1], -3.0);
-  EXPECT_CONTAINS(error_of<PluginError>([&] { acq.evaluate(x, 3, 0, nullptr); }),
+  // A point of the wrong dimension (its third coordinate is read, so it must exist).
+  const double x3[3] = {0.5, -0.25, -1.0};
+  EXPECT_CONTAINS(error_of<PluginError>([&] { acq.evaluate(x3, 3, 0, nullptr); }),
                   "evaluate: invalid argument: expected dimension 2 (at model level 0, x = [0.5, -0.25, -1.0])");
 }
 
