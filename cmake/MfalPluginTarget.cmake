@@ -16,7 +16,11 @@ function(mfal_configure_plugin target)
     C_VISIBILITY_PRESET hidden
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
-  target_link_options(${target} PRIVATE "-Wl,--version-script=${exports_map}" "-Wl,-z,defs")
+  target_link_options(${target} PRIVATE "-Wl,--version-script=${exports_map}")
+  # The sanitizer tree leaves the sanitizers' symbols to the executable's runtime.
+  if(NOT MFAL_SANITIZE)
+    target_link_options(${target} PRIVATE "-Wl,-z,defs")
+  endif()
   set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS "${exports_map}")
   if(UNIX AND NOT APPLE)
     target_link_libraries(${target} PRIVATE m)

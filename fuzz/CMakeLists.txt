@@ -2,8 +2,8 @@
 # ctest with clang (see cmake/MfalFuzz.cmake), because libFuzzer and the
 # sanitizers need clang's runtime while the main build uses any compiler.
 # It compiles only the parsers and loaders the harnesses reach, instrumented
-# with libFuzzer coverage, AddressSanitizer and UndefinedBehaviorSanitizer,
-# and the unit tests of those parsers under the same sanitizers.
+# with libFuzzer coverage, AddressSanitizer and UndefinedBehaviorSanitizer
+# (every unit test under the same sanitizers is cmake/MfalSanitize.cmake's).
 cmake_minimum_required(VERSION 3.20)
 project(mfal_fuzz LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -12,7 +12,6 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 get_filename_component(src "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(GTest REQUIRED)
 
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_compile_options(${sanitize} -g -O1)
@@ -50,13 +49,3 @@ foreach(name campaign manifest stl policy trace)
   target_link_libraries(fuzz_${name} PRIVATE fuzz_parsers)
 endforeach()
 
-# The parser and config unit tests under ASan/UBSan (the same sources the
-# main build runs; fixtures come from the source tree).
-add_executable(asan_parser_tests
-  ${src}/tests/spec/parser_test.cpp
-  ${src}/tests/foundation/test_json_file.cpp
-  ${src}/tests/foundation/test_schema.cpp
-  ${src}/tests/reliability/test_parser_limits.cpp)
-target_link_libraries(asan_parser_tests PRIVATE fuzz_parsers GTest::gtest GTest::gtest_main)
-target_include_directories(asan_parser_tests PRIVATE ${src}/tests/foundation)
-target_compile_definitions(asan_parser_tests PRIVATE MFAL_SOURCE_DIR="${src}" MFAL_TESTDATA_DIR="${src}/tests/data")

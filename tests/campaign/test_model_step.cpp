@@ -80,9 +80,18 @@ TEST(ModelStep, TheConfiguredFitReachesTheModel) {
 
 // The fixture reads the previous table at every prepare and the last one in
 // destroy. Freed memory is overwritten (glibc's M_PERTURB), so a table
-// released too early is read as garbage or crashes the test.
+// released too early is read as garbage or crashes the test. Under
+// AddressSanitizer (sanitize.*) malloc is ASan's, which has no M_PERTURB but
+// reports the read of a freed table itself.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MFAL_TEST_UNDER_ASAN
+#endif
+#endif
 TEST(ModelStep, ModelTablesLiveUntilTheNextPrepareAndThroughDestroy) {
+#ifndef MFAL_TEST_UNDER_ASAN
   ASSERT_EQ(mallopt(M_PERTURB, 0xa5), 1);
+#endif
   const auto dir = test::scratch_dir("model-step-lifetimes");
   const auto record = dir / "record.txt";
   const Campaign c = flat_campaign({{"record", record.string()}});

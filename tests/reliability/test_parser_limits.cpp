@@ -2,7 +2,7 @@
 // limit, JSON nested past the limit, numbers beyond a double, counts that
 // cannot be honoured, bytes that are not UTF-8 — each is refused with a
 // message that says where. Built in the main tree and under ASan/UBSan
-// (fuzz/CMakeLists.txt).
+// (sanitize.test_reliability, cmake/MfalSanitize.cmake).
 #include "campaign/campaign.hpp"
 #include "common/errors.hpp"
 #include "config/json_file.hpp"

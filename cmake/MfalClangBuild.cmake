@@ -1,0 +1,26 @@
+# ctest's fuzz_build and sanitize_build (cmake -P script; mfal_add_clang_build
+# in MfalClang.cmake passes SOURCE, BINARY, CXX, CC, LAUNCHER and the
+# comma-separated ARGS, TARGETS, DIRS): configure SOURCE in BINARY with
+# clang, build TARGETS (all when empty), create DIRS.
+foreach(list ARGS TARGETS DIRS)
+  string(REPLACE "," ";" ${list} "${${list}}")
+endforeach()
+set(args -S ${SOURCE} -B ${BINARY} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_C_COMPILER=${CC} ${ARGS})
+if(LAUNCHER)
+  list(APPEND args -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER} -DCMAKE_C_COMPILER_LAUNCHER=${LAUNCHER})
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} ${args} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configuring ${BINARY} with ${CXX} failed")
+endif()
+set(build --build ${BINARY} -j2)
+if(TARGETS)
+  list(APPEND build --target ${TARGETS})
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} ${build} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "building ${BINARY} failed")
+endif()
+foreach(dir IN LISTS DIRS)
+  file(MAKE_DIRECTORY ${dir})
+endforeach()
