@@ -38,4 +38,9 @@ double robust_cholesky(const Eigen::MatrixXd &a, Eigen::MatrixXd &lower) {
   throw sdk::NumericalError("covariance matrix is not positive definite even with jitter " + std::to_string(jitter));
 }
 
+double gaussian_log_density(double quadratic_form, const Eigen::MatrixXd &lower) {
+  static const double log_2pi = std::log(2.0 * M_PI);
+  return -0.5 * quadratic_form - lower.diagonal().array().log().sum() - 0.5 * static_cast<double>(lower.rows()) * log_2pi;
+}
+
 }  // namespace mfal::model

@@ -11,4 +11,9 @@ namespace mfal::model {
 // when even the largest jitter fails or A holds a non-finite value.
 double robust_cholesky(const Eigen::MatrixXd &a, Eigen::MatrixXd &lower);
 
+// log N(y; 0, K) from the quadratic form yᵀK⁻¹y and K's lower Cholesky
+// factor: the one expression of the log marginal likelihood that the
+// likelihood's fit and the fitted GP share.
+double gaussian_log_density(double quadratic_form, const Eigen::MatrixXd &lower);
+
 }  // namespace mfal::model

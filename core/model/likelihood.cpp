@@ -10,10 +10,6 @@
 
 namespace mfal::model {
 
-namespace {
-const double kLog2Pi = std::log(2.0 * M_PI);
-}
-
 Ar1Likelihood::Ar1Likelihood(const RowMatrix &x, const std::vector<uint32_t> &levels, const Eigen::VectorXd &y,
                              KernelType kernel, uint32_t num_levels)
     : dim_(static_cast<size_t>(x.cols())), num_levels_(num_levels), kernel_(kernel), start_(num_levels),
@@ -94,7 +90,7 @@ double Ar1Likelihood::evaluate(const double *params, double *grad) {
   Eigen::VectorXd alpha = y_;
   chol_.triangularView<Eigen::Lower>().solveInPlace(alpha);
   chol_.triangularView<Eigen::Lower>().transpose().solveInPlace(alpha);
-  const double lml = -0.5 * y_.dot(alpha) - chol_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLog2Pi;
+  const double lml = gaussian_log_density(y_.dot(alpha), chol_);
   if (!grad) return lml;
 
   // W = ααᵀ - K⁻¹ (lower triangle) with K⁻¹ = L⁻ᵀ L⁻¹. Both steps skip the

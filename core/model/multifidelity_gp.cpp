@@ -13,8 +13,6 @@ namespace mfal::model {
 
 namespace {
 
-const double kLog2Pi = std::log(2.0 * M_PI);
-
 // Per-thread scratch for predict, so the hot path does not allocate once
 // warmed up (std::vector keeps its capacity; Eigen's resize would not).
 struct PredictScratch {
@@ -164,9 +162,7 @@ void MultiFidelityGp::cross_prior(const double *x, uint32_t level, double *out) 
 }
 
 double MultiFidelityGp::normalised_log_marginal_likelihood() const {
-  const Eigen::Index n = y_.size();
-  const Eigen::VectorXd yn = normalised_targets();
-  return -0.5 * yn.dot(alpha_) - chol_.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLog2Pi;
+  return gaussian_log_density(normalised_targets().dot(alpha_), chol_);
 }
 
 double MultiFidelityGp::log_marginal_likelihood() const {

@@ -30,8 +30,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <random>
 #include <vector>
 
 namespace mfal::plugins::mes {
