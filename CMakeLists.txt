@@ -13,6 +13,11 @@ endif()
 option(MFAL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MFAL_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(MFAL_SANITIZE "Instrument everything with ASan/UBSan (the sanitizer tree ctest builds, cmake/MfalSanitize.cmake)" OFF)
+# Off by default, so not in CI: clang 14's ASan does not lock its allocator
+# around fork(), and a worker forked while another thread allocates can hang
+# in its first allocation (seen once in two CI runs, in
+# sanitize.test_failure_search_campaign; backtrace in cmake/MfalSanitize.cmake).
+option(MFAL_SANITIZE_TESTS "Add the sanitize.* tests: every unit test under ASan/UBSan (needs clang)" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -52,7 +57,9 @@ if(MFAL_BUILD_TESTS)
   add_subdirectory(tests)
   if(NOT MFAL_SANITIZE)
     include(MfalFuzz)
-    include(MfalSanitize)
+    if(MFAL_SANITIZE_TESTS)
+      include(MfalSanitize)
+    endif()
   endif()
 endif()
 if(MFAL_BUILD_BENCH)

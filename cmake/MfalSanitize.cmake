@@ -7,6 +7,11 @@
 # then sanitize.<test> runs each one. Without clang none of these tests
 # exist, and configure says so. The Python tests are not unit test binaries
 # (the interpreter is not instrumented) and are left out.
+# Only with -DMFAL_SANITIZE_TESTS=ON (CMakeLists.txt says why it is off): a
+# forked evaluation worker hung in
+#   __sanitizer::SizeClassAllocator64<...>::GetFromAllocator <- asan_memalign
+#   <- operator new <- campaign::System::evaluate
+# because another thread of the test held that size class's lock at fork().
 include(MfalClang)
 mfal_clang_runtime(sanitize_ok asan)
 get_property(unit_tests GLOBAL PROPERTY MFAL_UNIT_TESTS)
