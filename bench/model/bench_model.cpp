@@ -77,7 +77,7 @@ void Fit(benchmark::State &state) { fit_with(state, FitOptions{}); }
 
 void FitPolished(benchmark::State &state) {
   FitOptions options;
-  options.polish_evaluations = 200;
+  options.polish_evaluations = FitOptions::kCampaignPolishEvaluations;  // as campaigns fit
   fit_with(state, options);
 }
 

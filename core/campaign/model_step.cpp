@@ -273,7 +273,7 @@ class BoProposer final : public Proposer {
     model::FitOptions fo;
     fo.optimised_starts = static_cast<unsigned>(restarts_);
     fo.priors = priors_;
-    fo.polish_evaluations = 200;  // the stop is the optimum's, not the path's (model/fit.hpp)
+    fo.polish_evaluations = model::FitOptions::kCampaignPolishEvaluations;  // the stop is the optimum's, not the path's
     fo.seed = derive_seed(seed_, Stream::Fit, static_cast<uint64_t>(at) * 1024 + comp);
     return fo;
   }

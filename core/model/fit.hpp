@@ -55,6 +55,9 @@ struct FitOptions {
   // on 7-D two-level data, +33–78 % on the fit (bench FitPolished/n).
   double polish_tolerance = 1e-12;
   unsigned polish_evaluations = 0;
+  // What campaigns set polish_evaluations to: enough for the 43-113 the
+  // polish needs on 7-D two-level data, with room to spare.
+  static constexpr unsigned kCampaignPolishEvaluations = 200;
   double noise_floor = 1e-6;
   bool priors = true;
 };
