@@ -50,7 +50,7 @@ TEST(Acquisitions, EachLoadsFromItsOwnLibrary) {
     const char *id;
     uint32_t flags;
   };
-  for (const Expect &e : {Expect{"entropy-search", MFAL_ACQ_COST_AWARE}, Expect{"mes", MFAL_ACQ_COST_AWARE},
+  for (const Expect &e : {Expect{"entropy-search", MFAL_ACQ_COST_AWARE}, Expect{"mes", MFAL_ACQ_HAS_GRADIENT | MFAL_ACQ_COST_AWARE},
                           Expect{"ei", MFAL_ACQ_HAS_GRADIENT | MFAL_ACQ_TOP_LEVEL_ONLY},
                           Expect{"lcb", MFAL_ACQ_HAS_GRADIENT | MFAL_ACQ_TOP_LEVEL_ONLY},
                           Expect{"random", MFAL_ACQ_TOP_LEVEL_ONLY}}) {
@@ -194,6 +194,51 @@ TEST(Mes, LowLevelInformationFollowsCorrelation) {
     // The top level itself still informs (0.009 nats here, with unbiased f* samples).
     EXPECT_GT(mes.evaluate(&x, 1, 1, nullptr), 1e-3);
   }
+}
+
+// MES's gradient (top level and a lower level) against central differences
+// of its value, through the .so, on a 2-D two-level model; the value asked
+// with a gradient is the value without to rounding (the lower level's comes
+// from predict and cross_covariance instead of one joint call).
+TEST(Mes, GradientMatchesCentralDifferences) {
+  std::vector<Observation> data;
+  std::mt19937_64 rng(9);
+  auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  for (int i = 0; i < 10; ++i) {
+    const double a = unit(), b = unit();
+    data.push_back({{a, b}, 0, 0.8 * (std::sin(5 * a) + b * b) + 0.1 * a});
+  }
+  for (int i = 0; i < 4; ++i) {
+    const double a = unit(), b = unit();
+    data.push_back({{a, b}, 1, std::sin(5 * a) + b * b});
+  }
+  Prior prior;
+  prior.lengthscale = 0.3;
+  prior.noise = 1e-4;
+  prior.eta = 0.9;
+  prior.gap_variance = 0.05;
+  const FixedModel model(2, 2, data, prior, {1.0, 5.0}, {0.0, 0.0}, {1.0, 1.0});
+  AcquisitionInstance mes = bundled().create_acquisition("mes");
+  ASSERT_TRUE(mes.has_gradient());
+  mes.prepare(model.api(), 3);
+  int nonzero = 0;
+  for (uint32_t level : {0u, 1u}) {
+    for (const std::vector<double> &x : {std::vector<double>{0.31, 0.72}, std::vector<double>{0.8, 0.15},
+                                         std::vector<double>{0.55, 0.5}, std::vector<double>{0.1, 0.9},
+                                         std::vector<double>{0.9, 0.1}, std::vector<double>{0.95, 0.3},
+                                         std::vector<double>{0.85, 0.45}}) {
+      double g[2];
+      const double v = mes.evaluate(x.data(), 2, level, g);
+      EXPECT_NEAR(v, mes.evaluate(x.data(), 2, level, nullptr), 1e-9 * std::abs(v)) << "level " << level;
+      nonzero += v > 0.0;
+      for (size_t j = 0; j < 2; ++j) {
+        const double fd = mfal::model::test::central_difference(
+            [&](const std::vector<double> &p) { return mes.evaluate(p.data(), 2, level, nullptr); }, x, j, 1e-6);
+        EXPECT_NEAR(g[j], fd, 1e-5 * std::max(std::abs(v), std::abs(fd))) << "level " << level << " axis " << j;
+      }
+    }
+  }
+  EXPECT_GE(nonzero, 10);  // most points carry information to differentiate (two are far from any minimum)
 }
 
 // EI against direct numerical integration of E[max(best - f, 0)], and the

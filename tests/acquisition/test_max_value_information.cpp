@@ -6,6 +6,7 @@
 // own piece, so rho² = 1 - 1e-7 is resolved too).
 #include "max_value_information.hpp"
 #include "min_value_gumbel.hpp"
+#include "negligible_information.hpp"
 #include "quadrature.hpp"
 
 #include <gtest/gtest.h>
@@ -119,6 +120,78 @@ TEST(MaxValueInformation, Limits) {
   EXPECT_LT(max_value_information(0.2, 0.3, rule), max_value_information(0.2, 0.6, rule));
   EXPECT_EQ(max_value_information(45.0, 0.5, rule), 0.0);
   EXPECT_TRUE(std::isfinite(max_value_information(-45.0, 0.5, rule)));
+}
+
+// The slopes the local search climbs by: R' against central differences of
+// R (in and beyond the table), dI/dgamma and dI/drho² against central
+// differences of I (across the information's range, rho² up to 1 - 1e-7),
+// and the value asked with slopes is the value asked without, bit for bit.
+TEST(MaxValueInformation, SlopesMatchCentralDifferences) {
+  using acq::cdf_log_cdf_over_pdf;
+  using acq::cdf_log_cdf_over_pdf_slope;
+  for (double t = -59.7; t < 60.0; t += 0.37) {
+    const double h = 1e-5 * std::max(1.0, std::abs(t));
+    const double fd = (cdf_log_cdf_over_pdf(t + h) - cdf_log_cdf_over_pdf(t - h)) / (2.0 * h);
+    EXPECT_NEAR(cdf_log_cdf_over_pdf_slope(t), fd, 1e-7 * std::max(1.0, std::abs(fd))) << "t " << t;
+  }
+  const acq::Quadrature rule = acq::gauss_hermite(12);
+  int checked = 0;
+  for (double gamma : {-6.0, -3.1, -1.0, 0.0, 0.4, 2.0, 4.5, 8.0}) {
+    for (double rho2 : {1e-6, 1e-3, 0.1, 0.5, 0.9, 0.999, 1.0 - 1e-7}) {
+      double dg = -1.0, dr = -1.0;
+      const double value = acq::max_value_information(gamma, rho2, rule, &dg, &dr);
+      EXPECT_EQ(value, acq::max_value_information(gamma, rho2, rule));
+      // Five-point stencil with a wide step: at rho² = 1e-6 the value (~1e-7)
+      // carries ~1e-15 of rounding, which a 1e-5 step would turn into 1e-10
+      // of the slope; here that floor is ~1e-12, the truncation ~h^4.
+      const double hg = 1e-3;
+      auto at = [&](double g) { return acq::max_value_information(g, rho2, rule); };
+      const double fd_g =
+          (8.0 * (at(gamma + hg) - at(gamma - hg)) - (at(gamma + 2 * hg) - at(gamma - 2 * hg))) / (12.0 * hg);
+      const double hr = 1e-3 * std::min(rho2, 1.0 - rho2);
+      const double fd_r = (acq::max_value_information(gamma, rho2 + hr, rule) -
+                           acq::max_value_information(gamma, rho2 - hr, rule)) / (2.0 * hr);
+      const double scale_g = std::max(std::abs(fd_g), std::abs(value)) + 1e-12;
+      const double scale_r = std::max(std::abs(fd_r), std::abs(value) / std::min(rho2, 1.0 - rho2)) + 1e-12;
+      EXPECT_NEAR(dg, fd_g, 1e-6 * scale_g + 1e-11) << "gamma " << gamma << " rho2 " << rho2;
+      EXPECT_NEAR(dr, fd_r, 1e-5 * scale_r) << "gamma " << gamma << " rho2 " << rho2;
+      checked += fd_g != 0.0 && fd_r != 0.0;
+    }
+  }
+  EXPECT_GT(checked, 40);  // the grid is not all zeros
+  double dg = 1.0, dr = 1.0;
+  EXPECT_EQ(acq::max_value_information(0.3, 0.0, rule, &dg, &dr), 0.0);
+  EXPECT_EQ(dg, 0.0);
+  EXPECT_EQ(dr, 0.0);
+  const double closed = acq::max_value_information(1.5, 1.0, rule, &dg, &dr);
+  const double fd = (acq::max_value_information(1.5 + 1e-5, 1.0, rule) - acq::max_value_information(1.5 - 1e-5, 1.0, rule)) / 2e-5;
+  EXPECT_NEAR(dg, fd, 1e-7 * std::abs(fd));
+  EXPECT_GT(closed, 0.0);
+  EXPECT_EQ(dr, 0.0);
+}
+
+// MES reports 0 without integrating once every gamma is past
+// kNegligibleInformationGamma: the bound I <= gamma h / 2 - log Phi(gamma)
+// holds for the computed information at every rho² (down to 1e-12) and
+// gamma (6 ... 60), and at 6 it is far below the negligible 1e-6 nats.
+TEST(MaxValueInformation, NegligiblePastTheGate) {
+  const acq::Quadrature rule = acq::gauss_hermite(12);
+  auto bound = [](double gamma) {
+    const double log_cdf = std::log1p(-cdf(-gamma));
+    return 0.5 * gamma * phi(gamma) / cdf(gamma) - log_cdf;
+  };
+  const double gate = acq::kNegligibleInformationGamma;
+  EXPECT_LT(bound(gate), 0.05 * acq::kNegligibleNats);
+  int positive = 0;
+  for (double gamma = gate; gamma <= 60.0; gamma += 0.173) {
+    EXPECT_LE(bound(gamma + 0.173), bound(gamma)) << "gamma " << gamma;  // decreasing
+    for (double rho2 : {1e-12, 1e-8, 1e-4, 0.01, 0.3, 0.7, 0.99, 1.0 - 1e-9, 1.0}) {
+      const double info = acq::max_value_information(gamma, rho2, rule);
+      EXPECT_LE(info, bound(gamma) * (1.0 + 1e-9) + 1e-300) << "gamma " << gamma << " rho2 " << rho2;
+      positive += info > 0.0;
+    }
+  }
+  EXPECT_GT(positive, 100);  // the bound is tested on values, not on zeros
 }
 
 // The Gumbel approximation of the minimum value against brute force: draws

@@ -30,6 +30,7 @@ long double cdf_log_cdf_over_pdf_long(long double t) {
 
 struct ChebyshevTable {
   double c[kPieces][kCoefficients];
+  double slope[kPieces][kCoefficients];  // the series of dR/dx on each piece (x in [-1, 1]; dt = dx / 2)
   ChebyshevTable() {
     const long double pi = 3.141592653589793238462643383279502884L;
     long double f[kCoefficients];
@@ -43,6 +44,12 @@ struct ChebyshevTable {
         for (int k = 0; k < kCoefficients; ++k) sum += f[k] * std::cos(pi * j * (k + 0.5L) / kCoefficients);
         c[p][j] = static_cast<double>((j == 0 ? 1.0L : 2.0L) * sum / kCoefficients);
       }
+      // The derivative's coefficients: d_{N-1} = 0, d_{j-1} = d_{j+1} + 2 j c_j,
+      // with d_0 halved (T_j' = j U_{j-1}, written back in T_k).
+      long double d[kCoefficients + 1] = {};
+      for (int j = kCoefficients - 1; j >= 1; --j) d[j - 1] = d[j + 1] + 2.0L * j * c[p][j];
+      d[0] *= 0.5L;
+      for (int j = 0; j < kCoefficients; ++j) slope[p][j] = static_cast<double>(d[j]);
     }
   }
 };
@@ -73,6 +80,23 @@ double cdf_log_cdf_over_pdf(double t) {
     b1 = b;
   }
   return x * b1 - b2 + c[0];
+}
+
+// dR/dt = 1 + log Phi(t) + t R(t) (from phi' = -t phi); inside the table the
+// derivative of the interpolant itself, so it is the slope of the R above.
+double cdf_log_cdf_over_pdf_slope(double t) {
+  if (t > kTableEdge || t < -kTableEdge) return 1.0 + normal_log_cdf(t) + t * cdf_log_cdf_over_pdf(t);
+  const double shifted = t + kTableEdge;
+  const int piece = std::min(static_cast<int>(shifted), kPieces - 1);
+  const double x = 2.0 * (shifted - piece) - 1.0;
+  const double *c = chebyshev_table().slope[piece];
+  double b1 = 0.0, b2 = 0.0;
+  for (int j = kCoefficients - 2; j >= 1; --j) {
+    const double b = 2.0 * x * b1 - b2 + c[j];
+    b2 = b1;
+    b1 = b;
+  }
+  return 2.0 * (x * b1 - b2 + c[0]);
 }
 
 namespace {
@@ -119,11 +143,17 @@ void cdf_log_cdf_over_pdf(const double *t, size_t n, double *out) {
   if (i < n) out[i] = cdf_log_cdf_over_pdf(t[i]);
 }
 
-double max_value_information(double gamma, double rho2, const Quadrature &rule) {
+double max_value_information(double gamma, double rho2, const Quadrature &rule, double *d_gamma, double *d_rho2) {
+  const bool slopes = d_gamma && d_rho2;
+  if (slopes) *d_gamma = *d_rho2 = 0.0;
   if (rho2 < 1e-12) return 0.0;  // y independent of f_top(x): no information
   const auto [log_cdf, hazard] = normal_tail(gamma);
   const double closed = 0.5 * rho2 * gamma * hazard;
-  if (rho2 >= 1.0) return closed - log_cdf;
+  const double d_hazard = -hazard * (gamma + hazard);  // h' = -h (gamma + h)
+  if (rho2 >= 1.0) {
+    if (slopes) *d_gamma = 0.5 * rho2 * (hazard + gamma * d_hazard) - hazard;  // rho2 held at 1: no rho2 slope
+    return closed - log_cdf;
+  }
   const double rho = std::sqrt(rho2), kappa = std::sqrt(1.0 - rho2);
   const double r_gamma = cdf_log_cdf_over_pdf(gamma);  // log_cdf / hazard, finite where hazard underflows
   // R at the nodes a chunk at a time, then summed in the nodes' order.
@@ -134,6 +164,23 @@ double max_value_information(double gamma, double rho2, const Quadrature &rule) 
     for (size_t k = 0; k < count; ++k) t[k] = gamma * kappa + rho * rule.nodes[first + k];
     cdf_log_cdf_over_pdf(t, count, r);
     for (size_t k = 0; k < count; ++k) expectation += rule.weights[first + k] * (r[k] - r_gamma);
+  }
+  if (slopes) {
+    // With t_k = gamma kappa + rho s_k, dt_k/dgamma = kappa and
+    // dt_k/drho2 = -gamma/(2 kappa) + s_k/(2 rho); E = sum w_k (R(t_k) - R(gamma)).
+    double a = 0.0, b = 0.0, w = 0.0;  // sum w R'(t), sum w R'(t) s, sum w
+    for (size_t k = 0; k < rule.nodes.size(); ++k) {
+      const double slope = rule.weights[k] * cdf_log_cdf_over_pdf_slope(gamma * kappa + rho * rule.nodes[k]);
+      a += slope;
+      b += slope * rule.nodes[k];
+      w += rule.weights[k];
+    }
+    const double de_gamma = kappa * a - w * cdf_log_cdf_over_pdf_slope(gamma);
+    const double de_rho2 = -gamma / (2.0 * kappa) * a + b / (2.0 * rho);
+    const double shrink = (1.0 + kappa + rho2 / (2.0 * kappa)) / ((1.0 + kappa) * (1.0 + kappa));  // d/drho2 rho2/(1+kappa)
+    *d_gamma = 0.5 * rho2 * (hazard + gamma * d_hazard) - rho2 / (1.0 + kappa) * hazard +
+               kappa * (d_hazard * expectation + hazard * de_gamma);
+    *d_rho2 = 0.5 * gamma * hazard - shrink * log_cdf + hazard * (kappa * de_rho2 - expectation / (2.0 * kappa));
   }
   return closed - rho2 / (1.0 + kappa) * log_cdf + kappa * hazard * expectation;
 }

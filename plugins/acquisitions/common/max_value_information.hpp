@@ -27,11 +27,28 @@ namespace mfal::plugins::acquisition {
 //   I = rho² gamma h / 2 - rho²/(1 + kappa) log Phi(gamma)
 //       + kappa h E_w[R(gamma kappa + rho w) - R(gamma)].
 // rho² = 1 gives Wang & Jegelka's closed form. `rule` is gauss_hermite(n).
-double max_value_information(double gamma, double rho2, const Quadrature &rule);
+// With d_gamma and d_rho2 (both or neither) also dI/dgamma and dI/drho²,
+// from h' = -h (gamma + h), d log Phi/dgamma = h and R' below (0 where I is
+// held at 0 or rho² at 1); the value is the same either way.
+double max_value_information(double gamma, double rho2, const Quadrature &rule, double *d_gamma = nullptr,
+                             double *d_rho2 = nullptr);
+
+// Where the information is negligible whatever rho² is: with s the
+// standardised observation, I = H[phi] - H[q] = KL(q || phi) + rho² gamma h / 2
+// (E_q[s²] = 1 - rho² gamma h), and KL(q || phi) = E_q[log P(trunc | s)] -
+// log Phi(gamma) <= -log Phi(gamma), so I <= gamma h / 2 - log Phi(gamma) for
+// every rho², which decreases for gamma > 1 and is 1.9e-8 nats at gamma = 6:
+// fifty times under kNegligibleNats (negligible_information.hpp). An
+// acquisition whose every gamma is >= this reports 0 without integrating,
+// the 0 the integration would have given (tested on the formula above).
+constexpr double kNegligibleInformationGamma = 6.0;
 
 // R(t) = Phi(t) log Phi(t) / phi(t) for every t, within 2e-14 relative:
 // a Chebyshev table on [-30, 30], the Mills ratio's series beyond.
 double cdf_log_cdf_over_pdf(double t);
+// dR/dt = 1 + log Phi(t) + t R(t): inside [-30, 30] the derivative of the
+// table's interpolant (the exact slope of the R above), beyond from the formula.
+double cdf_log_cdf_over_pdf_slope(double t);
 // R at n points, out[i] = R(t[i]) bit for bit, two at a time in the lanes
 // of an SSE2 register where there is one.
 void cdf_log_cdf_over_pdf(const double *t, size_t n, double *out);
