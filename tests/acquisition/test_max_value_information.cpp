@@ -310,11 +310,20 @@ TEST(MinValueGumbel, MedianAndSpreadAreTheExactQuartilesAtEveryScale) {
   std::mt19937_64 rng(3);
   std::vector<double> many_mean(300), many_sd(300), dominant_mean(51, 8.0), dominant_sd(51, 1.0);
   dominant_mean[0] = 0.0;
+  // A confident model's candidates: 20 near the minimum, 980 from 9 to 40 sd
+  // above it, most of which the fit drops as negligible on its way down.
+  std::vector<double> confident_mean(1000), confident_sd(1000);
+  for (size_t j = 0; j < confident_mean.size(); ++j) {
+    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    confident_sd[j] = 0.05 + 0.1 * u;
+    confident_mean[j] = j < 20 ? 0.2 * u : (9.0 + 31.0 * u) * confident_sd[j];
+  }
   for (size_t j = 0; j < many_mean.size(); ++j) {
     many_mean[j] = static_cast<double>(rng() >> 11) * 0x1.0p-53;
     many_sd[j] = 0.1 + 0.3 * static_cast<double>(rng() >> 11) * 0x1.0p-53;
   }
-  for (const auto &[mean0, sd0] : {std::pair{many_mean, many_sd}, std::pair{dominant_mean, dominant_sd}}) {
+  for (const auto &[mean0, sd0] : {std::pair{many_mean, many_sd}, std::pair{dominant_mean, dominant_sd},
+                                   std::pair{confident_mean, confident_sd}}) {
     for (int e = -6; e <= 6; e += 3) {
       const double s = std::pow(10.0, e);
       std::vector<double> mean = mean0, sd = sd0;

@@ -10,6 +10,10 @@ namespace mfal::plugins::acquisition {
 
 namespace {
 constexpr double kQuartileZ = 0.67448975019608174;  // Phi^-1(3/4)
+// A candidate this many sd above y adds log Phi(z) > -Phi(-10) = -7.6e-24 to
+// log P[f* > y]: summed over 10^6 candidates still under half an ulp of the
+// smallest target |log 3/4|, so dropping it moves a quartile by rounding.
+constexpr double kNegligibleZ = 10.0;
 }  // namespace
 
 double MinGumbel::quantile(double u) const { return location + scale * std::log(-std::log1p(-u)); }
@@ -24,18 +28,28 @@ MinGumbel fit_min_gumbel(const std::vector<double> &mean, const std::vector<doub
   // (each tangent lies above the function); from the left, its first step
   // lands right of the root. Each candidate alone bounds the quantile from
   // above, P[f* > y] <= Phi(z_i), so y_q <= min_i (mean_i + sd_i Phi^-1(q)),
-  // and y_q <= the quantile above it: the starts.
+  // and y_q <= the quantile above it: the starts. So y only decreases, from
+  // the first start to the last step, and every z_i only grows: a candidate
+  // past kNegligibleZ is dropped for good (most of them, once the model is
+  // confident: the sums then run over the few that shape f*).
+  std::vector<size_t> live(m);
+  for (size_t i = 0; i < m; ++i) live[i] = i;
   auto quantile = [&](double q, double z_q, double start) {  // y with P[f* <= y] = q; z_q = Phi^-1(q)
     const double target = std::log1p(-q);
     double y = start;
     for (size_t i = 0; i < m; ++i) y = std::min(y, mean[i] + sd[i] * z_q);
     for (int it = 0; it < 100; ++it) {
       double value = 0.0, slope = 0.0;
-      for (size_t i = 0; i < m; ++i) {
-        const NormalTail t = normal_tail((mean[i] - y) / sd[i]);
+      size_t kept = 0;
+      for (size_t i : live) {
+        const double z = (mean[i] - y) / sd[i];
+        if (z > kNegligibleZ) continue;
+        live[kept++] = i;
+        const NormalTail t = normal_tail(z);
         value += t.log_cdf;
         slope -= t.hazard / sd[i];
       }
+      live.resize(kept);
       const double step = (target - value) / slope;
       if (!(std::abs(step) > 1e-14 * largest_sd)) break;  // converged (quadratically: the error is ~ step²)
       y += step;
