@@ -239,6 +239,19 @@ TEST(Mes, GradientMatchesCentralDifferences) {
     }
   }
   EXPECT_GE(nonzero, 10);  // most points carry information to differentiate (two are far from any minimum)
+  // A batched call asked for gradients gives each point's single-call value and gradient.
+  const std::vector<double> xs = {0.8, 0.15, 0.9, 0.1, 0.95, 0.3, 0.85, 0.45};
+  const std::vector<uint32_t> levels = {0, 1, 0, 1};
+  std::vector<double> values(4), gradients(8);
+  ASSERT_TRUE(mes.has_batch());
+  mes.evaluate_batch(xs.data(), 4, 2, levels.data(), values.data(), gradients.data());
+  for (size_t i = 0; i < 4; ++i) {
+    double g[2];
+    EXPECT_EQ(values[i], mes.evaluate(&xs[2 * i], 2, levels[i], g));
+    EXPECT_EQ(gradients[2 * i], g[0]);
+    EXPECT_EQ(gradients[2 * i + 1], g[1]);
+    EXPECT_NE(g[0], 0.0);
+  }
 }
 
 // EI against direct numerical integration of E[max(best - f, 0)], and the

@@ -80,8 +80,10 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
   // point takes one joint call of its own, but only where f_top(x) may be
   // informative: its top-level prediction, batched too, tells which points'
   // information is negligible for every sample (value 0, as computed).
-  void evaluate_batch(const double *xs, size_t n, const uint32_t *levels, double *values, double * /*gradients*/,
+  // With gradients asked for, point by point (the SDK's loop over evaluate).
+  void evaluate_batch(const double *xs, size_t n, const uint32_t *levels, double *values, double *gradients,
                       size_t dim) override {
+    if (gradients) return Acquisition::evaluate_batch(xs, n, levels, values, gradients, dim);
     const uint32_t top = model_.top_level();
     top_xs_.clear();
     low_xs_.clear();
