@@ -14,7 +14,7 @@ mfal_add_test(acquisition_next_point_test
   SOURCES test_next_point.cpp
   LINK mfal_acquisition_opt mfal_model mfal_plugin_host
   DEPENDS mfal_plugin_entropy-search mfal_plugin_mes mfal_plugin_ei mfal_plugin_lcb mfal_plugin_random
-          mfal_plugin_benchmarks
+          mfal_plugin_benchmarks mfal_plugin_failure-search
   LABELS acquisition)
 mfal_add_test(acquisition_benchmarks_test
   SOURCES test_benchmarks.cpp test_reliability.cpp

@@ -18,7 +18,7 @@ struct Belief {
 class HandMadeModel {
  public:
   std::vector<std::function<Belief(double)>> belief;       // per level: posterior of f_l(x)
-  std::vector<std::function<double(double)>> cov_with_top;  // per level: cov(f_T(x), f_l(x))
+  std::vector<std::function<double(double)>> cov_with_top;  // per level: cov(f_T(x), f_l(x)), served by joint
   std::vector<double> costs, noise;                         // per level
   std::vector<double> confirmed;                            // confirmed counterexamples (x)
   struct Obs {
@@ -58,16 +58,21 @@ class HandMadeModel {
       *var = b.var * h.scale * h.scale;
       return MFAL_OK;
     };
-    api_.cross_covariance = [](const mfal_model *m, const double *x, uint32_t level, const double *xs,
-                               const uint32_t *levels, size_t n, double *cov, double *) -> mfal_status {
+    api_.cross_covariance = [](const mfal_model *, const double *, uint32_t, const double *, const uint32_t *,
+                               size_t, double *, double *) -> mfal_status { return MFAL_ERR_STATE; };
+    api_.joint = [](const mfal_model *m, const double *xs, const uint32_t *levels, size_t n, double *mean,
+                    double *cov) -> mfal_status {
       const HandMadeModel &h = self(m);
-      // Only what the acquisition asks: the top level at x against one level at x.
-      if (n != 1 || level != h.costs.size() - 1 || xs[0] != x[0]) return MFAL_ERR_INVALID_ARGUMENT;
-      cov[0] = h.cov_with_top.at(levels[0])(*x) * h.scale * h.scale;
+      // Only what the acquisition asks: one level at x, then the top level at x.
+      const uint32_t top = static_cast<uint32_t>(h.costs.size() - 1);
+      if (n != 2 || levels[1] != top || xs[0] != xs[1]) return MFAL_ERR_INVALID_ARGUMENT;
+      const Belief l = h.belief.at(levels[0])(xs[0]), t = h.belief.at(top)(xs[0]);
+      mean[0] = l.mean * h.scale;
+      mean[1] = t.mean * h.scale;
+      cov[0] = l.var * h.scale * h.scale;
+      cov[1] = cov[2] = h.cov_with_top.at(levels[0])(xs[0]) * h.scale * h.scale;
+      cov[3] = t.var * h.scale * h.scale;
       return MFAL_OK;
-    };
-    api_.joint = [](const mfal_model *, const double *, const uint32_t *, size_t, double *, double *) -> mfal_status {
-      return MFAL_ERR_STATE;
     };
     api_.sample = [](const mfal_model *, const double *, const uint32_t *, size_t, size_t, uint64_t, double *) -> mfal_status {
       return MFAL_ERR_STATE;

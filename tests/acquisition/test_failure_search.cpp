@@ -1,8 +1,9 @@
 // The failure-search acquisition (plugins/acquisitions/failure-search): its
 // lookahead against Monte Carlo, its value on hand-made models (the sign of
 // rho at the threshold, confirmed neighbourhoods, a lower level that does
-// not tell the top level's sign, the evidence gate), scale invariance, determinism, and the
-// confirmed set the host serves it (ABI 1.1).
+// not tell the top level's sign, the evidence gate), scale invariance, determinism, the
+// confirmed set the host serves it (ABI 1.1), and on a GP: the joint
+// posterior's values and the batched evaluate (ABI 1.2).
 #include "fixture.hpp"
 #include "hand_made_model.hpp"
 #include "lookahead.hpp"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 using namespace mfal::acquisition::test;
@@ -306,4 +308,111 @@ TEST(FailureSearch, HostServesTheConfirmedSet) {
   EXPECT_EQ(mfal::sdk::ModelView(bare.api()).distinct_tolerance(), 0.0);
   set.x.pop_back();  // one point for two values
   EXPECT_THROW(mfal::model::HostModel(gp, {5.0}, {0.0, 0.0}, {1.0, 1.0}, set), mfal::sdk::InvalidArgument);
+}
+
+namespace {
+
+// A three-dimensional two-level GP with 12 observations, several failing at
+// either level (the evidence gate in play), and the points between them
+// where the tests below evaluate (at an observed input the variance is a
+// difference of nearly equal numbers whose rounding the square root
+// magnifies).
+FixedModel three_dimensional_model() {
+  std::vector<Observation> data;
+  for (int i = 0; i < 12; ++i) {
+    const std::vector<double> x = {std::fmod(0.37 * i, 1.0), std::fmod(0.61 * i + 0.2, 1.0), std::fmod(0.13 * i, 1.0)};
+    const double f = forrester(x[0]) + 2 * x[1] - x[2] - 0.5;
+    data.push_back({x, i % 3 == 0 ? 1u : 0u, i % 3 == 0 ? f : 0.8 * f + 0.3});
+  }
+  return FixedModel(3, 2, data, Prior{}, {1.0, 5.0}, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
+}
+
+// count points of the box from the R3 low-discrepancy sequence (Roberts
+// 2018), started at offset.
+std::vector<double> points_between(size_t count, double offset) {
+  const double step[3] = {0.8191725134, 0.6710436067, 0.5497004779};
+  std::vector<double> xs;
+  for (size_t i = 0; i < count; ++i)
+    for (double a : step) xs.push_back(std::fmod(offset + a * static_cast<double>(i + 1), 1.0));
+  return xs;
+}
+
+}  // namespace
+
+// A lower level's value from the model's joint posterior of (f_l(x),
+// f_T(x)) is the one from predict at both levels plus cross_covariance (the
+// same formulas, the same kernel values; the two-column solve and its
+// products sum in another order): equal to rounding, measured 2.4e-15
+// relative at most. The bound, 1e-12, leaves room for a posterior variance
+// that is a small difference of O(1) prior terms; a wrong entry is far
+// outside it (the two levels' variances swapped: 0.11).
+TEST(FailureSearch, JointPosteriorGivesTheValuesOfPredictAndCrossCovariance) {
+  const FixedModel model = three_dimensional_model();
+  const mfal_model_api &api = model.api();
+  AcquisitionInstance acq = bundled().create_acquisition("failure-search");
+  acq.prepare(api, 0);
+  const std::vector<double> xs = points_between(60, 0.4);
+  double largest_difference = 0.0;
+  size_t informative = 0;
+  for (size_t i = 0; i < 60; ++i) {
+    const double *x = &xs[3 * i];
+    double mean, var, level_mean, level_var, cov;
+    const uint32_t low = 0;
+    ASSERT_EQ(api.predict(api.model, x, 1, &mean, &var, nullptr, nullptr), MFAL_OK);
+    ASSERT_EQ(api.cross_covariance(api.model, x, 1, x, &low, 1, &cov, nullptr), MFAL_OK);
+    ASSERT_EQ(api.predict(api.model, x, 0, &level_mean, &level_var, nullptr, nullptr), MFAL_OK);
+    const double sd = std::sqrt(std::max(var, 0.0));
+    const double beta = cov / std::sqrt(std::max(level_var, 0.0) + api.noise_variance(api.model, 0));
+    const fs::ProbeOutcome probe = fs::probe_then_confirm(mean, sd, beta, 0.5, fs::normal_quantile(0.5), 48);
+    const double reference = probe.reward / (1.0 + 5.0 * probe.go);
+    const double v = acq.evaluate(x, 3, 0, nullptr);
+    EXPECT_NEAR(v, reference, 1e-12 * reference) << "point " << i;
+    if (reference > 0.0) largest_difference = std::max(largest_difference, std::abs(v - reference) / reference);
+    informative += reference > 1e-3;
+  }
+  EXPECT_GE(informative, 10u);  // not a set of zeros
+  std::printf("largest relative difference %.3g\n", largest_difference);
+}
+
+// evaluate_batch: a lower-level point takes evaluate's own joint call, so
+// its value is evaluate's bit for bit; the top-level points take one
+// batched prediction, whose kernel block (vectorised exp) and multi-column
+// solve round differently, so those agree to rounding (1e-12 of the
+// largest value, the bound the optimiser's batched test uses for every
+// acquisition); on a host without batched predictions (1.1) every value is
+// evaluate's. A confirmed counterexample at one of the points zeroes it in
+// both.
+TEST(FailureSearch, BatchedEvaluateGivesTheSinglePointValues) {
+  const FixedModel fixed = three_dimensional_model();
+  const std::vector<double> xs = points_between(64, 0.5);
+  mfal::model::ConfirmedSet confirmed;
+  confirmed.x = {{xs[3 * 6], xs[3 * 6 + 1], xs[3 * 6 + 2]}, {xs[3 * 7], xs[3 * 7 + 1], xs[3 * 7 + 2]}};
+  confirmed.y = {-0.1, -0.2};
+  confirmed.distinct_tolerance = 0.01;
+  const mfal::model::HostModel host(std::make_shared<mfal::model::MultiFidelityGp>(fixed.gp()), {1.0, 5.0},
+                                    {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, confirmed);
+  mfal_model_api old = *host.api();
+  old.struct_size = MFAL_STRUCT_SIZE(mfal_model_api, distinct_tolerance);
+  std::vector<uint32_t> levels;
+  for (size_t i = 0; i < 64; ++i) levels.push_back(i % 3 == 0 ? 0u : 1u);
+  for (const mfal_model_api *api : {host.api(), static_cast<const mfal_model_api *>(&old)}) {
+    const bool batched_host = api == host.api();
+    AcquisitionInstance acq = bundled().create_acquisition("failure-search");
+    ASSERT_TRUE(acq.has_batch());
+    acq.prepare(*api, 0);
+    std::vector<double> values(64, NAN);
+    acq.evaluate_batch(xs.data(), 64, 3, levels.data(), values.data(), nullptr);
+    double largest = 0.0;
+    for (double v : values) largest = std::max(largest, v);
+    EXPECT_GT(largest, 0.0);
+    for (size_t i = 0; i < 64; ++i) {
+      const double single = acq.evaluate(&xs[3 * i], 3, levels[i], nullptr);
+      if (levels[i] == 0 || !batched_host)
+        EXPECT_EQ(values[i], single) << "point " << i << " level " << levels[i];
+      else
+        EXPECT_NEAR(values[i], single, 1e-12 * largest) << "point " << i;
+    }
+    EXPECT_EQ(values[6], 0.0);  // at a confirmed counterexample (level 0)
+    EXPECT_EQ(values[7], 0.0);  // and at the other (top level)
+  }
 }

@@ -38,7 +38,7 @@ std::vector<Observation> two_level_data() {
 
 TEST(NextPoint, PureFunctionOfItsInputs) {
   const FixedModel model(1, 2, two_level_data(), Prior{}, {1.0, 5.0}, {0.0}, {1.0});
-  for (const char *id : {"entropy-search", "mes", "ei", "lcb", "random"}) {
+  for (const char *id : {"entropy-search", "mes", "ei", "lcb", "random", "failure-search"}) {
     auto a = bundled().create_acquisition(id);
     auto b = bundled().create_acquisition(id);
     NextPointOptions options;
@@ -346,7 +346,7 @@ TEST(NextPoint, ForresterMultiFidelityBeatsRandomSearch) {
 // rounding (either way equally valid) is magnified by the square root.
 TEST(NextPoint, BatchedEvaluateGivesTheSinglePointValues) {
   const FixedModel model(1, 2, two_level_data(), Prior{}, {1.0, 5.0}, {0.0}, {1.0});
-  for (const char *id : {"entropy-search", "mes", "ei", "lcb", "random"}) {
+  for (const char *id : {"entropy-search", "mes", "ei", "lcb", "random", "failure-search"}) {
     auto a = bundled().create_acquisition(id);
     ASSERT_TRUE(a.has_batch()) << id;
     a.prepare(model.api(), 5);
@@ -378,7 +378,7 @@ TEST(NextPoint, BatchedCandidatesLeaveTheProposalUnchanged) {
     data.push_back({x, i % 3 == 0 ? 1u : 0u, i % 3 == 0 ? f : 0.8 * f + 1});
   }
   const FixedModel model(3, 2, data, Prior{}, {1.0, 5.0}, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
-  for (const char *id : {"entropy-search", "mes", "ei", "lcb", "random"}) {
+  for (const char *id : {"entropy-search", "mes", "ei", "lcb", "random", "failure-search"}) {
     for (uint64_t seed : {1u, 2u, 3u}) {
       auto a = bundled().create_acquisition(id);
       NextPointOptions batched, single;

@@ -100,22 +100,69 @@ class FailureSearch : public mfal::sdk::Acquisition {
   double evaluate(const double *x, uint32_t level, double * /*no gradient*/) override {
     const double penalty = neighbourhood_penalty(x);
     if (penalty == 0.0) return 0.0;
+    if (level != top_) return lower_level_value(x, level, penalty);
     double mean, var;
     model_.predict(x, top_, mean, var);
-    const double sd = std::sqrt(std::max(var, 0.0));
-    const double top_cost = model_.cost(top_);
-    if (level == top_) return penalty * evidence(x) * failure_probability(mean, sd) / top_cost;
+    return top_level_value(x, penalty, mean, var);
+  }
 
-    double cov, level_mean, level_var;
-    model_.cross_covariance(x, top_, x, &level, 1, &cov);
-    model_.predict(x, level, level_mean, level_var);
-    const double observed_var = std::max(level_var, 0.0) + std::max(model_.noise_variance(level), 0.0);
-    const double beta = observed_var > 0.0 ? cov / std::sqrt(observed_var) : 0.0;
-    const ProbeOutcome probe = probe_then_confirm(mean, sd, beta, threshold_, quantile_, intervals_);
-    return penalty * probe.reward / (model_.cost(level) + top_cost * probe.go);
+  // The batch's top-level points take one batched prediction (matrix
+  // products on a 1.2 host: predict's values up to rounding). A lower-level
+  // point takes its own joint call, as in evaluate, so its value is
+  // evaluate's bit for bit: the batched calls have no pairwise form, and
+  // cross_covariance_batch's full n x n block costs more than n joints.
+  void evaluate_batch(const double *xs, size_t n, const uint32_t *levels, double *values, double * /*gradients*/,
+                      size_t dim) override {
+    batch_xs_.clear();
+    batch_index_.clear();
+    for (size_t i = 0; i < n; ++i) {
+      const double *x = xs + i * dim;
+      values[i] = neighbourhood_penalty(x);  // the penalty until the value replaces it
+      if (values[i] == 0.0) continue;
+      if (levels[i] != top_) {
+        values[i] = lower_level_value(x, levels[i], values[i]);
+      } else {
+        batch_xs_.insert(batch_xs_.end(), x, x + dim);
+        batch_index_.push_back(i);
+      }
+    }
+    const size_t m = batch_index_.size();
+    if (m == 0) return;
+    batch_levels_.assign(m, top_);
+    batch_mean_.resize(m);
+    batch_var_.resize(m);
+    model_.predict_batch(batch_xs_.data(), batch_levels_.data(), m, batch_mean_.data(), batch_var_.data());
+    for (size_t t = 0; t < m; ++t) {
+      const size_t i = batch_index_[t];
+      values[i] = top_level_value(xs + i * dim, values[i], batch_mean_[t], batch_var_[t]);
+    }
   }
 
  private:
+  // phi P_T e / c_T from the top level's posterior at x.
+  double top_level_value(const double *x, double penalty, double mean, double var) const {
+    const double sd = std::sqrt(std::max(var, 0.0));
+    return penalty * evidence(x) * failure_probability(mean, sd) / model_.cost(top_);
+  }
+
+  // phi R_l / (c_l + c_T G_l). f_l(x) and f_T(x) from one joint posterior:
+  // one pair of kernel vectors and one two-column solve, where predict at
+  // both levels plus cross_covariance took four of each (the same formulas,
+  // so the same values up to rounding).
+  double lower_level_value(const double *x, uint32_t level, double penalty) {
+    const size_t d = width_.size();
+    pair_.assign(x, x + d);
+    pair_.insert(pair_.end(), x, x + d);
+    const uint32_t levels[2] = {level, top_};
+    double mean[2], cov[4];
+    model_.joint(pair_.data(), levels, 2, mean, cov);
+    const double sd = std::sqrt(std::max(cov[3], 0.0));
+    const double observed_var = std::max(cov[0], 0.0) + std::max(model_.noise_variance(level), 0.0);
+    const double beta = observed_var > 0.0 ? cov[1] / std::sqrt(observed_var) : 0.0;
+    const ProbeOutcome probe = probe_then_confirm(mean[1], sd, beta, threshold_, quantile_, intervals_);
+    return penalty * probe.reward / (model_.cost(level) + model_.cost(top_) * probe.go);
+  }
+
   double neighbourhood_penalty(const double *x) const {
     if (!(radius_ > 0.0)) return 1.0;
     double penalty = 1.0;
@@ -162,6 +209,10 @@ class FailureSearch : public mfal::sdk::Acquisition {
   std::vector<std::vector<double>> confirmed_;
   std::vector<std::vector<double>> failures_;  // failing observations of any level, when gated
   std::vector<std::vector<double>> probed_;    // the other lower-level observations, when gated
+  std::vector<double> pair_;                   // x twice, for joint
+  std::vector<double> batch_xs_, batch_mean_, batch_var_;  // evaluate_batch's top-level points
+  std::vector<size_t> batch_index_;
+  std::vector<uint32_t> batch_levels_;
 };
 
 }  // namespace mfal::plugins::failure_search
