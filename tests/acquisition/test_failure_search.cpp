@@ -379,9 +379,11 @@ TEST(FailureSearch, JointPosteriorGivesTheValuesOfPredictAndCrossCovariance) {
 // batched prediction, whose kernel block (vectorised exp) and multi-column
 // solve round differently, so those agree to rounding (1e-12 of the
 // largest value, the bound the optimiser's batched test uses for every
-// acquisition); on a host without batched predictions (1.1) every value is
-// evaluate's. A confirmed counterexample at one of the points zeroes it in
-// both.
+// acquisition; the variance's cancellation magnifies it with n and d: on
+// the 7-D bench problem the largest difference is 1.4e-14 of the largest
+// value at n = 20, 6.7e-13 at 60 and 5.6e-12 at 120, as for EI, 2.1e-12);
+// on a host without batched predictions (1.1) every value is evaluate's. A
+// confirmed counterexample at one of the points zeroes it in both.
 TEST(FailureSearch, BatchedEvaluateGivesTheSinglePointValues) {
   const FixedModel fixed = three_dimensional_model();
   const std::vector<double> xs = points_between(64, 0.5);
