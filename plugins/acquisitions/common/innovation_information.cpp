@@ -36,11 +36,10 @@ double InnovationInformation::operator()(const FrozenPmin::Update &u) {
     log_z_ = constant_ + w * (linear_ + w * quadratic_);
     log_z_ = (log_z_ - log_z_.maxCoeff()).max(kLogZFloor);
     p_ = log_z_.exp();
-    const double z = p_.sum();
-    p_ /= z;
-    // H = -Σ p (log_z - log z).
-    mean_entropy += quadrature_.weights[j] * (std::log(z) - (p_ * log_z_).sum());
-    mixture_ += quadrature_.weights[j] * p_;
+    const double z = p_.sum(), share = quadrature_.weights[j] / z;
+    // H = -Σ (p/z) (log_z - log z), p unnormalised.
+    mean_entropy += quadrature_.weights[j] * std::log(z) - share * (p_ * log_z_).sum();
+    mixture_ += share * p_;
   }
   const double prior_entropy = -(mixture_ > 0.0).select(mixture_ * mixture_.log(), 0.0).sum();
   return std::max(prior_entropy - mean_entropy, 0.0);
