@@ -141,28 +141,38 @@ TEST(EpPmin, FrozenLogZReproducesEp) {
 }
 
 // The O(N) per-innovation formula equals the general closed form at the
-// updated (mu + c w, Sigma - c c') for a genuine observation update.
+// updated (mu + c w, Sigma - c c') for a genuine observation update; at
+// entropy search's default N = 40 too, where a factor's live sites span
+// several blocks of the triangular product (frozen_update.cpp), the last
+// one partly padding.
 TEST(FrozenPmin, RankOneFormulaMatchesClosedForm) {
-  const int n = 8;
-  Eigen::VectorXd mu;
-  Eigen::MatrixXd sigma;
-  random_case(n, 4242, mu, sigma);
-  const acq::PminResult ep = acq::ep_pmin(mu, sigma);
-  const acq::FrozenPmin frozen(ep, mu, sigma);
-  std::mt19937_64 rng(9);
-  for (int trial = 0; trial < 3; ++trial) {
-    Eigen::VectorXd a(n);
-    for (int i = 0; i < n; ++i) a[i] = gaussian(rng);
-    const double noise = 0.01 + 0.5 * trial;
-    const Eigen::VectorXd c = sigma * a / std::sqrt(a.dot(sigma * a) + noise);
-    acq::FrozenPmin::Update u;
-    frozen.update(c, u);
-    for (double w : {-1.7, 0.0, 0.4, 2.5}) {
-      const Eigen::VectorXd mu2 = mu + c * w;
-      const Eigen::MatrixXd sigma2 = sigma - c * c.transpose();
-      for (int i = 0; i < u.size(); ++i) {
-        const int k = u.factor[static_cast<size_t>(i)];
-        EXPECT_NEAR(u.log_z_at(i, w), acq::frozen_log_z(ep.sites[k], mu2, sigma2), 1e-8) << "k " << k << " w " << w;
+  for (const int n : {8, 40}) {
+    Eigen::VectorXd mu;
+    Eigen::MatrixXd sigma;
+    random_case(n, n == 8 ? 4242 : 4040, mu, sigma);
+    const acq::PminResult ep = acq::ep_pmin(mu, sigma);
+    const acq::FrozenPmin frozen(ep, mu, sigma);
+    int widest = 0;
+    for (const acq::MinSites &s : ep.sites)
+      if (!s.failed) widest = std::max(widest, static_cast<int>((s.precision.array() != 0.0).count()));
+    if (n == 40) ASSERT_GT(widest, 17);  // more than two blocks of 8 rows
+    std::mt19937_64 rng(9);
+    for (int trial = 0; trial < 3; ++trial) {
+      Eigen::VectorXd a(n);
+      for (int i = 0; i < n; ++i) a[i] = gaussian(rng);
+      const double noise = 0.01 + 0.5 * trial;
+      const Eigen::VectorXd c = sigma * a / std::sqrt(a.dot(sigma * a) + noise);
+      acq::FrozenPmin::Update u;
+      frozen.update(c, u);
+      ASSERT_GT(u.size(), 0);
+      for (double w : {-1.7, 0.0, 0.4, 2.5}) {
+        const Eigen::VectorXd mu2 = mu + c * w;
+        const Eigen::MatrixXd sigma2 = sigma - c * c.transpose();
+        for (int i = 0; i < u.size(); ++i) {
+          const int k = u.factor[static_cast<size_t>(i)];
+          EXPECT_NEAR(u.log_z_at(i, w), acq::frozen_log_z(ep.sites[k], mu2, sigma2), 1e-8)
+              << "n " << n << " k " << k << " w " << w;
+        }
       }
     }
   }

@@ -9,6 +9,53 @@
 
 namespace mfal::plugins::acquisition {
 
+namespace {
+
+using Packet = Eigen::internal::packet_traits<double>::type;
+constexpr Eigen::Index kLanes = Eigen::internal::packet_traits<double>::size;
+constexpr Eigen::Index kRows = 4 * kLanes;  // rows per block of the product below
+
+// Rows rounded up to whole blocks.
+Eigen::Index padded(Eigen::Index m) { return (m + kRows - 1) / kRows * kRows; }
+
+// s = |W u|² and q = (W u)'r0 for the lower-triangular m × m W, stored
+// column-major with zero rows padding it to whole blocks (r0 padded alike):
+// its upper triangle and padding are exactly 0, so the entries past a row's
+// diagonal add exact zeros. A block of rows at a time, their sums
+// held in SIMD registers (Eigen's packets) across the columns, so W is read
+// once and W u never stored; about half the multiply-adds of the dense
+// product.
+void lower_product_norms(const Eigen::MatrixXd &w, const double *u, const double *r0, double &s, double &q) {
+  using Eigen::internal::pmadd;
+  using Eigen::internal::ploadu;
+  const Eigen::Index m = w.cols();
+  s = 0.0;
+  q = 0.0;
+  for (Eigen::Index i0 = 0; i0 < m; i0 += kRows) {
+    const Eigen::Index columns = std::min(i0 + kRows, m);
+    Packet a0 = Eigen::internal::pset1<Packet>(0.0), a1 = a0, a2 = a0, a3 = a0;
+    for (Eigen::Index j = 0; j < columns; ++j) {
+      const double *col = &w(i0, j);
+      const Packet uj = Eigen::internal::pset1<Packet>(u[j]);
+      a0 = pmadd(ploadu<Packet>(col), uj, a0);
+      a1 = pmadd(ploadu<Packet>(col + kLanes), uj, a1);
+      a2 = pmadd(ploadu<Packet>(col + 2 * kLanes), uj, a2);
+      a3 = pmadd(ploadu<Packet>(col + 3 * kLanes), uj, a3);
+    }
+    double acc[kRows];
+    Eigen::internal::pstoreu(acc, a0);
+    Eigen::internal::pstoreu(acc + kLanes, a1);
+    Eigen::internal::pstoreu(acc + 2 * kLanes, a2);
+    Eigen::internal::pstoreu(acc + 3 * kLanes, a3);
+    for (Eigen::Index r = 0; r < kRows; ++r) {
+      s += acc[r] * acc[r];
+      q += acc[r] * r0[i0 + r];
+    }
+  }
+}
+
+}  // namespace
+
 FrozenPmin::FrozenPmin(const PminResult &ep, const Eigen::VectorXd &mu, const Eigen::MatrixXd &sigma) {
   n_ = static_cast<int>(mu.size());
   factors_.reserve(static_cast<size_t>(n_));
@@ -40,12 +87,15 @@ FrozenPmin::FrozenPmin(const PminResult &ep, const Eigen::VectorXd &mu, const Ei
     }
     g.diagonal().array() += 1.0;
     const Eigen::LLT<Eigen::MatrixXd> llt(g);
-    f.w = Eigen::MatrixXd::Identity(m, m);
-    llt.matrixL().solveInPlace(f.w);
+    Eigen::MatrixXd w = Eigen::MatrixXd::Identity(m, m);
+    llt.matrixL().solveInPlace(w);
+    f.w = Eigen::MatrixXd::Zero(padded(m), m);
+    f.w.topRows(m) = w;
     const Eigen::VectorXd b = mu + sigma * site_h_vector(s, n_);
     Eigen::VectorXd rb(m);
     for (int i = 0; i < m; ++i) rb[i] = f.sqrt_p[i] * (b[f.l[i]] - b[k]);
-    f.r0 = f.w * rb;
+    f.r0 = Eigen::VectorXd::Zero(padded(m));
+    f.r0.head(m) = w * rb;
   }
 }
 
@@ -57,7 +107,7 @@ void FrozenPmin::update(const Eigen::VectorXd &c, Update &out) const {
   out.s.resize(live);
   out.delta.resize(live);
   out.factor.resize(static_cast<size_t>(live));
-  Eigen::VectorXd d, u, v;
+  Eigen::VectorXd d, u;
   for (int i = 0; i < live; ++i) {
     const Factor &f = factors_[static_cast<size_t>(i)];
     const int m = static_cast<int>(f.l.size());
@@ -65,14 +115,12 @@ void FrozenPmin::update(const Eigen::VectorXd &c, Update &out) const {
     for (int j = 0; j < m; ++j) d[j] = c[f.l[static_cast<size_t>(j)]] - c[f.k];
     u = f.sqrt_p.cwiseProduct(d);
     const double hc = f.mp.dot(d);
-    // W's upper triangle is 0; at these sizes (m < 500) the dense product
-    // outruns Eigen's triangular one, so it is used whole.
-    v.noalias() = f.w * u;
-    const double s = v.squaredNorm();
+    double s, q;
+    lower_product_norms(f.w, u.data(), f.r0.data(), s, q);
     out.factor[static_cast<size_t>(i)] = f.k;
     out.log_z[i] = f.log_z;
     out.h_c[i] = hc;
-    out.q[i] = v.dot(f.r0);
+    out.q[i] = q;
     out.s[i] = s;
     // δ > 0 whenever Sigma - cc' is positive semi-definite; guard rounding.
     out.delta[i] = std::max(1.0 - s, 1e-12);

@@ -58,8 +58,8 @@ class FrozenPmin {
     double log_z = 0;
     std::vector<int> l;          // m
     Eigen::VectorXd sqrt_p, mp;  // m each, both divided by √2 (c_l's norm)
-    Eigen::MatrixXd w;           // m × m, lower triangle: L⁻¹
-    Eigen::VectorXd r0;          // m: W R'b, b = mu + Σh
+    Eigen::MatrixXd w;           // m × m, lower triangle: L⁻¹, then zero rows to a whole SIMD block
+    Eigen::VectorXd r0;          // m: W R'b, b = mu + Σh, then zeros as w
   };
   int n_ = 0;
   std::vector<Factor> factors_;
