@@ -52,8 +52,9 @@ double sweep(MinSites &s, Eigen::VectorXd &m, Eigen::MatrixXd &v, double damping
       log_s[j] = 0.0;
     } else {
       // Moments of the cavity times [c'f >= 0] (a one-sided truncated normal).
-      const double log_cdf = normal_log_cdf(z);
-      const double alpha = normal_hazard(z) / std::sqrt(cav_var);
+      const NormalTail tail = normal_tail(z);  // log Phi and the hazard from one erfc
+      const double log_cdf = tail.log_cdf;
+      const double alpha = tail.hazard / std::sqrt(cav_var);
       const double beta = alpha * (alpha * cav_var + cav_mean);
       const double r = beta / (1.0 - beta);
       const double p_new = r / cav_var;
