@@ -353,3 +353,99 @@ TEST(FrozenPmin, VectorisedInnovationGridMatchesPointByPoint) {
   }
   EXPECT_EQ(checked, 10);
 }
+
+// The innovation rule against an independent dense one: the information of
+// one observation is an expectation over the innovation w ~ N(0, 1), which
+// entropy search takes by an n-node Gauss-Hermite rule (config
+// "innovations", 16 by default). The reference is the point-by-point sum
+// over a trapezoid rule of 4,801 nodes on [-12, 12] (spacing 0.005, halved:
+// the same to 1e-9). The joint is GP-like in 3-D with little independent
+// variance (1e-4), N = 40, and the observed points lie between the
+// representers with noise 0.1 % to 10 % of the prior variance, so that an
+// observation can pin some representers down and p_min moves sharply with
+// w. At every output scale 1e-6 ... 1e6 (measured: 16 nodes 3.6e-5
+// relative at worst, 10 nodes 8.4e-4, 4 nodes 3.3e-2): the default rule is
+// within 0.1 % of the reference, the 10-node rule (the faster setting
+// measured in README, with 30 representers) within 1 %, and 4 nodes are not.
+TEST(InnovationInformation, GaussHermiteAgainstADenseRuleAtEveryScale) {
+  auto trapezoid = [](double h) {
+    acq::Quadrature q;
+    const int half = static_cast<int>(std::lround(12.0 / h));
+    double total = 0.0;
+    for (int i = -half; i <= half; ++i) {
+      q.nodes.push_back(h * i);
+      q.weights.push_back(std::exp(-0.5 * h * i * h * i));
+      total += q.weights.back();
+    }
+    for (double &v : q.weights) v /= total;
+    return q;
+  };
+  const acq::Quadrature dense = trapezoid(0.005), denser = trapezoid(0.0025);
+  auto reference = [](const acq::FrozenPmin::Update &u, const acq::Quadrature &q) {
+    std::vector<Eigen::VectorXd> log_p;
+    for (double w : q.nodes) {
+      Eigen::VectorXd lp(u.size());
+      for (int k = 0; k < u.size(); ++k) lp[k] = u.log_z_at(k, w);
+      acq::normalise_log(lp);
+      log_p.push_back(lp);
+    }
+    return mutual_information(log_p, q);
+  };
+  acq::InnovationInformation rule16(acq::gauss_hermite(16)), rule10(acq::gauss_hermite(10)),
+      rule4(acq::gauss_hermite(4));
+  const int n = 40, dim = 3;
+  std::mt19937_64 rng(1818);
+  auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  Eigen::MatrixXd at(n, dim);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < dim; ++j) at(i, j) = uniform();
+  const double ell = 0.3;
+  auto kernel = [&](const Eigen::RowVectorXd &a, const Eigen::RowVectorXd &b) {
+    return std::exp(-0.5 * (a - b).squaredNorm() / (ell * ell));
+  };
+  Eigen::MatrixXd sigma0(n, n);
+  Eigen::VectorXd mu0(n);
+  for (int i = 0; i < n; ++i) {
+    mu0[i] = 0.5 * gaussian(rng);
+    for (int j = 0; j < n; ++j) sigma0(i, j) = kernel(at.row(i), at.row(j));
+  }
+  sigma0.diagonal().array() += 1e-4;
+  std::vector<Eigen::RowVectorXd> points;
+  for (int p = 0; p < 4; ++p) {
+    Eigen::RowVectorXd x(dim);
+    for (int j = 0; j < dim; ++j) x[j] = uniform();
+    points.push_back(x);
+  }
+  double worst16 = 0.0, worst10 = 0.0, worst4 = 0.0, worst_reference = 0.0;
+  int checked = 0;
+  for (double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
+    const Eigen::VectorXd mu = mu0 * scale;
+    const Eigen::MatrixXd sigma = sigma0 * (scale * scale);
+    const acq::FrozenPmin frozen(acq::ep_pmin(mu, sigma), mu, sigma);
+    for (const Eigen::RowVectorXd &x : points) {
+      Eigen::VectorXd k(n);
+      for (int i = 0; i < n; ++i) k[i] = kernel(at.row(i), x) * scale * scale;
+      for (double noise : {1e-3, 1e-2, 0.1}) {
+        // [Sigma, k; k', (1 + noise) scale²] is a valid joint, so Sigma - cc' stays PSD.
+        const Eigen::VectorXd c = k / (scale * std::sqrt(1.0 + noise));
+        acq::FrozenPmin::Update u;
+        frozen.update(c, u);
+        const double expected = reference(u, dense);
+        ASSERT_GT(expected, 1e-3) << "scale " << scale << " noise " << noise;
+        if (scale == 1.0) worst_reference = std::max(worst_reference, std::abs(reference(u, denser) - expected) / expected);
+        const double e16 = std::abs(rule16(u) - expected) / expected, e10 = std::abs(rule10(u) - expected) / expected;
+        EXPECT_LT(e16, 1e-3) << "scale " << scale << " noise " << noise;
+        EXPECT_LT(e10, 1e-2) << "scale " << scale << " noise " << noise;
+        worst16 = std::max(worst16, e16);
+        worst10 = std::max(worst10, e10);
+        worst4 = std::max(worst4, std::abs(rule4(u) - expected) / expected);
+        ++checked;
+      }
+    }
+  }
+  std::printf("largest relative error: 16 nodes %.2e, 10 nodes %.2e, 4 nodes %.2e; reference %.1e\n", worst16, worst10,
+              worst4, worst_reference);
+  EXPECT_LT(worst_reference, 1e-9);
+  EXPECT_GT(worst4, 1e-2);  // the test tells a coarse rule from a good one
+  EXPECT_EQ(checked, 60);
+}
