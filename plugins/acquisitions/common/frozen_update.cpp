@@ -33,8 +33,23 @@ void lower_product_norms(const Eigen::MatrixXd &w, const double *u, const double
   q = 0.0;
   for (Eigen::Index i0 = 0; i0 < m; i0 += kRows) {
     const Eigen::Index columns = std::min(i0 + kRows, m);
-    Packet a0 = Eigen::internal::pset1<Packet>(0.0), a1 = a0, a2 = a0, a3 = a0;
-    for (Eigen::Index j = 0; j < columns; ++j) {
+    // Even and odd columns into separate sums (eight independent chains, so
+    // the adds' latency does not bound the loop), added at the end.
+    Packet a0 = Eigen::internal::pset1<Packet>(0.0), a1 = a0, a2 = a0, a3 = a0, b0 = a0, b1 = a0, b2 = a0, b3 = a0;
+    Eigen::Index j = 0;
+    for (; j + 1 < columns; j += 2) {
+      const double *col = &w(i0, j), *next = &w(i0, j + 1);
+      const Packet uj = Eigen::internal::pset1<Packet>(u[j]), un = Eigen::internal::pset1<Packet>(u[j + 1]);
+      a0 = pmadd(ploadu<Packet>(col), uj, a0);
+      a1 = pmadd(ploadu<Packet>(col + kLanes), uj, a1);
+      a2 = pmadd(ploadu<Packet>(col + 2 * kLanes), uj, a2);
+      a3 = pmadd(ploadu<Packet>(col + 3 * kLanes), uj, a3);
+      b0 = pmadd(ploadu<Packet>(next), un, b0);
+      b1 = pmadd(ploadu<Packet>(next + kLanes), un, b1);
+      b2 = pmadd(ploadu<Packet>(next + 2 * kLanes), un, b2);
+      b3 = pmadd(ploadu<Packet>(next + 3 * kLanes), un, b3);
+    }
+    if (j < columns) {
       const double *col = &w(i0, j);
       const Packet uj = Eigen::internal::pset1<Packet>(u[j]);
       a0 = pmadd(ploadu<Packet>(col), uj, a0);
@@ -42,6 +57,11 @@ void lower_product_norms(const Eigen::MatrixXd &w, const double *u, const double
       a2 = pmadd(ploadu<Packet>(col + 2 * kLanes), uj, a2);
       a3 = pmadd(ploadu<Packet>(col + 3 * kLanes), uj, a3);
     }
+    using Eigen::internal::padd;
+    a0 = padd(a0, b0);
+    a1 = padd(a1, b1);
+    a2 = padd(a2, b2);
+    a3 = padd(a3, b3);
     double acc[kRows];
     Eigen::internal::pstoreu(acc, a0);
     Eigen::internal::pstoreu(acc + kLanes, a1);
