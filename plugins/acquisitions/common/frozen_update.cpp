@@ -26,8 +26,13 @@ Eigen::Index padded(Eigen::Index m) { return (m + kRows - 1) / kRows * kRows; }
 // once and W u never stored; about half the multiply-adds of the dense
 // product.
 void lower_product_norms(const Eigen::MatrixXd &w, const double *u, const double *r0, double &s, double &q) {
-  using Eigen::internal::pmadd;
-  using Eigen::internal::ploadu;
+  using Eigen::internal::padd;
+  using Eigen::internal::pset1;
+  // sum[r] += rows r·kLanes … of the column times its u.
+  auto add_column = [](Packet (&sum)[4], const double *column, double weight) {
+    const Packet x = pset1<Packet>(weight);
+    for (int r = 0; r < 4; ++r) sum[r] = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(column + r * kLanes), x, sum[r]);
+  };
   const Eigen::Index m = w.cols();
   s = 0.0;
   q = 0.0;
@@ -35,38 +40,16 @@ void lower_product_norms(const Eigen::MatrixXd &w, const double *u, const double
     const Eigen::Index columns = std::min(i0 + kRows, m);
     // Even and odd columns into separate sums (eight independent chains, so
     // the adds' latency does not bound the loop), added at the end.
-    Packet a0 = Eigen::internal::pset1<Packet>(0.0), a1 = a0, a2 = a0, a3 = a0, b0 = a0, b1 = a0, b2 = a0, b3 = a0;
+    Packet even[4], odd[4];
+    for (int r = 0; r < 4; ++r) even[r] = odd[r] = pset1<Packet>(0.0);
     Eigen::Index j = 0;
     for (; j + 1 < columns; j += 2) {
-      const double *col = &w(i0, j), *next = &w(i0, j + 1);
-      const Packet uj = Eigen::internal::pset1<Packet>(u[j]), un = Eigen::internal::pset1<Packet>(u[j + 1]);
-      a0 = pmadd(ploadu<Packet>(col), uj, a0);
-      a1 = pmadd(ploadu<Packet>(col + kLanes), uj, a1);
-      a2 = pmadd(ploadu<Packet>(col + 2 * kLanes), uj, a2);
-      a3 = pmadd(ploadu<Packet>(col + 3 * kLanes), uj, a3);
-      b0 = pmadd(ploadu<Packet>(next), un, b0);
-      b1 = pmadd(ploadu<Packet>(next + kLanes), un, b1);
-      b2 = pmadd(ploadu<Packet>(next + 2 * kLanes), un, b2);
-      b3 = pmadd(ploadu<Packet>(next + 3 * kLanes), un, b3);
+      add_column(even, &w(i0, j), u[j]);
+      add_column(odd, &w(i0, j + 1), u[j + 1]);
     }
-    if (j < columns) {
-      const double *col = &w(i0, j);
-      const Packet uj = Eigen::internal::pset1<Packet>(u[j]);
-      a0 = pmadd(ploadu<Packet>(col), uj, a0);
-      a1 = pmadd(ploadu<Packet>(col + kLanes), uj, a1);
-      a2 = pmadd(ploadu<Packet>(col + 2 * kLanes), uj, a2);
-      a3 = pmadd(ploadu<Packet>(col + 3 * kLanes), uj, a3);
-    }
-    using Eigen::internal::padd;
-    a0 = padd(a0, b0);
-    a1 = padd(a1, b1);
-    a2 = padd(a2, b2);
-    a3 = padd(a3, b3);
+    if (j < columns) add_column(even, &w(i0, j), u[j]);
     double acc[kRows];
-    Eigen::internal::pstoreu(acc, a0);
-    Eigen::internal::pstoreu(acc + kLanes, a1);
-    Eigen::internal::pstoreu(acc + 2 * kLanes, a2);
-    Eigen::internal::pstoreu(acc + 3 * kLanes, a3);
+    for (int r = 0; r < 4; ++r) Eigen::internal::pstoreu(acc + r * kLanes, padd(even[r], odd[r]));
     for (Eigen::Index r = 0; r < kRows; ++r) {
       s += acc[r] * acc[r];
       q += acc[r] * r0[i0 + r];
