@@ -23,6 +23,8 @@ function(mfal_add_test name)
   if(ARG_CLI)
     add_dependencies(${name} mfal)
   endif()
+  # Any campaign a test runs evaluates in mfal-worker processes (the default isolation).
+  add_dependencies(${name} mfal-worker)
   set_property(GLOBAL APPEND PROPERTY MFAL_UNIT_TESTS ${name})  # for sanitize.* (MfalSanitize.cmake)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 600)

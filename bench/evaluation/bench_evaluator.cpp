@@ -1,10 +1,9 @@
 // The cost of isolation: one evaluation in process against the same
-// evaluation in a forked worker process and in an exec'ed one (mfal-worker;
-// a socket round trip per evaluation either way; workers start once, so
-// plugin loading is not counted), on a benchmark function (one step: the
-// overhead alone), on cart-pole with its PPO policy (up to 500 steps: a real
-// episode) and on the numpy cart-pole behind the Python bridge (which cannot
-// fork: in process or exec'ed). Prints the per-evaluation overhead and the
+// evaluation in a worker process (mfal-worker, started by posix_spawn; a
+// socket round trip per evaluation; workers start once, so plugin loading
+// is not counted), on a benchmark function (one step: the overhead alone),
+// on cart-pole with its PPO policy (up to 500 steps: a real episode) and on
+// the numpy cart-pole behind the Python bridge. Prints the per-evaluation overhead and the
 // ratio to in-process after the runs (medians with repetitions), and what
 // starting one worker costs (once per worker, and again after each crash).
 #include "campaign/campaign.hpp"
@@ -19,7 +18,6 @@
 #include <cstdio>
 #include <map>
 #include <memory>
-#include <optional>
 
 namespace {
 
@@ -45,14 +43,13 @@ campaign::Campaign cartpole_with(const char *simulator) {
 campaign::Campaign cartpole() { return cartpole_with("cartpole"); }
 campaign::Campaign python_cartpole() { return cartpole_with("python-cartpole"); }
 
-enum class Where { in_process, fork, exec };
+enum class Where { in_process, exec };
 
 // The evaluator for `where` on `system` (of campaign `c`).
 std::unique_ptr<evaluation::Evaluator> evaluator(const campaign::Campaign &c, campaign::System &system, Where where) {
   if (where == Where::in_process) return std::make_unique<evaluation::InProcessEvaluator>(system);
-  std::optional<evaluation::ExecWorker> exec;
-  if (where == Where::exec) exec = evaluation::ExecWorker{MFAL_WORKER_BINARY, evaluation::encode_setup(c, registry())};
-  return std::make_unique<evaluation::WorkerPool>(system, 1, std::nullopt, exec);
+  return std::make_unique<evaluation::WorkerPool>(
+      system, 1, std::nullopt, evaluation::ExecWorker{MFAL_WORKER_BINARY, evaluation::encode_setup(c, registry())});
 }
 
 // A campaign and its system; nothing (the benchmark skipped) when it
@@ -103,10 +100,8 @@ void Start(benchmark::State &state, campaign::Campaign (*make)(), Where where) {
   BENCHMARK(name)->UseRealTime()->Unit(benchmark::kMicrosecond)
 
 MFAL_BENCH_EVALUATION(InProcessForrester, forrester, Where::in_process);
-MFAL_BENCH_EVALUATION(ForkForrester, forrester, Where::fork);
 MFAL_BENCH_EVALUATION(ExecForrester, forrester, Where::exec);
 MFAL_BENCH_EVALUATION(InProcessCartpole, cartpole, Where::in_process);
-MFAL_BENCH_EVALUATION(ForkCartpole, cartpole, Where::fork);
 MFAL_BENCH_EVALUATION(ExecCartpole, cartpole, Where::exec);
 MFAL_BENCH_EVALUATION(InProcessPythonCartpole, python_cartpole, Where::in_process);
 MFAL_BENCH_EVALUATION(ExecPythonCartpole, python_cartpole, Where::exec);
@@ -115,7 +110,6 @@ MFAL_BENCH_EVALUATION(ExecPythonCartpole, python_cartpole, Where::exec);
   void name(benchmark::State &s) { Start(s, make, where); }                      \
   BENCHMARK(name)->UseRealTime()->Unit(benchmark::kMillisecond)
 
-MFAL_BENCH_START(StartForkCartpole, cartpole, Where::fork);
 MFAL_BENCH_START(StartExecCartpole, cartpole, Where::exec);
 MFAL_BENCH_START(StartExecPythonCartpole, python_cartpole, Where::exec);
 
@@ -135,12 +129,10 @@ class Ratios : public benchmark::ConsoleReporter {
     for (const char *what : {"Forrester", "Cartpole", "PythonCartpole"}) {
       const auto in = times_.find(std::string("InProcess") + what);
       if (in == times_.end()) continue;
-      for (const char *where : {"Fork", "Exec"}) {
-        const auto w = times_.find(where + std::string(what));
-        if (w == times_.end()) continue;
-        std::printf("%-14s in-process %9.2f us, %s worker %9.2f us: overhead %8.2f us per evaluation, ratio %.2f\n",
-                    what, in->second, where, w->second, w->second - in->second, w->second / in->second);
-      }
+      const auto w = times_.find(std::string("Exec") + what);
+      if (w == times_.end()) continue;
+      std::printf("%-14s in-process %9.2f us, worker %9.2f us: overhead %8.2f us per evaluation, ratio %.2f\n", what,
+                  in->second, w->second, w->second - in->second, w->second / in->second);
     }
   }
 

@@ -152,18 +152,6 @@ std::vector<double> System::costs() const {
 }
 const std::string &System::simulator_id(uint32_t level) const { return levels_.at(level)->simulator.manifest().id; }
 
-std::vector<std::string> System::fork_unsafe_plugins() const {
-  std::vector<std::string> out;
-  auto add = [&](const plugin::Manifest &m) {
-    if (!m.fork_safe && std::find(out.begin(), out.end(), m.where()) == out.end()) out.push_back(m.where());
-  };
-  for (const auto &l : levels_) {
-    add(l->simulator.manifest());
-    if (l->controller) add(l->controller->manifest());
-    add(l->specification.manifest());
-  }
-  return out;
-}
 const sdk::SpecificationDescription &System::specification() const {
   return levels_.back()->specification.description();
 }

@@ -80,9 +80,6 @@ class System {
   double cost(uint32_t level) const;
   std::vector<double> costs() const;
   const std::string &simulator_id(uint32_t level) const;
-  // The plugins (as "'id' (manifest)") whose manifests say fork_safe false:
-  // when any, worker processes must be exec'ed (mfal-worker), not forked.
-  std::vector<std::string> fork_unsafe_plugins() const;
   // The specification (formula, predicate texts, min/max tree).
   const sdk::SpecificationDescription &specification() const;
   size_t num_predicates() const { return specification().predicate_texts.size(); }

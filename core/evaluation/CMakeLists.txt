@@ -10,6 +10,8 @@ add_library(mfal_evaluation STATIC
   worker_pool.cpp
   make_evaluator.cpp)
 target_link_libraries(mfal_evaluation PUBLIC mfal_campaign_system)
+# The build tree, where executables built in it find mfal-worker (exec_worker.hpp).
+set_source_files_properties(exec_worker.cpp PROPERTIES COMPILE_DEFINITIONS MFAL_BUILD_TREE="${PROJECT_BINARY_DIR}")
 find_package(Threads REQUIRED)
 target_link_libraries(mfal_evaluation PRIVATE Threads::Threads)
 

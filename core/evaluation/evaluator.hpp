@@ -5,9 +5,10 @@
 //
 //   InProcessEvaluator   in this process, one at a time (fastest; a plugin
 //                        crash or hang takes the host with it)
-//   WorkerPool           forked worker processes on this machine (the
-//                        default): crash, abort, exit() and hang (timeout)
-//                        become failed outcomes and the worker is restarted
+//   WorkerPool           worker processes on this machine (mfal-worker,
+//                        the default): crash, abort, exit() and hang
+//                        (timeout) become failed outcomes and the worker is
+//                        restarted
 //
 //   while (/* work left */) {
 //     while (ev.in_flight() < ev.capacity() && /* a proposal */) ev.submit(task);
@@ -17,7 +18,7 @@
 // A plugin fault is never an exception here: it is an outcome whose
 // result.failure says why (reason, message), with the level's cost charged.
 // Exceptions mean the host is wrong (a task outside the box, a level out of
-// range, a broken precondition) or the machine is (fork failed).
+// range, a broken precondition) or the machine is (no process could be started).
 // One evaluator is used by one thread at a time.
 #pragma once
 

@@ -2,6 +2,10 @@
 
 #include "campaign/plugin_folders.hpp"
 #include "common/errors.hpp"
+#include "config/paths.hpp"
+
+#include <cstdlib>
+#include <system_error>
 
 #include <unistd.h>
 
@@ -46,15 +50,33 @@ WorkerSetup decode_setup(const std::string &payload) {
   return setup;
 }
 
-std::filesystem::path exec_worker_binary(const std::filesystem::path &dir) {
-  const auto path = dir / exec_worker_name;
-  if (::access(path.c_str(), X_OK) != 0)
-    throw RuntimeError("cannot start an exec'ed worker process (isolation \"exec\", or a plugin whose manifest says \"fork_safe\": "
-                       "false): the worker binary " +
-                       path.string() + " is missing or not executable (it is built and installed next to mfal: "
-                       "build the target mfal-worker or reinstall; or set the campaign's evaluation.isolation to "
-                       "\"in-process\")");
-  return path;
+std::vector<std::filesystem::path> worker_search_path() {
+  if (const char *named = std::getenv("MFAL_WORKER"); named && *named) return {named};
+  std::vector<std::filesystem::path> search{config::executable_dir() / exec_worker_name};
+  // Inside the build tree: lexically, after resolving symbolic links.
+  std::error_code exe_error, tree_error;
+  const auto exe = std::filesystem::weakly_canonical(config::executable_path(), exe_error);
+  const auto tree = std::filesystem::weakly_canonical(MFAL_BUILD_TREE, tree_error);
+  if (!exe_error && !tree_error) {
+    const auto rel = exe.lexically_relative(tree);
+    if (!rel.empty() && *rel.begin() != "..") {
+      const auto built = tree / "bin" / exec_worker_name;
+      if (built != search.front()) search.push_back(built);
+    }
+  }
+  return search;
+}
+
+std::filesystem::path exec_worker_binary(const std::vector<std::filesystem::path> &search) {
+  std::string looked;
+  for (const auto &path : search) {
+    if (::access(path.c_str(), X_OK) == 0 && std::filesystem::is_regular_file(path)) return path;
+    looked += (looked.empty() ? "" : ", ") + path.string();
+  }
+  throw RuntimeError("cannot start evaluation worker processes: no executable " + std::string(exec_worker_name) +
+                     " at " + (looked.empty() ? std::string("(nowhere to look)") : looked) +
+                     " (it is built and installed next to mfal: build the target mfal-worker or reinstall; set "
+                     "MFAL_WORKER to its path; or set the campaign's evaluation.isolation to \"in-process\")");
 }
 
 }  // namespace mfal::evaluation

@@ -1,8 +1,6 @@
-// The contract between a WorkerPool and an exec'ed worker process (the
-// mfal-worker binary): a worker that inherits none of mfal's memory, for
-// plugins that cannot run in a fork (their manifest's "fork_safe": false,
-// e.g. the Python bridges: an interpreter's threads and locks do not survive
-// fork()).
+// The contract between a WorkerPool and its worker processes (the
+// mfal-worker binary): a worker that inherits none of mfal's memory,
+// threads, locks or descriptors (worker_pool.hpp says why nothing forks).
 //
 // The pool starts `mfal-worker <parent pid>` with posix_spawn (fork+exec,
 // nothing runs in between) and its end of the socket on fd 3 (stdout goes
@@ -10,7 +8,7 @@
 // the setup: enough to build the same System the host built. The worker
 // loads the plugins once, answers with one frame (empty: ready; else the
 // error message) and then speaks the task/result frames of
-// worker_protocol.hpp exactly as a forked worker does.
+// worker_protocol.hpp.
 //
 // Setup payload (JSON text):
 //   campaign   the document as the user wrote it (Campaign::source)
@@ -27,6 +25,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace mfal::evaluation {
 
@@ -47,9 +46,18 @@ struct WorkerSetup {
 // changed in memory after it was parsed).
 WorkerSetup decode_setup(const std::string &payload);
 
-// `dir`/mfal-worker; RuntimeError naming the path (and what to do) when it
-// is missing or not executable. `dir` is the mfal executable's folder
-// (config::executable_dir(): the Python module names its own).
-std::filesystem::path exec_worker_binary(const std::filesystem::path &dir);
+// Where the worker binary is looked for, in this order:
+//   1. $MFAL_WORKER, when set (and then nothing else: a path the user named
+//      is never silently replaced by another binary);
+//   2. next to the executable: config::executable_dir()/mfal-worker (mfal
+//      and mfal-worker are built into one folder and installed into one;
+//      the Python module names its stand-in folder);
+//   3. the build tree's bin folder, when the running executable is inside
+//      that build tree (the test and bench executables of the build).
+std::vector<std::filesystem::path> worker_search_path();
+
+// The first executable file of `search`; RuntimeError naming every path
+// looked at (and what to do) when there is none.
+std::filesystem::path exec_worker_binary(const std::vector<std::filesystem::path> &search = worker_search_path());
 
 }  // namespace mfal::evaluation

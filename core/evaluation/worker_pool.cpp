@@ -2,12 +2,10 @@
 
 #include "common/errors.hpp"
 #include "evaluation/exec_worker.hpp"
-#include "evaluation/serve_tasks.hpp"
 #include "evaluation/worker_protocol.hpp"
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <mutex>
@@ -17,7 +15,6 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,15 +28,15 @@ using Clock = std::chrono::steady_clock;
 // Held from socketpair to closing the child's end in the parent, so that no
 // other thread's worker inherits this worker's end: a worker's death must
 // close its socket, or the pool would not see it.
-std::mutex fork_mutex;
+std::mutex spawn_mutex;
 
-// An exec'ed worker gets this long to load its plugins and build its System.
+// A worker gets this long to load its plugins and build its System.
 constexpr auto setup_timeout = std::chrono::seconds(120);
 
 // posix_spawn (a vfork+exec: nothing of this process runs in the child, so
-// it is safe however many threads an interpreter has started here) of
-// `binary <parent pid>`, with `fd` on exec_worker_fd, stdout on stderr and
-// every other descriptor closed.
+// it is safe however many threads this process runs and whatever locks
+// they hold) of `binary <parent pid>`, with `fd` on exec_worker_fd, stdout
+// on stderr and every other descriptor closed.
 pid_t spawn_worker(const std::filesystem::path &binary, int fd) {
   // dup2 of a descriptor onto itself would keep its close-on-exec flag.
   const int from = fd == exec_worker_fd ? ::fcntl(fd, F_DUPFD_CLOEXEC, exec_worker_fd + 1) : fd;
@@ -72,14 +69,14 @@ std::string describe_status(int status, const char *during = "the evaluation") {
 }  // namespace
 
 WorkerPool::WorkerPool(campaign::System &system, size_t workers, std::optional<double> timeout,
-                       std::optional<ExecWorker> exec)
+                       ExecWorker exec)
     : system_(system), exec_(std::move(exec)), workers_(std::max<size_t>(1, workers)) {
   if (timeout) {
     if (!(*timeout > 0.0) || !std::isfinite(*timeout)) throw InputError("evaluation timeout must be a positive number of seconds");
     timeout_ = std::chrono::duration<double>(*timeout);
   }
   try {
-    // All at once: exec'ed workers set up (an interpreter starts) in parallel.
+    // All at once: the workers set up (load their plugins) in parallel.
     for (auto &w : workers_) launch(w);
     for (auto &w : workers_)
       if (const auto why = await_ready(w)) throw RuntimeError(*why);
@@ -110,11 +107,11 @@ void WorkerPool::launch(Worker &w) {
   int fds[2];
   pid_t pid = -1;
   {
-    std::lock_guard<std::mutex> lock(fork_mutex);
+    std::lock_guard<std::mutex> lock(spawn_mutex);
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
       throw RuntimeError(std::string("worker pool: socketpair failed: ") + std::strerror(errno));
     try {
-      pid = exec_ ? spawn_worker(exec_->binary, fds[1]) : fork_worker(fds);
+      pid = spawn_worker(exec_.binary, fds[1]);
     } catch (...) {
       ::close(fds[0]);
       ::close(fds[1]);
@@ -126,33 +123,16 @@ void WorkerPool::launch(Worker &w) {
   w.fd = fds[0];
   ++started_;
   // A worker that died already is seen by await_ready.
-  if (exec_) protocol::send_frame(w.fd, exec_->setup);
-}
-
-pid_t WorkerPool::fork_worker(const int fds[2]) {
-  // Unwritten buffered output would otherwise be written twice, once by the worker.
-  std::fflush(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) throw RuntimeError(std::string("worker pool: fork failed: ") + std::strerror(errno));
-  if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(0);
-    ::close(fds[0]);
-    ::dup2(2, 1);  // stdout carries the command's results: a plugin's prints go to stderr
-    ::_exit(serve_tasks(system_, fds[1]));
-  }
-  return pid;
+  protocol::send_frame(w.fd, exec_.setup);
 }
 
 std::optional<std::string> WorkerPool::await_ready(Worker &w) {
-  if (!exec_) return std::nullopt;
   const auto reply = protocol::receive_frame(w.fd, Clock::now() + setup_timeout);
   if (reply && reply->empty()) return std::nullopt;
   // The worker's own message, or how it ended (a crash while loading a plugin).
   const std::string why = reply ? *reply : describe_status(stop(w, false), "its setup");
   if (w.pid > 0) stop(w, true);
-  return "the worker process " + exec_->binary.string() + " could not set up: " + why;
+  return "the worker process " + exec_.binary.string() + " could not set up: " + why;
 }
 
 int WorkerPool::stop(Worker &w, bool kill_first) {

@@ -11,15 +11,18 @@
 // (run_guarded), so both evaluators give identical outcomes for a healthy
 // plugin.
 //
-// Workers are forked (the default: cheapest, and the worker starts with the
-// plugins already loaded) or exec'ed (ExecWorker: the mfal-worker binary,
-// exec_worker.hpp), which inherit nothing of this process: the way for a
-// plugin that starts threads while being created (an interpreter, a thread
-// pool), which a fork would leave without them. Such a plugin says so in
-// its manifest ("fork_safe": false, as the Python bridges do) and
-// make_evaluator then exec's. An exec'ed worker builds its own System from
-// the setup frame, once per worker; one that cannot is an error at
-// construction and a crash outcome for its task after a restart.
+// Every worker is started by posix_spawn of the mfal-worker binary
+// (ExecWorker, exec_worker.hpp), never by a bare fork() of this process:
+// mfal runs several threads (--jobs, MPI's heartbeat, a test's threads),
+// and a fork copies only the calling thread, so any lock
+// another thread holds at that moment (the allocator's, a plugin library's,
+// an interpreter's) stays locked forever in the child. posix_spawn runs
+// nothing of this process in the child (glibc: a vfork-style clone that
+// only applies the descriptor actions and execs), so no worker can inherit
+// a held lock, a thread-less interpreter or a stray descriptor. Each
+// worker builds its own System from the setup frame, once per worker; one
+// that cannot is an error at construction and a crash outcome for its task
+// after a restart.
 //
 // Workers get SIGKILL when the thread that started them ends
 // (PR_SET_PDEATHSIG), so keep a pool on one thread; the pool kills its
@@ -39,7 +42,7 @@
 
 namespace mfal::evaluation {
 
-// How to start exec'ed workers.
+// How to start the workers.
 struct ExecWorker {
   std::filesystem::path binary;  // exec_worker_binary()
   std::string setup;             // encode_setup() of the system's campaign
@@ -48,11 +51,10 @@ struct ExecWorker {
 class WorkerPool : public Evaluator {
  public:
   // workers: processes (the capacity, at least 1); timeout: seconds one
-  // evaluation may take (nothing: no limit); exec: start the workers from
-  // this binary instead of forking. `system` must outlive the pool and is
-  // never evaluated on in this process (exec'ed workers build their own).
-  WorkerPool(campaign::System &system, size_t workers, std::optional<double> timeout,
-             std::optional<ExecWorker> exec = std::nullopt);
+  // evaluation may take (nothing: no limit); exec: the worker binary and
+  // the setup it gets. `system` must outlive the pool and is never
+  // evaluated on in this process (the workers build their own).
+  WorkerPool(campaign::System &system, size_t workers, std::optional<double> timeout, ExecWorker exec);
   ~WorkerPool() override;
   WorkerPool(const WorkerPool &) = delete;
   WorkerPool &operator=(const WorkerPool &) = delete;
@@ -72,12 +74,11 @@ class WorkerPool : public Evaluator {
     std::optional<Task> task;
     std::chrono::steady_clock::time_point started;
   };
-  // Starts a worker process and sends an exec'ed one its setup. Throws
-  // RuntimeError when the machine cannot start a process.
+  // Starts a worker process and sends it its setup. Throws RuntimeError
+  // when the machine cannot start a process.
   void launch(Worker &w);
-  pid_t fork_worker(const int fds[2]);
-  // Nothing when the launched worker is ready (a forked one always is),
-  // else why it is not (the worker is then stopped).
+  // Nothing when the launched worker is ready, else why it is not (the
+  // worker is then stopped).
   std::optional<std::string> await_ready(Worker &w);
   std::optional<std::string> start(Worker &w);
   // Kills (if asked) and reaps the worker; returns its wait status.
@@ -87,7 +88,7 @@ class WorkerPool : public Evaluator {
 
   campaign::System &system_;
   std::optional<std::chrono::duration<double>> timeout_;
-  std::optional<ExecWorker> exec_;
+  ExecWorker exec_;
   std::vector<Worker> workers_;
   std::deque<Outcome> ready_;  // outcomes known before wait_any (a worker that could not take its task)
   size_t started_ = 0;

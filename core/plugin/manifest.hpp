@@ -29,8 +29,9 @@ struct Manifest {
   std::optional<int> fidelity;    // simulators: larger = more accurate
   std::optional<double> cost;     // simulators: cost of one evaluation
   std::vector<std::string> config_paths;  // config keys holding file paths
-  // false: the plugin cannot run in a forked worker process (threads or an
-  // interpreter started at create); its campaigns evaluate in process.
+  // false: the plugin cannot run in a forked process (threads or an
+  // interpreter started at create). Informational since no evaluation
+  // worker is a fork (every one is an mfal-worker process, worker_pool.hpp).
   bool fork_safe = true;
 
   // "id (path)" for messages.

@@ -1,6 +1,7 @@
 #include "helpers.hpp"
 
 #include "config/json_file.hpp"
+#include "../foundation/process.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +9,6 @@
 #include <fstream>
 #include <sstream>
 
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -45,18 +45,10 @@ CommandResult run_mfal(const std::vector<std::string> &args) {
   const auto dir = std::filesystem::temp_directory_path() / ("mfal-campaign-cmd-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto out = dir / "out.txt", err = dir / "err.txt";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(o, 1);
-    ::dup2(e, 2);
-    std::vector<char *> argv{const_cast<char *>(MFAL_BINARY)};
-    for (const auto &a : args) argv.push_back(const_cast<char *>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(MFAL_BINARY, argv.data());
-    ::_exit(127);
-  }
+  std::vector<std::string> argv{MFAL_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const pid_t pid = mfal::test::start_process(argv, out.string(), err.string());
+  if (pid < 0) return {127, "", std::string("cannot start ") + MFAL_BINARY};
   int status = 0;
   ::waitpid(pid, &status, 0);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};

@@ -4,6 +4,7 @@
 // report and the suite table; bad input exits 2 naming the pointer.
 #include "config/json_file.hpp"
 #include "helpers.hpp"
+#include "../foundation/process.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,6 @@
 #include <csignal>
 #include <thread>
 
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -72,15 +72,8 @@ TEST(CampaignCli, ResumeAfterSigkillGivesTheIdenticalResult) {
   const size_t total = count_lines(dir / "whole" / "runs" / "mf-bo" / "seed-3" / "journal.jsonl");
   ASSERT_GT(total, 16u);
 
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    ::execl(MFAL_BINARY, MFAL_BINARY, "run", campaign.c_str(), "--out", (dir / "killed").c_str(), "-q",
-            static_cast<char *>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t pid = mfal::test::start_process({MFAL_BINARY, "run", campaign.string(), "--out", (dir / "killed").string(), "-q"});
+  ASSERT_GT(pid, 0);
   // Kill it once the initial design and a few search iterations are in.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!(fs::exists(journal) && count_lines(journal) >= 10) && std::chrono::steady_clock::now() < deadline)

@@ -43,7 +43,11 @@ TEST(PolicyNetwork, ActDoesNotAllocate) {
 }
 
 // The detector itself works in this build (NDEBUG is undefined for it).
+// "threadsafe": the dying child is this test binary started afresh, not a
+// fork of it (a fork of a process with other threads can hang in a lock,
+// the sanitizers' allocator's included).
 TEST(PolicyNetwork, AllocationDetectorIsActive) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_DEATH(
       {
         Eigen::internal::set_is_malloc_allowed(false);

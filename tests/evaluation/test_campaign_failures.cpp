@@ -2,8 +2,9 @@
 // and returns NaN at some points: every seed runs to the end (exit 0), each
 // failure is in the journal with its reason and in the results, the message
 // names x, level and seed; on_failure "counterexample" counts them. The
-// same for a simulator that is not fork-safe, in exec'ed workers, whose
-// healthy runs give the in-process journal and resume like any. And the
+// same for a simulator whose manifest says it is not fork-safe (no worker
+// is forked anyway), whose healthy runs give the in-process journal and
+// resume like any. And the
 // results folder's lock: a second run on a folder in use is refused (exit 2)
 // naming the holder.
 #include "faulty_system.hpp"

@@ -1,5 +1,5 @@
-// The worker-process evaluator, with forked and with exec'ed workers (the
-// mfal-worker binary, which rebuilds the system from the setup frame):
+// The worker-process evaluator (mfal-worker processes, which rebuild the
+// system from the setup frame):
 // healthy evaluations give exactly what they give in process; a segfault,
 // abort, exit() or hang costs that evaluation only (reason, signal or
 // status, cost charged), the worker is restarted, and outcomes come back in
@@ -18,26 +18,18 @@
 namespace mfal::evaluation::test {
 namespace {
 
-enum class Start { fork, exec };
-
-// The pool under test, its workers started as the parameter says.
+// The pool under test.
 struct Pools {
   campaign::Campaign campaign = faulty_campaign();
   campaign::System system{campaign, faulty_registry()};
-  WorkerPool pool(Start start, size_t workers, std::optional<double> timeout) {
-    std::optional<ExecWorker> exec;
-    if (start == Start::exec) exec = ExecWorker{MFAL_WORKER_BINARY, encode_setup(campaign, faulty_registry())};
-    return WorkerPool(system, workers, timeout, exec);
+  WorkerPool pool(size_t workers, std::optional<double> timeout) {
+    return WorkerPool(system, workers, timeout, ExecWorker{MFAL_WORKER_BINARY, encode_setup(campaign, faulty_registry())});
   }
 };
 
-std::string start_name(Start s) { return s == Start::fork ? "fork" : "exec"; }
+struct WorkerPoolTest : ::testing::Test, Pools {};
 
-struct WorkerPoolTest : ::testing::TestWithParam<Start>, Pools {
-  WorkerPool pool(size_t workers, std::optional<double> timeout) { return Pools::pool(GetParam(), workers, timeout); }
-};
-
-TEST_P(WorkerPoolTest, HealthyEvaluationsMatchInProcessBitForBit) {
+TEST_F(WorkerPoolTest, HealthyEvaluationsMatchInProcessBitForBit) {
   WorkerPool pool = this->pool(1, std::nullopt);
   campaign::System local(faulty_campaign(), faulty_registry());
   InProcessEvaluator in(local);
@@ -54,7 +46,7 @@ TEST_P(WorkerPoolTest, HealthyEvaluationsMatchInProcessBitForBit) {
   EXPECT_EQ(pool.started(), 1u);  // plugins loaded once, not per evaluation
 }
 
-TEST_P(WorkerPoolTest, PluginErrorsAreJudgedAsInProcess) {
+TEST_F(WorkerPoolTest, PluginErrorsAreJudgedAsInProcess) {
   WorkerPool pool = this->pool(1, std::nullopt);
   const auto nan = evaluate(pool, faulty_task(nan_signal));
   ASSERT_FALSE(nan.ok());
@@ -71,11 +63,11 @@ struct Fatal {
   std::string words;  // in the failure message
 };
 
-class FatalFault : public ::testing::TestWithParam<std::tuple<Start, Fatal>>, public Pools {};
+class FatalFault : public ::testing::TestWithParam<Fatal>, public Pools {};
 
 TEST_P(FatalFault, CostsOneEvaluationAndTheWorkerIsRestarted) {
-  const auto [start, fatal] = GetParam();
-  WorkerPool pool = this->pool(start, 1, std::nullopt);
+  const Fatal &fatal = GetParam();
+  WorkerPool pool = this->pool(1, std::nullopt);
   const auto r = evaluate(pool, faulty_task(fatal.mode));
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.failure->reason, FailureReason::crash);
@@ -89,15 +81,11 @@ TEST_P(FatalFault, CostsOneEvaluationAndTheWorkerIsRestarted) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Faults, FatalFault,
-                         ::testing::Combine(::testing::Values(Start::fork, Start::exec),
-                                            ::testing::Values(Fatal{segfault, "signal 11"}, Fatal{aborts, "signal 6"},
-                                                              Fatal{exits, "exited with status 7"})),
-                         [](const auto &info) {
-                           return start_name(std::get<0>(info.param)) + "_" +
-                                  std::to_string(std::get<1>(info.param).mode);
-                         });
+                         ::testing::Values(Fatal{segfault, "signal 11"}, Fatal{aborts, "signal 6"},
+                                           Fatal{exits, "exited with status 7"}),
+                         [](const auto &info) { return std::to_string(info.param.mode); });
 
-TEST_P(WorkerPoolTest, HangIsATimeoutAndTheWorkerIsReplaced) {
+TEST_F(WorkerPoolTest, HangIsATimeoutAndTheWorkerIsReplaced) {
   WorkerPool pool = this->pool(1, 0.3);
   const auto r = evaluate(pool, faulty_task(hangs));
   ASSERT_FALSE(r.ok());
@@ -109,7 +97,7 @@ TEST_P(WorkerPoolTest, HangIsATimeoutAndTheWorkerIsReplaced) {
   EXPECT_EQ(pool.started(), 2u);
 }
 
-TEST_P(WorkerPoolTest, OutcomesComeBackInTheOrderTheyFinish) {
+TEST_F(WorkerPoolTest, OutcomesComeBackInTheOrderTheyFinish) {
   WorkerPool pool = this->pool(2, 0.5);
   EXPECT_EQ(pool.capacity(), 2u);
   pool.submit(faulty_task(hangs, 1));
@@ -126,16 +114,13 @@ TEST_P(WorkerPoolTest, OutcomesComeBackInTheOrderTheyFinish) {
   EXPECT_EQ(pool.in_flight(), 0u);
 }
 
-TEST_P(WorkerPoolTest, BadTaskIsRefusedBeforeAnythingStarts) {
+TEST_F(WorkerPoolTest, BadTaskIsRefusedBeforeAnythingStarts) {
   WorkerPool pool = this->pool(1, std::nullopt);
   EXPECT_THROW(pool.submit({0, {0.5, 2.0}, 0, 1}), InputError);
   EXPECT_THROW(pool.submit({0, {0.5, 0.0}, 4, 1}), InputError);
   EXPECT_EQ(pool.in_flight(), 0u);
   EXPECT_THROW(this->pool(1, -1.0), InputError);
 }
-
-INSTANTIATE_TEST_SUITE_P(Starts, WorkerPoolTest, ::testing::Values(Start::fork, Start::exec),
-                         [](const auto &info) { return start_name(info.param); });
 
 }  // namespace
 }  // namespace mfal::evaluation::test

@@ -1,5 +1,7 @@
 // Runs a program (no shell) and captures its exit code, stdout and stderr,
-// for tests of the mfal command line and of built plugins.
+// for tests of the mfal command line and of built plugins. Always by
+// posix_spawn, never fork(): nothing of the test runs in the child, so a
+// lock another thread holds (the sanitizer allocator's, say) cannot hang it.
 #pragma once
 
 #include <fcntl.h>
@@ -23,6 +25,25 @@ struct ProcessResult {
   int exit_code = -1;  // -1: killed by a signal
   std::string out, err;
 };
+
+// Starts argv[0] (a path; no shell) in the background with stdout and
+// stderr written to `out` and `err` (created or truncated); -1 when it
+// cannot be started. The caller waits for (or kills) the pid.
+inline pid_t start_process(const std::vector<std::string> &argv, const std::string &out = "/dev/null",
+                           const std::string &err = "/dev/null") {
+  std::vector<std::string> argv_copy = argv;
+  std::vector<char *> args;
+  for (auto &a : argv_copy) args.push_back(a.data());
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
 
 // env: variables to set (a value) or unset (nullopt) on top of ours.
 inline ProcessResult run_process(const std::vector<std::string> &argv,

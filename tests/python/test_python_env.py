@@ -153,13 +153,13 @@ class PythonExceptionTest(ScratchTest):
 
 
 class ForkSafetyTest(ScratchTest):
-    """The Python bridges never run in a forked worker: their manifests say
-    "fork_safe": false, so mfal starts its workers from the mfal-worker
-    binary (fork+exec, a fresh interpreter per worker); isolation "process"
-    and timeouts work for them, and an env that segfaults, exits or hangs
-    costs its evaluation only. A manifest written without the key fails each
-    evaluation in a forked worker with a message instead of touching the
-    interpreter in the fork."""
+    """The Python bridges never run in a forked worker: no evaluation worker
+    is a fork (every one is an mfal-worker process started by posix_spawn,
+    a fresh interpreter per worker); isolation "process" and timeouts work
+    for them, and an env that segfaults, exits or hangs costs its evaluation
+    only. Their manifests' "fork_safe": false no longer matters: one written
+    without the key runs as well (the bridge's own check, which fails an
+    evaluation in a process other than its interpreter's, never fires)."""
 
     def campaign(self, level, evaluation=None):
         doc = {"name": "fork", "system": {"levels": [level], "controller": "policy-cartpole",
@@ -186,7 +186,7 @@ class ForkSafetyTest(ScratchTest):
         shutil.rmtree(self.path("out"))
         return evaluations
 
-    def test_marked_bridge_runs_in_execed_workers(self):
+    def test_marked_bridge_runs_in_spawned_workers(self):
         evaluations = self.evaluations(self.campaign("python-cartpole"))
         self.assertEqual(len(evaluations), 3)
         self.assertTrue(all(e["status"] == "ok" for e in evaluations))
@@ -237,13 +237,11 @@ class ForkSafetyTest(ScratchTest):
                 self.assertIn(expected[mode][1], e["failure"]["message"])
         self.assertEqual(seen, {0, 1, 2, 3})
 
-    def test_unmarked_manifest_fails_in_a_forked_worker(self):
+    def test_unmarked_manifest_runs_in_spawned_workers_too(self):
         env = self.unmarked_manifest()
-        forked = self.evaluations(self.campaign("python-cartpole-unmarked"), env)
-        self.assertEqual(len(forked), 3)
-        for e in forked:
-            self.assertEqual(e["status"], "failed")
-            self.assertEqual(e["failure"]["reason"], "plugin-error")
-            self.assertIn("created in another process (a forked evaluation worker)", e["failure"]["message"])
+        spawned = self.evaluations(self.campaign("python-cartpole-unmarked"), env)
+        self.assertEqual(len(spawned), 3)
+        self.assertTrue(all(e["status"] == "ok" for e in spawned), spawned)  # a forked worker fails each one
         in_process = self.evaluations(self.campaign("python-cartpole-unmarked", {"isolation": "in-process"}), env)
-        self.assertTrue(all(e["status"] == "ok" for e in in_process))
+        strip = lambda es: [{k: v for k, v in e.items() if k != "wall_time"} for e in es]
+        self.assertEqual(strip(spawned), strip(in_process))

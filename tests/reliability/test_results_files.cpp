@@ -17,7 +17,6 @@
 #include <csignal>
 
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace mfal::campaign {
@@ -87,25 +86,26 @@ TEST(Journal, FileWithoutACompleteHeaderReadsAsEmpty) {
 
 TEST(Journal, FailedHeaderWriteLeavesNoJournalBehind) {
   // A file size limit of 0 makes the header's write fail as a full disk
-  // does (EFBIG instead of ENOSPC); in a child, so the limit stays there.
+  // does (EFBIG instead of ENOSPC). In this process, not a forked child (a
+  // fork of a test with other threads can hang): only the soft limit is
+  // lowered, SIGXFSZ ignored meanwhile, and both are restored.
   const auto dir = scratch("full-disk");
   const auto file = dir / "journal.jsonl";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::signal(SIGXFSZ, SIG_IGN);
-    rlimit limit{0, 0};
-    ::setrlimit(RLIMIT_FSIZE, &limit);
-    try {
-      JournalWriter w(file, nlohmann::json{{"hash", "h"}});
-      ::_exit(10);
-    } catch (const RuntimeError &) {
-      ::_exit(fs::exists(file) ? 11 : 0);
-    }
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = ::signal(SIGXFSZ, SIG_IGN);
+  const rlimit none{0, old.rlim_max};
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &none), 0);
+  bool refused = false;
+  try {
+    JournalWriter w(file, nlohmann::json{{"hash", "h"}});
+  } catch (const RuntimeError &) {
+    refused = true;
   }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: the write was not refused; 11: a headerless journal was left behind";
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  ::signal(SIGXFSZ, old_handler);
+  EXPECT_TRUE(refused) << "the write was not refused";
+  EXPECT_FALSE(fs::exists(file)) << "a headerless journal was left behind";
   fs::remove_all(dir);
 }
 

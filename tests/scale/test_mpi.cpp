@@ -18,7 +18,6 @@
 #include <set>
 #include <thread>
 
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -116,17 +115,8 @@ TEST(Mpi, ADeadRankCostsItsEvaluationsInFlightNotTheCampaign) {
   auto argv = mpirun("3");
   argv.insert(argv.end(), {"--enable-recovery", MFAL_BINARY, "run", file.string(), "--out", out.string(),
                            "--rank-timeout", "2", "-q"});
-  const pid_t launcher = ::fork();
-  if (launcher == 0) {
-    const int null = ::open("/dev/null", O_WRONLY), e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(null, 1);
-    ::dup2(e, 2);
-    std::vector<char *> args;
-    for (auto &a : argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    ::execv(args[0], args.data());
-    ::_exit(127);
-  }
+  const pid_t launcher = mfal::test::start_process(argv, "/dev/null", err.string());
+  ASSERT_GT(launcher, 0);
   // Kill rank 1 once the search is under way with evaluations in flight.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   size_t results = 0;

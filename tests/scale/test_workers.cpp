@@ -6,6 +6,7 @@
 // q > 1 costs its iteration only, the same with any W and after --resume.
 #include "config/json_file.hpp"
 #include "../campaign/helpers.hpp"
+#include "../foundation/process.hpp"
 #include "journal_lines.hpp"
 
 #include <gtest/gtest.h>
@@ -17,7 +18,6 @@
 #include <set>
 #include <thread>
 
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -132,15 +132,9 @@ TEST(Workers, SigkillWithEvaluationsInFlightThenResume) {
   ASSERT_EQ(whole.size(), 12u);
 
   const fs::path journal = journal_of(dir / "killed", "bo", 4);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    ::execl(MFAL_BINARY, MFAL_BINARY, "run", file.c_str(), "--out", (dir / "killed").c_str(), "--workers", "3",
-            "-q", static_cast<char *>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t pid = mfal::test::start_process(
+      {MFAL_BINARY, "run", file.string(), "--out", (dir / "killed").string(), "--workers", "3", "-q"});
+  ASSERT_GT(pid, 0);
   // Kill once some search results are in and evaluations are in flight.
   auto state = [&] {
     size_t requests = 0, results = 0;
