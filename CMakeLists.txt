@@ -13,11 +13,12 @@ endif()
 option(MFAL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MFAL_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(MFAL_SANITIZE "Instrument everything with ASan/UBSan (the sanitizer tree ctest builds, cmake/MfalSanitize.cmake)" OFF)
-# Off by default, so not in CI: clang 14's ASan does not lock its allocator
-# around fork(), and a worker forked while another thread allocates can hang
-# in its first allocation (seen once in two CI runs, in
-# sanitize.test_failure_search_campaign; backtrace in cmake/MfalSanitize.cmake).
-option(MFAL_SANITIZE_TESTS "Add the sanitize.* tests: every unit test under ASan/UBSan (needs clang)" OFF)
+# On by default, so in CI (when clang-14 and compiler-rt are installed):
+# nothing forks while other threads run any more (evaluation workers are
+# posix_spawn'ed mfal-worker processes), so clang 14's ASan, which does not
+# lock its allocator around fork(), can no longer hang a worker (why it was
+# off once: cmake/MfalSanitize.cmake).
+option(MFAL_SANITIZE_TESTS "Add the sanitize.* tests: every unit test under ASan/UBSan (needs clang)" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

@@ -7,11 +7,19 @@
 # then sanitize.<test> runs each one. Without clang none of these tests
 # exist, and configure says so. The Python tests are not unit test binaries
 # (the interpreter is not instrumented) and are left out.
-# Only with -DMFAL_SANITIZE_TESTS=ON (CMakeLists.txt says why it is off): a
-# forked evaluation worker hung in
+# On by default (-DMFAL_SANITIZE_TESTS=OFF leaves them out). They were
+# taken out of CI once (7961e1e) because a forked evaluation worker hung in
 #   __sanitizer::SizeClassAllocator64<...>::GetFromAllocator <- asan_memalign
 #   <- operator new <- campaign::System::evaluate
-# because another thread of the test held that size class's lock at fork().
+# when another thread of the test held that size class's lock at fork():
+# clang 14's ASan has no fork handler for its allocator. That cannot happen
+# any more, at the mechanism: nothing forks while other threads may run.
+# Evaluation workers are posix_spawn'ed mfal-worker processes (the pool
+# never forks: core/evaluation/worker_pool.hpp), the tests start programs
+# with posix_spawn (tests/foundation/process.hpp), the full-disk test lowers
+# its own file size limit instead of forking, and death tests re-execute
+# the test binary ("threadsafe" style, also set below). Should anything
+# still hang, each sanitize.* test has a TIMEOUT well under CI's budget.
 include(MfalClang)
 mfal_clang_runtime(sanitize_ok asan)
 get_property(unit_tests GLOBAL PROPERTY MFAL_UNIT_TESTS)
@@ -34,6 +42,11 @@ set_tests_properties(sanitize_build PROPERTIES FIXTURES_SETUP mfal_sanitize_buil
 # which LeakSanitizer can neither name nor suppress (addresses and UB are
 # still checked).
 set(no_leak_check test_scale_mpi)
+# A hang fails in this many seconds instead of stalling CI (its 30 min
+# budget). The slowest executables, measured three times each at load 4-6
+# (ctest -j2): test_campaign_cli 42-100 s, test_campaign_default 42-70 s,
+# test_campaign_rescale 52 s; every other one under 45 s.
+set(MFAL_SANITIZE_TEST_TIMEOUT 300 CACHE STRING "Seconds one sanitize.<test> may run")
 foreach(test IN LISTS unit_tests)
   get_target_property(dir ${test} BINARY_DIR)
   file(RELATIVE_PATH rel "${PROJECT_BINARY_DIR}" "${dir}")
@@ -42,7 +55,9 @@ foreach(test IN LISTS unit_tests)
     set(leaks 0)
   endif()
   add_test(NAME sanitize.${test} COMMAND ${sanitize_bin}/${rel}/${test} WORKING_DIRECTORY ${sanitize_bin}/${rel})
-  set_tests_properties(sanitize.${test} PROPERTIES FIXTURES_REQUIRED mfal_sanitize_build TIMEOUT 1200
+  # MFAL_WORKER unset: the sanitize tree's own (instrumented) mfal-worker is found in that build tree.
+  set_tests_properties(sanitize.${test} PROPERTIES FIXTURES_REQUIRED mfal_sanitize_build TIMEOUT ${MFAL_SANITIZE_TEST_TIMEOUT}
     LABELS sanitize
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=${leaks}:handle_segv=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=${leaks}:handle_segv=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;GTEST_DEATH_TEST_STYLE=threadsafe"
+    ENVIRONMENT_MODIFICATION "MFAL_WORKER=unset:")
 endforeach()
