@@ -43,11 +43,37 @@ Ar1Covariance::Ar1Covariance(const Ar1Hyperparameters &params)
   }
 }
 
+namespace {
+
+// out[t · stride] = Σ_{l ≤ min(la[t], lb)} rho(l, la[t]) rho(l, lb) k_l(a, b),
+// l ascending, each k_l(a, b) evaluated once for all t. File-local so that
+// operator() (count 1) gets it inlined.
+inline void sum_levels(const Eigen::MatrixXd &rho, const std::vector<Kernel> &kernels, const double *a,
+                       const uint32_t *la, size_t count, const double *b, uint32_t lb, double *out, size_t stride) {
+  if (count == 0) return;
+  uint32_t top = 0;  // the highest level any of the sums reaches
+  for (size_t t = 0; t < count; ++t) {
+    out[t * stride] = 0.0;
+    top = std::max(top, std::min(la[t], lb));
+  }
+  for (uint32_t l = 0; l <= top; ++l) {
+    const double k = kernels[l].value(a, b);
+    for (size_t t = 0; t < count; ++t)
+      if (l <= la[t] && l <= lb) out[t * stride] += rho(l, la[t]) * rho(l, lb) * k;
+  }
+}
+
+}  // namespace
+
 double Ar1Covariance::operator()(const double *a, uint32_t la, const double *b, uint32_t lb) const {
-  const uint32_t top = std::min(la, lb);
-  double s = 0.0;
-  for (uint32_t l = 0; l <= top; ++l) s += rho_(l, la) * rho_(l, lb) * params_.kernels[l].value(a, b);
+  double s;
+  sum_levels(rho_, params_.kernels, a, &la, 1, b, lb, &s, 1);
   return s;
+}
+
+void Ar1Covariance::at_levels(const double *a, const uint32_t *la, size_t count, const double *b, uint32_t lb,
+                              double *out, size_t stride) const {
+  sum_levels(rho_, params_.kernels, a, la, count, b, lb, out, stride);
 }
 
 Eigen::MatrixXd Ar1Covariance::block(const double *a, const uint32_t *la, size_t na, const double *b,

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace mfal::model {
@@ -156,9 +157,27 @@ void MultiFidelityGp::update_alpha() {
   chol_.triangularView<Eigen::Lower>().transpose().solveInPlace(alpha_);
 }
 
-void MultiFidelityGp::cross_prior(const double *x, uint32_t level, double *out) const {
+void MultiFidelityGp::cross_prior(const double *x, const uint32_t *levels, size_t count, double *out) const {
   const Ar1Covariance &cov = *covariance_;
-  for (Eigen::Index j = 0; j < y_.size(); ++j) out[j] = cov(x, level, x_.row(j).data(), levels_[static_cast<size_t>(j)]);
+  const size_t n = num_observations();
+  for (size_t j = 0; j < n; ++j) {
+    const double *xj = x_.row(static_cast<Eigen::Index>(j)).data();
+    if (count == 1)
+      out[j] = cov(x, levels[0], xj, levels_[j]);  // predict's path, without at_levels' loop over levels
+    else
+      cov.at_levels(x, levels, count, xj, levels_[j], out + j, n);
+  }
+}
+
+void MultiFidelityGp::cross_prior_columns(const double *xs, const uint32_t *levels, size_t m, double *out) const {
+  const size_t n = num_observations();
+  for (size_t a = 0; a < m;) {
+    const double *x = xs + a * dim_;
+    size_t b = a + 1;  // [a, b): the same point
+    while (b < m && std::memcmp(xs + b * dim_, x, dim_ * sizeof(double)) == 0) ++b;
+    cross_prior(x, levels + a, b - a, out + a * n);
+    a = b;
+  }
 }
 
 double MultiFidelityGp::normalised_log_marginal_likelihood() const {
@@ -185,7 +204,7 @@ void MultiFidelityGp::predict(const double *x, uint32_t level, double &mean, dou
   PredictScratch &ws = scratch(n, dim_);
   VecMap k(ws.k.data(), static_cast<Eigen::Index>(n));
   VecMap v(ws.v.data(), static_cast<Eigen::Index>(n));
-  cross_prior(x, level, k.data());
+  cross_prior(x, &level, 1, k.data());
   mean = y_mean_ + y_std_ * k.dot(alpha_);
   v = k;
   chol_.triangularView<Eigen::Lower>().solveInPlace(v);
@@ -216,7 +235,7 @@ void MultiFidelityGp::joint(const double *xs, const uint32_t *levels, size_t m, 
     for (Eigen::Index b = 0; b <= a; ++b)
       out_cov(a, b) = out_cov(b, a) = prior(xs + a * dim_, levels[a], xs + b * dim_, levels[b]);
   Eigen::MatrixXd ks(n, mm);  // column a: k(x_a) against the data
-  for (Eigen::Index a = 0; a < mm; ++a) cross_prior(xs + a * dim_, levels[a], ks.col(a).data());
+  cross_prior_columns(xs, levels, m, ks.data());
   Eigen::Map<Eigen::VectorXd> out_mean(mean, mm);
   out_mean = (ks.transpose() * alpha_).array() * y_std_ + y_mean_;
   chol_.triangularView<Eigen::Lower>().solveInPlace(ks);  // V = L⁻¹ K*
@@ -232,7 +251,7 @@ void MultiFidelityGp::cross_covariance(const double *x, uint32_t level, const do
   const double s2 = y_std_ * y_std_;
   const Ar1Covariance &prior = *covariance_;
   Eigen::VectorXd kx(n);
-  cross_prior(x, level, kx.data());
+  cross_prior(x, &level, 1, kx.data());
   // cov_a = k(x, x_a) - k_xᵀ K⁻¹ k_a
   const Eigen::MatrixXd &ks = whitened_cross_prior(xs, levels, m);
   chol_.triangularView<Eigen::Lower>().solveInPlace(kx);
@@ -259,7 +278,7 @@ const Eigen::MatrixXd &MultiFidelityGp::whitened_cross_prior(const double *xs, c
       std::equal(xs, xs + len, cache.xs.begin()))
     return cache.v;
   Eigen::MatrixXd ks(y_.size(), static_cast<Eigen::Index>(m));
-  for (Eigen::Index a = 0; a < ks.cols(); ++a) cross_prior(xs + a * dim_, levels[a], ks.col(a).data());
+  cross_prior_columns(xs, levels, m, ks.data());
   chol_.triangularView<Eigen::Lower>().solveInPlace(ks);
   cache.version = version_;
   cache.xs.assign(xs, xs + len);

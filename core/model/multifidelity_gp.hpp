@@ -72,8 +72,14 @@ class MultiFidelityGp final : public Surrogate {
   void check_point(const double *x, uint32_t level) const;
   void factorise();
   void update_alpha();
-  // k(x, level) against every observation, normalised units.
-  void cross_prior(const double *x, uint32_t level, double *out) const;
+  // k(x, levels[t]) against every observation into out + t·n (count
+  // columns of n), normalised units; each kernel value is computed once
+  // for all the levels.
+  void cross_prior(const double *x, const uint32_t *levels, size_t count, double *out) const;
+  // Column a of out (n × m): k(x_a, levels[a]) against every observation,
+  // consecutive columns at the same point (bit for bit) sharing their kernel
+  // values, as joint's f_l(x) and f_top(x) do.
+  void cross_prior_columns(const double *xs, const uint32_t *levels, size_t m, double *out) const;
   // Column a: k(x_a, level_a) against every observation (n × m), points checked.
   Eigen::MatrixXd cross_prior_matrix(const double *xs, const uint32_t *levels, size_t m) const;
   // L⁻¹ [k(x_a) against every observation] (n × m) as cross_covariance

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <random>
 
 namespace mfal::model::test {
@@ -206,6 +208,84 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"ar1_3_nested", 3, true, KernelType::Rbf},
                       Case{"ar1_3_disjoint", 3, false, KernelType::Matern52}),
     [](const auto &p) { return std::string(p.param.name); });
+
+bool same_bits(const std::vector<double> &a, const std::vector<double> &b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// at_levels sums the same terms as operator() in the same order, each
+// level's kernel value computed once: equal bit for bit, whatever the
+// variances' and eta's magnitudes (which decide the rounding of each term).
+TEST(GpJoint, KernelValuesSharedAcrossLevelsMatchOneLevelAtATime) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const size_t d = 4;
+  for (const KernelType kernel : {KernelType::Rbf, KernelType::Matern52})
+    for (const double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
+      Ar1Hyperparameters h(kernel, d, 4);
+      for (uint32_t l = 0; l < 4; ++l) {
+        Eigen::VectorXd ls(d);
+        for (size_t j = 0; j < d; ++j) ls[j] = 0.1 + u(rng);
+        h.kernels[l].set_lengthscales(ls);
+        h.kernels[l].set_variance(scale * (0.1 + u(rng)));
+        if (l > 0) h.eta[l] = (u(rng) < 0.5 ? -1.0 : 1.0) * (0.3 + 3.0 * u(rng));
+      }
+      const Ar1Covariance prior(h);
+      const uint32_t las[] = {3, 0, 2, 2, 1, 3, 0};
+      for (int trial = 0; trial < 20; ++trial) {
+        const std::vector<double> a = rand_x(d, rng), b = rand_x(d, rng);
+        for (uint32_t lb = 0; lb < 4; ++lb) {
+          double out[2 * 7];
+          prior.at_levels(a.data(), las, 7, b.data(), lb, out, 2);
+          for (size_t t = 0; t < 7; ++t) {
+            const double one = prior(a.data(), las[t], b.data(), lb);
+            EXPECT_EQ(std::memcmp(&out[2 * t], &one, sizeof one), 0)
+                << "scale " << scale << ", levels " << las[t] << ", " << lb << ": " << out[2 * t] << " vs " << one;
+          }
+        }
+      }
+    }
+}
+
+// joint's columns at one point share each level's kernel values; the same
+// point written with -0.0 for +0.0 in some coordinates has other bits but
+// the same kernel values (they depend on a - b only), so it takes the
+// column-by-column path. Both must agree bit for bit, at output scales from
+// 1e-6 to 1e6 and at every pair and triple of levels.
+TEST(GpJoint, ColumnsAtOnePointMatchTheColumnByColumnPath) {
+  const size_t d = 3;
+  for (const KernelType kernel : {KernelType::Rbf, KernelType::Matern52})
+    for (const double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
+      Problem p = make_problem(Case{"ar1_3", 3, false, kernel}, d, 23);
+      p.y *= scale;
+      const MultiFidelityGp gp = make_gp(p, kernel);
+      std::mt19937_64 rng(static_cast<uint64_t>(std::log10(scale) + 10));
+      for (int trial = 0; trial < 4; ++trial) {
+        std::vector<double> x = rand_x(d, rng);
+        x[0] = 0.0;
+        x[2] = 0.0;
+        std::vector<double> x1 = x, x2 = x;
+        x1[0] = -0.0;
+        x2[2] = -0.0;
+        std::vector<double> shared, apart;
+        for (const auto &pt : {x, x, x}) shared.insert(shared.end(), pt.begin(), pt.end());
+        for (const auto &pt : {x, x1, x2}) apart.insert(apart.end(), pt.begin(), pt.end());
+        for (uint32_t la = 0; la < 3; ++la)
+          for (uint32_t lb = 0; lb < 3; ++lb)
+            for (uint32_t lc = 0; lc < 3; ++lc) {
+              const uint32_t levels[3] = {la, lb, lc};
+              for (size_t m : {2, 3}) {
+                std::vector<double> mean_s(m), cov_s(m * m), mean_a(m), cov_a(m * m);
+                gp.joint(shared.data(), levels, m, mean_s.data(), cov_s.data());
+                gp.joint(apart.data(), levels, m, mean_a.data(), cov_a.data());
+                EXPECT_TRUE(same_bits(mean_s, mean_a)) << "scale " << scale << ", levels " << la << lb << lc;
+                EXPECT_TRUE(same_bits(cov_s, cov_a)) << "scale " << scale << ", levels " << la << lb << lc;
+                EXPECT_GT(cov_s[0], 0.0);
+              }
+            }
+      }
+    }
+}
 
 // Degenerate inputs.
 TEST(GpDegenerate, DuplicatePointsFactoriseAndInterpolate) {
