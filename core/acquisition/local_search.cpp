@@ -3,6 +3,7 @@
 #include <nlopt.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <exception>
 
 namespace mfal::acquisition {
@@ -10,6 +11,8 @@ namespace {
 
 struct Context {
   const UnitObjective *f;
+  const std::vector<double> *u0;  // the start, whose value without gradient is value0
+  double value0;
   LocalResult best;
   std::vector<double> u;
   std::exception_ptr error;
@@ -21,7 +24,10 @@ double trampoline(unsigned n, const double *x, double *grad, void *data) {
   auto *c = static_cast<Context *>(data);
   try {
     c->u.assign(x, x + n);
-    const double v = (*c->f)(c->u, grad);
+    // BOBYQA's first point is the start itself: its value is known, bit
+    // for bit what f would return.
+    const bool at_start = !grad && std::memcmp(x, c->u0->data(), n * sizeof(double)) == 0;
+    const double v = at_start ? c->value0 : (*c->f)(c->u, grad);
     if (v > c->best.value) c->best = {c->u, v};
     if (grad)
       for (unsigned j = 0; j < n; ++j) grad[j] /= c->scale;
@@ -47,7 +53,7 @@ LocalResult maximise_locally(const UnitObjective &f, bool use_gradient, const st
   // 1e-6 of the box short of where the 1x campaign stopped. Divided by the
   // start's magnitude, that test is relative like the others.
   const double scale = use_gradient && std::isfinite(value0) && value0 != 0.0 ? std::abs(value0) : 1.0;
-  Context c{&f, {u0, value0}, {}, nullptr, &opt, scale};
+  Context c{&f, &u0, value0, {u0, value0}, {}, nullptr, &opt, scale};
   opt.set_lower_bounds(std::vector<double>(d, 0.0));
   opt.set_upper_bounds(std::vector<double>(d, 1.0));
   opt.set_max_objective(trampoline, &c);

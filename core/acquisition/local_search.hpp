@@ -17,7 +17,9 @@ struct LocalResult {
   double value;
 };
 
-// Starts at u0 (inside [0, 1]^d) whose value is value0; at most
+// Starts at u0 (inside [0, 1]^d) whose value is value0, which must be
+// f(u0, nullptr) bit for bit: a request for u0 without gradient (BOBYQA's
+// first) is answered with it instead of calling f. At most
 // max_evaluations calls of f. Exceptions thrown by f propagate.
 LocalResult maximise_locally(const UnitObjective &f, bool use_gradient, const std::vector<double> &u0, double value0,
                              size_t max_evaluations);

@@ -13,6 +13,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <utility>
 
 namespace mfal::acquisition {
 namespace {
@@ -101,12 +102,18 @@ std::vector<Point> search_level(const UnitObjective &f, const UnitBatch &batch, 
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return candidates[a].value > candidates[b].value; });
-  std::vector<std::vector<double>> starts;
-  for (size_t i = 0; i < std::min(options.num_starts, order.size()); ++i) starts.push_back(candidates[order[i]].u);
-  for (size_t i : observed_starts) starts.push_back(data[i].u);
+  // The starts and their values under f, bit for bit: a candidate's value
+  // is that when f computed it; a batched one may differ by rounding (and
+  // would change the local search's path), so it is computed again.
+  std::vector<std::pair<std::vector<double>, double>> starts;
+  for (size_t i = 0; i < std::min(options.num_starts, order.size()); ++i) {
+    const Point &c = candidates[order[i]];
+    starts.emplace_back(c.u, batch ? f(c.u, nullptr) : c.value);
+  }
+  for (size_t i : observed_starts) starts.emplace_back(data[i].u, f(data[i].u, nullptr));
   std::vector<Point> points;
-  for (const auto &u0 : starts) {
-    const LocalResult r = maximise_locally(f, gradient, u0, f(u0, nullptr), options.max_evaluations);
+  for (const auto &[u0, value0] : starts) {
+    const LocalResult r = maximise_locally(f, gradient, u0, value0, options.max_evaluations);
     points.push_back({r.u, level, r.value, false});
   }
   points.insert(points.end(), candidates.begin(), candidates.end());

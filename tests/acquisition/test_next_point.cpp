@@ -3,6 +3,7 @@
 // short multi-fidelity BO loop on the Forrester benchmark plugin.
 #include "fixture.hpp"
 
+#include "acquisition/local_search.hpp"
 #include "acquisition/next_point.hpp"
 #include "acquisition/space_filling.hpp"
 #include "model/fit.hpp"
@@ -389,4 +390,34 @@ TEST(NextPoint, BatchedCandidatesLeaveTheProposalUnchanged) {
       EXPECT_TRUE(same_bits(p, q)) << id << " seed " << seed << ": level " << p.level << " vs " << q.level;
     }
   }
+}
+
+// BOBYQA's first point is the start, whose value the caller passes: the
+// local search answers it with that value instead of calling f again, and
+// every other value it keeps is f's own.
+TEST(LocalSearch, TheStartsValueIsNotComputedAgain) {
+  const std::vector<double> u0 = {0.3, 0.6, 0.45};
+  std::vector<std::vector<double>> calls;
+  const UnitObjective f = [&](const std::vector<double> &u, double *grad) {
+    calls.push_back(u);
+    double v = 0.0;
+    for (size_t j = 0; j < u.size(); ++j) {
+      v -= (u[j] - 0.2 - 0.1 * j) * (u[j] - 0.2 - 0.1 * j);
+      if (grad) grad[j] = -2.0 * (u[j] - 0.2 - 0.1 * j);
+    }
+    return std::sin(v);
+  };
+  const double value0 = f(u0, nullptr);
+  calls.clear();
+  const LocalResult r = maximise_locally(f, false, u0, value0, 100);
+  ASSERT_FALSE(calls.empty());
+  for (const auto &u : calls) EXPECT_NE(std::memcmp(u.data(), u0.data(), u0.size() * sizeof(double)), 0);
+  EXPECT_GT(r.value, value0);
+  const double again = f(r.u, nullptr);
+  EXPECT_EQ(std::memcmp(&again, &r.value, sizeof again), 0);
+  // With a gradient the start is evaluated (its gradient is needed).
+  calls.clear();
+  maximise_locally(f, true, u0, value0, 100);
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(std::memcmp(calls.front().data(), u0.data(), u0.size() * sizeof(double)), 0);
 }
