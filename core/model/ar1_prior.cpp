@@ -45,21 +45,38 @@ Ar1Covariance::Ar1Covariance(const Ar1Hyperparameters &params)
 
 namespace {
 
-// out[t · stride] = Σ_{l ≤ min(la[t], lb)} rho(l, la[t]) rho(l, lb) k_l(a, b),
-// l ascending, each k_l(a, b) evaluated once for all t. File-local so that
-// operator() (count 1) gets it inlined.
-inline void sum_levels(const Eigen::MatrixXd &rho, const std::vector<Kernel> &kernels, const double *a,
-                       const uint32_t *la, size_t count, const double *b, uint32_t lb, double *out, size_t stride) {
-  if (count == 0) return;
-  uint32_t top = 0;  // the highest level any of the sums reaches
-  for (size_t t = 0; t < count; ++t) {
-    out[t * stride] = 0.0;
-    top = std::max(top, std::min(la[t], lb));
-  }
-  for (uint32_t l = 0; l <= top; ++l) {
-    const double k = kernels[l].value(a, b);
-    for (size_t t = 0; t < count; ++t)
-      if (l <= la[t] && l <= lb) out[t * stride] += rho(l, la[t]) * rho(l, lb) * k;
+// out[t · nb + j] = Σ_{l ≤ min(la[t], lb[j])} rho(l, la[t]) rho(l, lb[j]) k_l(a, b_j),
+// l ascending; each k_l(a, b_j) is Kernel::value's arithmetic (r² summed over
+// the dimensions in order, then variance · profile), computed once for all
+// t, with the observations in the inner loop of r² (vectorisable: the same
+// operations for each). File-local, so operator() (one point, one level)
+// gets it inlined.
+inline void sums(const Eigen::MatrixXd &rho, const std::vector<Kernel> &kernels, const double *a, const uint32_t *la,
+                 size_t count, const double *b, const uint32_t *lb, size_t nb, double *out) {
+  constexpr size_t kChunk = 64;  // observations per pass, r² on the stack
+  const size_t d = kernels.front().dim();
+  uint32_t top_a = 0;
+  for (size_t t = 0; t < count; ++t) top_a = std::max(top_a, la[t]);
+  std::fill(out, out + count * nb, 0.0);
+  double r2[kChunk];
+  for (size_t j0 = 0; j0 < nb; j0 += kChunk) {
+    const size_t m = std::min(kChunk, nb - j0);
+    for (uint32_t l = 0; l <= top_a; ++l) {
+      const Kernel &k = kernels[l];
+      const double *w = k.inv_lengthscales2().data();
+      std::fill(r2, r2 + m, 0.0);
+      for (size_t c = 0; c < d; ++c)
+        for (size_t j = 0; j < m; ++j) {
+          const double diff = a[c] - b[(j0 + j) * d + c];
+          r2[j] += diff * diff * w[c];
+        }
+      for (size_t j = 0; j < m; ++j) {
+        if (lb[j0 + j] < l) continue;
+        const double kj = k.variance() * k.profile(r2[j]);
+        for (size_t t = 0; t < count; ++t)
+          if (la[t] >= l) out[t * nb + j0 + j] += rho(l, la[t]) * rho(l, lb[j0 + j]) * kj;
+      }
+    }
   }
 }
 
@@ -67,13 +84,13 @@ inline void sum_levels(const Eigen::MatrixXd &rho, const std::vector<Kernel> &ke
 
 double Ar1Covariance::operator()(const double *a, uint32_t la, const double *b, uint32_t lb) const {
   double s;
-  sum_levels(rho_, params_.kernels, a, &la, 1, b, lb, &s, 1);
+  sums(rho_, params_.kernels, a, &la, 1, b, &lb, 1, &s);
   return s;
 }
 
-void Ar1Covariance::at_levels(const double *a, const uint32_t *la, size_t count, const double *b, uint32_t lb,
-                              double *out, size_t stride) const {
-  sum_levels(rho_, params_.kernels, a, la, count, b, lb, out, stride);
+void Ar1Covariance::against(const double *a, const uint32_t *la, size_t count, const double *b, const uint32_t *lb,
+                            size_t nb, double *out) const {
+  sums(rho_, params_.kernels, a, la, count, b, lb, nb, out);
 }
 
 Eigen::MatrixXd Ar1Covariance::block(const double *a, const uint32_t *la, size_t na, const double *b,

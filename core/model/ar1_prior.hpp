@@ -50,11 +50,12 @@ class Ar1Covariance {
 
   // cov(f_la(a), f_lb(b)), latent (noise-free).
   double operator()(const double *a, uint32_t la, const double *b, uint32_t lb) const;
-  // out[t · stride] = cov(f_la[t](a), f_lb(b)) for count levels of one point
-  // a: operator()'s sums, term by term in its order, with each k_l(a, b)
-  // evaluated once for all of them (so bit for bit operator()'s values).
-  void at_levels(const double *a, const uint32_t *la, size_t count, const double *b, uint32_t lb, double *out,
-                 size_t stride) const;
+  // out[t · nb + j] = cov(f_la[t](a), f_lb[j](b_j)) for count levels of one
+  // point a against nb points b (row-major): operator()'s sums, term by term
+  // in its order, each k_l(a, b_j) computed once for all the levels (so
+  // operator()'s values bit for bit).
+  void against(const double *a, const uint32_t *la, size_t count, const double *b, const uint32_t *lb, size_t nb,
+               double *out) const;
   // The block out(i, j) = cov(f_la[i](a_i), f_lb[j](b_j)) for na points a
   // (row-major, na × dim) against nb points b, level by level as whole
   // arrays: the same sums as operator() with a vectorised exp.

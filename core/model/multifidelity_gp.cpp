@@ -158,15 +158,7 @@ void MultiFidelityGp::update_alpha() {
 }
 
 void MultiFidelityGp::cross_prior(const double *x, const uint32_t *levels, size_t count, double *out) const {
-  const Ar1Covariance &cov = *covariance_;
-  const size_t n = num_observations();
-  for (size_t j = 0; j < n; ++j) {
-    const double *xj = x_.row(static_cast<Eigen::Index>(j)).data();
-    if (count == 1)
-      out[j] = cov(x, levels[0], xj, levels_[j]);  // predict's path, without at_levels' loop over levels
-    else
-      cov.at_levels(x, levels, count, xj, levels_[j], out + j, n);
-  }
+  covariance_->against(x, levels, count, x_.data(), levels_.data(), num_observations(), out);
 }
 
 void MultiFidelityGp::cross_prior_columns(const double *xs, const uint32_t *levels, size_t m, double *out) const {

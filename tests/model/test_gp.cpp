@@ -213,13 +213,15 @@ bool same_bits(const std::vector<double> &a, const std::vector<double> &b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-// at_levels sums the same terms as operator() in the same order, each
-// level's kernel value computed once: equal bit for bit, whatever the
-// variances' and eta's magnitudes (which decide the rounding of each term).
+// against sums the same terms as operator() in the same order, each
+// level's kernel value computed once for all the levels and r² for many
+// observations at a time: equal bit for bit, whatever the variances' and
+// eta's magnitudes (which decide the rounding of each term), past one
+// chunk of observations (150 > 64).
 TEST(GpJoint, KernelValuesSharedAcrossLevelsMatchOneLevelAtATime) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const size_t d = 4;
+  const size_t d = 4, nb = 150;
   for (const KernelType kernel : {KernelType::Rbf, KernelType::Matern52})
     for (const double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6}) {
       Ar1Hyperparameters h(kernel, d, 4);
@@ -232,17 +234,30 @@ TEST(GpJoint, KernelValuesSharedAcrossLevelsMatchOneLevelAtATime) {
       }
       const Ar1Covariance prior(h);
       const uint32_t las[] = {3, 0, 2, 2, 1, 3, 0};
-      for (int trial = 0; trial < 20; ++trial) {
-        const std::vector<double> a = rand_x(d, rng), b = rand_x(d, rng);
-        for (uint32_t lb = 0; lb < 4; ++lb) {
-          double out[2 * 7];
-          prior.at_levels(a.data(), las, 7, b.data(), lb, out, 2);
-          for (size_t t = 0; t < 7; ++t) {
-            const double one = prior(a.data(), las[t], b.data(), lb);
-            EXPECT_EQ(std::memcmp(&out[2 * t], &one, sizeof one), 0)
-                << "scale " << scale << ", levels " << las[t] << ", " << lb << ": " << out[2 * t] << " vs " << one;
-          }
+      for (int trial = 0; trial < 4; ++trial) {
+        const std::vector<double> a = rand_x(d, rng);
+        std::vector<double> b;
+        std::vector<uint32_t> lbs;
+        for (size_t j = 0; j < nb; ++j) {
+          const std::vector<double> bj = rand_x(d, rng);
+          b.insert(b.end(), bj.begin(), bj.end());
+          lbs.push_back(static_cast<uint32_t>(j % 4));
         }
+        std::vector<double> out(7 * nb);
+        prior.against(a.data(), las, 7, b.data(), lbs.data(), nb, out.data());
+        for (size_t t = 0; t < 7; ++t)
+          for (size_t j = 0; j < nb; ++j) {
+            const double one = prior(a.data(), las[t], &b[j * d], lbs[j]);
+            EXPECT_EQ(std::memcmp(&out[t * nb + j], &one, sizeof one), 0)
+                << "scale " << scale << ", levels " << las[t] << ", " << lbs[j] << ": " << out[t * nb + j] << " vs "
+                << one;
+          }
+        // operator() itself is Kernel::value's arithmetic, level by level.
+        const double *b0 = b.data();
+        double s = 0.0;
+        for (uint32_t l = 0; l <= 2; ++l) s += prior.rho(l, 3) * prior.rho(l, 2) * h.kernels[l].value(a.data(), b0);
+        const double one = prior(a.data(), 3, b0, 2);
+        EXPECT_EQ(std::memcmp(&s, &one, sizeof s), 0) << s << " vs " << one;
       }
     }
 }
