@@ -40,4 +40,29 @@ struct BatchPredictive {
   }
 };
 
+// f_level(x) and f_top(x) at one x, jointly, from one joint call: one pair
+// of kernel vectors (the host shares their kernel values) and one
+// two-column solve, where predict at both levels plus cross_covariance
+// take four of each.
+struct LevelAndTop {
+  double mean_level = 0.0, mean_top = 0.0, var_level = 0.0, var_top = 0.0, cov = 0.0;
+
+  void compute(const mfal::sdk::ModelView &model, const double *x, uint32_t level) {
+    const size_t d = model.dim();
+    pair_.assign(x, x + d);
+    pair_.insert(pair_.end(), x, x + d);
+    const uint32_t levels[2] = {level, model.top_level()};
+    double mean[2], c[4];
+    model.joint(pair_.data(), levels, 2, mean, c);
+    mean_level = mean[0];
+    mean_top = mean[1];
+    var_level = c[0];
+    cov = c[1];
+    var_top = c[3];
+  }
+
+ private:
+  std::vector<double> pair_;  // x twice
+};
+
 }  // namespace mfal::plugins::acquisition

@@ -37,6 +37,7 @@
 // evidence_floor (0.05, in [0, 1]).
 #include "config.hpp"
 #include "lookahead.hpp"
+#include "predictive.hpp"
 
 #include <mfal/plugin.hpp>
 
@@ -145,21 +146,13 @@ class FailureSearch : public mfal::sdk::Acquisition {
     return penalty * evidence(x) * failure_probability(mean, sd) / model_.cost(top_);
   }
 
-  // phi R_l / (c_l + c_T G_l). f_l(x) and f_T(x) from one joint posterior:
-  // one pair of kernel vectors and one two-column solve, where predict at
-  // both levels plus cross_covariance took four of each (the same formulas,
-  // so the same values up to rounding).
+  // phi R_l / (c_l + c_T G_l), f_l(x) and f_T(x) from one joint posterior.
   double lower_level_value(const double *x, uint32_t level, double penalty) {
-    const size_t d = width_.size();
-    pair_.assign(x, x + d);
-    pair_.insert(pair_.end(), x, x + d);
-    const uint32_t levels[2] = {level, top_};
-    double mean[2], cov[4];
-    model_.joint(pair_.data(), levels, 2, mean, cov);
-    const double sd = std::sqrt(std::max(cov[3], 0.0));
-    const double observed_var = std::max(cov[0], 0.0) + std::max(model_.noise_variance(level), 0.0);
-    const double beta = observed_var > 0.0 ? cov[1] / std::sqrt(observed_var) : 0.0;
-    const ProbeOutcome probe = probe_then_confirm(mean[1], sd, beta, threshold_, quantile_, intervals_);
+    joint_.compute(model_, x, level);
+    const double sd = std::sqrt(std::max(joint_.var_top, 0.0));
+    const double observed_var = std::max(joint_.var_level, 0.0) + std::max(model_.noise_variance(level), 0.0);
+    const double beta = observed_var > 0.0 ? joint_.cov / std::sqrt(observed_var) : 0.0;
+    const ProbeOutcome probe = probe_then_confirm(joint_.mean_top, sd, beta, threshold_, quantile_, intervals_);
     return penalty * probe.reward / (model_.cost(level) + model_.cost(top_) * probe.go);
   }
 
@@ -209,7 +202,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
   std::vector<std::vector<double>> confirmed_;
   std::vector<std::vector<double>> failures_;  // failing observations of any level, when gated
   std::vector<std::vector<double>> probed_;    // the other lower-level observations, when gated
-  std::vector<double> pair_;                   // x twice, for joint
+  acquisition::LevelAndTop joint_;
   std::vector<double> batch_xs_, batch_mean_, batch_var_;  // evaluate_batch's top-level points
   std::vector<size_t> batch_index_;
   std::vector<uint32_t> batch_levels_;

@@ -117,19 +117,12 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
     return value_at(top, mean_top, var_top, var_top / (var_top + model_.noise_variance(top)));
   }
 
-  // A lower level: f_top(x) and f_level(x) from one joint posterior (one
-  // pair of kernel vectors and one two-column solve, where predict twice
-  // plus cross_covariance took four of each).
+  // A lower level: f_top(x) and f_level(x) from one joint posterior.
   double lower_level_value(const double *x, uint32_t level) {
-    const uint32_t levels[2] = {level, model_.top_level()};
-    const size_t d = model_.dim();
-    pair_.assign(x, x + d);
-    pair_.insert(pair_.end(), x, x + d);
-    double mean[2], cov[4];
-    model_.joint(pair_.data(), levels, 2, mean, cov);
-    const double var_top = cov[3], denom = var_top * (cov[0] + model_.noise_variance(level));
-    const double rho2 = denom > 0.0 ? std::min(cov[1] * cov[1] / denom, 1.0) : 0.0;
-    return value_at(level, mean[1], var_top, rho2);
+    joint_.compute(model_, x, level);
+    const double var_top = joint_.var_top, denom = var_top * (joint_.var_level + model_.noise_variance(level));
+    const double rho2 = denom > 0.0 ? std::min(joint_.cov * joint_.cov / denom, 1.0) : 0.0;
+    return value_at(level, joint_.mean_top, var_top, rho2);
   }
 
   // The information gain per unit cost at level, given f_top(x)'s posterior
@@ -215,7 +208,8 @@ class MaxValueEntropySearch : public mfal::sdk::Acquisition {
   BatchPredictive candidates_;
   std::vector<uint32_t> top_;
   double largest_sample_ = 0.0;
-  std::vector<double> mean_top_, var_top_, top_xs_, pair_, mean_low_, var_low_, low_xs_;
+  LevelAndTop joint_;
+  std::vector<double> mean_top_, var_top_, top_xs_, mean_low_, var_low_, low_xs_;
   std::vector<double> grad_mean_, grad_var_, grad_rho2_, grad_var_level_, grad_cov_, grad_cov_back_;
 };
 
