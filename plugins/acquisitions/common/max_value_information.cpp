@@ -59,6 +59,22 @@ const ChebyshevTable &chebyshev_table() {
   return table;
 }
 
+// The first `terms` coefficients of a series of the table at t (|t| <=
+// kTableEdge), on t's piece by Clenshaw's recurrence.
+double table_series(const double (*series)[kCoefficients], int terms, double t) {
+  const double shifted = t + kTableEdge;
+  const int piece = std::min(static_cast<int>(shifted), kPieces - 1);
+  const double x = 2.0 * (shifted - piece) - 1.0;
+  const double *c = series[piece];
+  double b1 = 0.0, b2 = 0.0;
+  for (int j = terms - 1; j >= 1; --j) {
+    const double b = 2.0 * x * b1 - b2 + c[j];
+    b2 = b1;
+    b1 = b;
+  }
+  return x * b1 - b2 + c[0];
+}
+
 }  // namespace
 
 // Past |t| = 30 from the Mills ratio m = Phi(-|t|)/phi(t): on the right
@@ -69,34 +85,14 @@ double cdf_log_cdf_over_pdf(double t) {
     const double m = normal_mills_ratio_far(-t);
     return m * (normal_log_pdf(t) + std::log(m));
   }
-  const double shifted = t + kTableEdge;
-  const int piece = std::min(static_cast<int>(shifted), kPieces - 1);
-  const double x = 2.0 * (shifted - piece) - 1.0;
-  const double *c = chebyshev_table().c[piece];
-  double b1 = 0.0, b2 = 0.0;  // Clenshaw's recurrence
-  for (int j = kCoefficients - 1; j >= 1; --j) {
-    const double b = 2.0 * x * b1 - b2 + c[j];
-    b2 = b1;
-    b1 = b;
-  }
-  return x * b1 - b2 + c[0];
+  return table_series(chebyshev_table().c, kCoefficients, t);
 }
 
 // dR/dt = 1 + log Phi(t) + t R(t) (from phi' = -t phi); inside the table the
 // derivative of the interpolant itself, so it is the slope of the R above.
 double cdf_log_cdf_over_pdf_slope(double t) {
   if (t > kTableEdge || t < -kTableEdge) return 1.0 + normal_log_cdf(t) + t * cdf_log_cdf_over_pdf(t);
-  const double shifted = t + kTableEdge;
-  const int piece = std::min(static_cast<int>(shifted), kPieces - 1);
-  const double x = 2.0 * (shifted - piece) - 1.0;
-  const double *c = chebyshev_table().slope[piece];
-  double b1 = 0.0, b2 = 0.0;
-  for (int j = kCoefficients - 2; j >= 1; --j) {
-    const double b = 2.0 * x * b1 - b2 + c[j];
-    b2 = b1;
-    b1 = b;
-  }
-  return 2.0 * (x * b1 - b2 + c[0]);
+  return 2.0 * table_series(chebyshev_table().slope, kCoefficients - 1, t);  // dx/dt = 2
 }
 
 namespace {
