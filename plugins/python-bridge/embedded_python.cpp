@@ -31,10 +31,9 @@ void ensure_interpreter() {
 void require_interpreter_process() {
   if (::getpid() == interpreter_process.load()) return;
   throw sdk::Error(MFAL_ERR_STATE,
-                   "this Python instance was created in another process (a forked evaluation worker): a fork does not "
-                   "carry a Python interpreter safely; give the manifest \"fork_safe\": false (then mfal starts its "
-                   "workers from the mfal-worker binary instead of forking) or set the campaign's "
-                   "evaluation.isolation to \"exec\"");
+                   "this Python instance was created in another process (this one is a fork of it): a fork does not "
+                   "carry a Python interpreter safely; create the instance in the process that uses it (mfal's own "
+                   "evaluation workers are never forks: they are mfal-worker processes, which create their own)");
 }
 
 void add_to_sys_path(const std::vector<std::string> &folders, const std::string &resource_dir) {

@@ -28,8 +28,8 @@ void ensure_interpreter();
 
 // Throws sdk::Error (MFAL_ERR_STATE) when called in a process other than the
 // one that started the interpreter (a fork of it, where taking the GIL could
-// hang forever): the bridges' manifests say "fork_safe": false, and this
-// catches a manifest that does not.
+// hang forever). mfal's evaluation workers are mfal-worker processes, never
+// forks, so only a host that forks after creating an instance meets it.
 void require_interpreter_process();
 
 // Prepends each folder (relative to resource_dir unless absolute) to

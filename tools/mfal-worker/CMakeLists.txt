@@ -1,7 +1,7 @@
 # The evaluation worker (core/evaluation/exec_worker.hpp): mfal starts one
 # per worker process (posix_spawn; nothing forks). Built and installed next
-# to mfal, which looks for it in its own folder (then MFAL_WORKER, the
-# build tree: exec_worker.hpp).
+# to mfal, which looks for it at MFAL_WORKER when set, else in its own
+# folder, then in the build tree (worker_search_path, exec_worker.hpp).
 add_executable(mfal-worker main.cpp)
 target_link_libraries(mfal-worker PRIVATE mfal_evaluation)
 set_target_properties(mfal-worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
