@@ -14,9 +14,15 @@ Instance i takes cheap quality i mod 5 and dimension stratum (i div 5) mod 3,
 so those two strata cross evenly over 30 instances; volume stratum i mod 3
 and cost ratio i mod 4 cycle on their own.
 
-usage: generate.py [--instances N] [--seeds S] [--out DIR]
+The tuning sample is instances 0-29 (this folder); the held-out sample,
+instances 30-59 (holdout/), was drawn by the same rule and run only to
+report the final figures (docs/benchmarks-family.md). --methods picks
+methods by label (the baselines, falsify, a variant: --variant).
+
+usage: generate.py [--first I] [--instances N] [--seeds S] [--out DIR]
+                   [--methods LABEL,...]
 """
-import argparse, json, os, random
+import argparse, json, os, random, sys
 
 VOLUME = [("rare", 0.0005, 0.003), ("moderate", 0.003, 0.02), ("common", 0.02, 0.1)]
 DIMENSION = [("low", 2, 5), ("mid", 6, 12), ("high", 13, 20)]
@@ -34,6 +40,10 @@ METHODS = [
     {"name": "falsify", "label": "falsify, region discount", "acquisition_config": {"region_discount": 0.8}},
 ]
 
+def label(method):
+    return method if isinstance(method, str) else method.get("label", method["name"])
+
+
 def instance(i):
     rng = random.Random(1000 + i)
     vname, vlo, vhi = VOLUME[i % 3]
@@ -48,13 +58,16 @@ def instance(i):
     return config, ratio, strata
 
 
-def campaign(i, seeds, methods):
+SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "schemas", "campaign.schema.json")
+
+
+def campaign(i, seeds, methods, out):
     config, ratio, strata = instance(i)
     name = "family-%02d" % i
     levels = [{"simulator": "family-cheap", "config": dict(config, level="cheap"), "cost": 1},
               {"simulator": "family-exact", "config": dict(config, level="exact"), "cost": ratio}]
     return name, {
-        "$schema": "../../schemas/campaign.schema.json",
+        "$schema": os.path.relpath(SCHEMA, out).replace(os.sep, "/"),
         "name": name,
         "experiment": name,
         "description": "Benchmark family instance %d: dimension %d, %d region(s), failure volume %.3g %% (%s), "
@@ -74,10 +87,20 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--instances", type=int, default=30)
     ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--first", type=int, default=0, help="the first instance's number")
     ap.add_argument("--out", default=os.path.dirname(os.path.abspath(__file__)))
+    ap.add_argument("--methods", default=None, help="comma-separated labels (default: all)")
     args = ap.parse_args()
-    for i in range(args.instances):
-        name, doc = campaign(i, args.seeds, METHODS)
+    methods = METHODS
+    if args.methods:
+        wanted = args.methods.split(",")
+        methods = [m for m in METHODS if label(m) in wanted]
+        missing = set(wanted) - set(label(m) for m in methods)
+        if missing:
+            sys.exit("generate.py: --methods: no method labelled %s" % ", ".join(sorted(missing)))
+    os.makedirs(args.out, exist_ok=True)
+    for i in range(args.first, args.first + args.instances):
+        name, doc = campaign(i, args.seeds, methods, args.out)
         with open(os.path.join(args.out, name + ".json"), "w") as f:
             json.dump(doc, f, indent=2)
             f.write("\n")

@@ -46,8 +46,14 @@ MethodSpec parse_method(const json &written, size_t levels) {
     m.label = labels.at(m.kind);
   }
   m.label = v.value("label", m.label);
-  m.acquisition = v.value("acquisition", m.acquisition);
-  if (v.contains("acquisition_config")) m.acquisition_config = v.at("acquisition_config");
+  if (v.contains("acquisition") && v.at("acquisition").get<std::string>() != m.acquisition) {
+    m.acquisition = v.at("acquisition").get<std::string>();
+    m.acquisition_config = json::object();  // a preset's keys are its own acquisition's
+  }
+  if (v.contains("acquisition_config")) {  // a preset's keys stay unless written again
+    if (!m.acquisition_config.is_object()) m.acquisition_config = json::object();
+    m.acquisition_config.merge_patch(v.at("acquisition_config"));
+  }
   m.batch = v.value("batch", m.batch);
   if (v.contains("initial_points")) m.initial_points = v.at("initial_points").get<std::vector<int>>();
   if (v.contains("confirm")) m.confirm = *parse_confirm_when(v.at("confirm").get<std::string>());  // schema: one of three

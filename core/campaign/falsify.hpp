@@ -1,5 +1,6 @@
 // The recommended configuration, `"method": "falsify"`: the failure-search
-// acquisition with its phase rule, a design of a few cheap points and no
+// acquisition with its coverage value and no top-level run where one
+// already did not fail (skip_refuted), a design of a few cheap points and no
 // top-level point, its own confirmations only (confirm "never"), when the
 // campaign sets none a total cost of kFalsifyTopRuns top-level runs, and,
 // when neither the method nor the campaign caps the iterations, as many as
@@ -9,7 +10,8 @@
 // probes, where the model's fit (cubic in the data) would cost more than
 // the simulations.
 // Chosen on the benchmark family (docs/benchmarks-family.md), not on one
-// problem. Keys written beside "name": "falsify" override these choices.
+// problem. Keys written beside "name": "falsify" override these choices
+// (acquisition_config keys are added to the preset's).
 #pragma once
 
 #include "campaign/campaign.hpp"

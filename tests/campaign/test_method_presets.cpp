@@ -95,6 +95,14 @@ TEST(MethodPresets, FalsifyInOneLine) {
   EXPECT_EQ(eo.budget.iterations, 40);
   EXPECT_EQ(o.methods[0].label, "mine");
   EXPECT_EQ(o.methods[0].acquisition_config.at("phase"), "coverage");
+  EXPECT_EQ(o.methods[0].acquisition_config.at("skip_refuted"), true);  // the preset's key stays
+  json other = doc;
+  other["method"] = "falsify";
+  EXPECT_EQ(parse_campaign(other, "f.json").methods[0].acquisition_config, (json{{"skip_refuted", true}}));
+  other["method"] = {{"name", "falsify"}, {"acquisition", "ei"}};  // another acquisition: none of the preset's keys
+  EXPECT_TRUE(parse_campaign(other, "f.json").methods[0].acquisition_config.empty());
+  other["method"] = {{"name", "falsify"}, {"acquisition_config", {{"skip_refuted", false}}}};
+  EXPECT_EQ(parse_campaign(other, "f.json").methods[0].acquisition_config.at("skip_refuted"), false);
   // One level: BO, no design point.
   json one = two_level_campaign();
   one["system"]["levels"] = {"forrester-high"};

@@ -40,11 +40,13 @@
 // failure before the first one is seen, measured worse on the benchmark
 // family; "search": the search value throughout), region_discount (0, off;
 // in [0, 1]: region_discount.hpp), probe_cost_floor (1/30: a lower level's
-// cost counts as at least this share of the top level's, probe_cost).
+// cost counts as at least this share of the top level's, probe_cost),
+// skip_refuted (false; the falsify preset's true: refuted.hpp).
 #include <mfal/cpp/config.hpp>
 #include "level_trust.hpp"
 #include "lookahead.hpp"
 #include "phase.hpp"
+#include "refuted.hpp"
 #include "region_discount.hpp"
 #include "predictive.hpp"
 
@@ -62,7 +64,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     const mfal::sdk::Config c(ctx.config_json(),
                                               {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals",
                                                "evidence_radius", "evidence_floor", "trust_radius", "trust_prior",
-                                               "phase", "region_discount", "probe_cost_floor"});
+                                               "phase", "region_discount", "probe_cost_floor", "skip_refuted"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
     radius_ = c.number("penalty_radius", 0.2, 0.0, 10.0);
@@ -75,6 +77,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     phase_rule_ = parse_phase_rule(c.text("phase", "coverage"));
     region_ = RegionDiscount(c.number("region_discount", 0.0, 0.0, 1.0));
     probe_floor_ = c.number("probe_cost_floor", 1.0 / 30.0, 0.0, 1.0);
+    refuted_ = RefutedPoints(c.flag("skip_refuted", false));
   }
   uint32_t flags() const override { return MFAL_ACQ_COST_AWARE; }
 
@@ -84,6 +87,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     model.bounds(lower_, width_);
     for (size_t k = 0; k < width_.size(); ++k) width_[k] -= lower_[k];
     trust_.prepare(model, width_);
+    refuted_.prepare(model, width_);
     confirmed_.clear();
     failures_.clear();
     gated_ = model.num_levels() > 1 && evidence_radius_ > 0.0;
@@ -197,8 +201,9 @@ class FailureSearch : public mfal::sdk::Acquisition {
     return std::max(model_.cost(level), probe_floor_ * model_.cost(top_));
   }
 
-  // phi(x), times the region discount where it is on.
+  // phi(x), times the region discount where it is on; 0 at a refuted point.
   double neighbourhood_penalty(const double *x) {
+    if (refuted_.near(x)) return 0.0;
     double penalty = 1.0;
     if (radius_ > 0.0)
       for (const auto &c : confirmed_) penalty *= 1.0 - depth_ * std::exp(-0.5 * box_distance2(x, c, radius_));
@@ -249,6 +254,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
   std::vector<std::vector<double>> probed_;    // the other lower-level observations, when gated
   LevelTrust trust_{0.0, 1.0};  // the constructor sets the configured one
   RegionDiscount region_{0.0};
+  RefutedPoints refuted_{false};
   double probe_floor_ = 1.0 / 30.0;
   acquisition::LevelAndTop joint_;
   std::vector<double> batch_xs_, batch_mean_, batch_var_;  // evaluate_batch's top-level points
