@@ -606,3 +606,33 @@ TEST(FailureSearchPhase, BatchedSearchValuesAreTheSinglePointValues) {
     else EXPECT_NEAR(values[i], single, 1e-12 * single) << i;
   }
 }
+
+// A lower level whose counterexample the host counts as the top level's as
+// found (prefix_levels.hpp: a confirmed point with the lower observation's
+// x and robustness and no top-level run there) is worth its own failure
+// probability per its own cost where that beats the lookahead; before such
+// a counterexample, or when the top level ran at that point (a
+// confirmation), the value is the lookahead's, bit for bit.
+TEST(FailureSearch, PrefixLevelCounterexampleIsWorthItsOwnFailureProbability) {
+  HandMadeModel m = two_levels(0.5, 0.3);  // P_l = 0.5 everywhere, a weak lookahead
+  const double x = 0.2, c = 0.9;
+  const double lookahead = value(m, x, 0, kUngated);
+  const auto probe = fs::probe_then_confirm(0.5, 1.0, 0.3, 0.5, 0.0, 48);
+  EXPECT_NEAR(lookahead, probe.reward / (1.0 + 5.0 * probe.go), 1e-15);
+  m.observations.push_back({c, 0, -1.0});  // the hand-made confirmed set serves y = -1
+  m.confirmed = {c};
+  const double penalty = 1.0 - std::exp(-0.5 * (x - c) * (x - c) / (0.2 * 0.2));
+  const double counted = value(m, x, 0, kUngated);
+  EXPECT_NEAR(counted, penalty * 0.5 / 1.0, 1e-12);
+  EXPECT_GT(counted, 2.0 * penalty * lookahead);
+  HandMadeModel plain = two_levels(0.5, 0.3);
+  EXPECT_NEAR(value(m, x, 1, kUngated), value(plain, x, 1, kUngated) * penalty, 1e-15);  // top: only the penalty
+  HandMadeModel confirmation = m;  // the same point also run on the top level: a confirmation, not a prefix
+  confirmation.observations.push_back({c, 1, -1.0});
+  EXPECT_NEAR(value(confirmation, x, 0, kUngated), penalty * lookahead, 1e-12);
+  HandMadeModel other = m;  // a confirmed robustness that is not the lower observation's
+  other.observations.back().y = -0.5;
+  EXPECT_NEAR(value(other, x, 0, kUngated), penalty * lookahead, 1e-12);
+  m.scale = 1e3;  // the rule reads exact values, at every output scale
+  EXPECT_NEAR(value(m, x, 0, kUngated), counted, 1e-12);
+}

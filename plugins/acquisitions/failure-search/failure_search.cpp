@@ -45,6 +45,7 @@
 #include "level_trust.hpp"
 #include "lookahead.hpp"
 #include "phase.hpp"
+#include "prefix_levels.hpp"
 #include "region_discount.hpp"
 #include "predictive.hpp"
 
@@ -84,6 +85,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     model.bounds(lower_, width_);
     for (size_t k = 0; k < width_.size(); ++k) width_[k] -= lower_[k];
     trust_.prepare(model, width_);
+    prefix_.prepare(model);
     confirmed_.clear();
     failures_.clear();
     gated_ = model.num_levels() > 1 && evidence_radius_ > 0.0;
@@ -185,7 +187,10 @@ class FailureSearch : public mfal::sdk::Acquisition {
                                    search_log_level_failure(joint_.mean_level, observed_var, cost,
                                                             model_.cost(top_))));
     const ProbeOutcome probe = probe_then_confirm(joint_.mean_top, sd, beta, threshold_, quantile_, intervals_);
-    return penalty * probe.reward / (cost + model_.cost(top_) * probe.go);
+    const double plan = probe.reward / (cost + model_.cost(top_) * probe.go);
+    if (!prefix_.counts(level)) return penalty * plan;
+    const double found = failure_probability(joint_.mean_level, std::sqrt(std::max(joint_.var_level, 0.0))) / cost;
+    return penalty * std::max(plan, found);  // prefix_levels.hpp
   }
 
   // A lower level's cost as the value counts it: at least probe_cost_floor
@@ -248,6 +253,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
   std::vector<std::vector<double>> failures_;  // failing observations of any level, when gated
   std::vector<std::vector<double>> probed_;    // the other lower-level observations, when gated
   LevelTrust trust_{0.0, 1.0};  // the constructor sets the configured one
+  PrefixLevels prefix_;
   RegionDiscount region_{0.0};
   double probe_floor_ = 1.0 / 30.0;
   acquisition::LevelAndTop joint_;

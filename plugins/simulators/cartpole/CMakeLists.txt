@@ -15,6 +15,7 @@ mfal_add_plugin(cartpole
     cartpole-3l-high.plugin.json
     cartpole-coarse-step.plugin.json
     cartpole-short.plugin.json
+    cartpole-short20.plugin.json
     cartpole-3c-low.plugin.json
     cartpole-3c-mid.plugin.json
     cartpole-3c-high.plugin.json

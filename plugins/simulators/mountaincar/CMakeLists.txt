@@ -14,6 +14,7 @@ mfal_add_plugin(mountaincar
     mountaincar-3l-mid.plugin.json
     mountaincar-3l-high.plugin.json
     mountaincar-coarse-step.plugin.json
+    mountaincar-coarse10.plugin.json
     mountaincar-short.plugin.json
     mountaincar-3c-low.plugin.json
     mountaincar-3c-mid.plugin.json
