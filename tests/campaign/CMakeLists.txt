@@ -58,3 +58,7 @@ mfal_add_test(test_campaign_model_step
   LINK mfal_campaign_test_helpers
   DEPENDS mfal_plugin_fx_flat_acquisition)
 target_compile_definitions(test_campaign_model_step PRIVATE MFAL_CAMPAIGN_FIXTURE_DIR="${MFAL_CAMPAIGN_FIXTURE_DIR}")
+mfal_add_test(test_faithful_levels
+  SOURCES test_faithful_levels.cpp
+  LINK mfal_campaign_test_helpers
+  DEPENDS mfal_plugin_benchmarks mfal_plugin_cartpole mfal_plugin_mlp mfal_plugin_stl mfal_plugin_failure-search)
