@@ -41,6 +41,8 @@
 // family; "search": the search value throughout), region_discount (0, off;
 // in [0, 1]: region_discount.hpp), probe_cost_floor (1/30: a lower level's
 // cost counts as at least this share of the top level's, probe_cost).
+// A level whose counterexamples the host counts as found (a prefix level)
+// is valued by prefix_levels.hpp's rule once it has one.
 #include <mfal/cpp/config.hpp>
 #include "level_trust.hpp"
 #include "lookahead.hpp"
