@@ -57,6 +57,16 @@ TEST(TruncatedHorizon, CartpolePrefixRobustnessBoundsTheWholeEpisodes) {
   EXPECT_GT(p.strict, 0);              // the prefix does not see everything
 }
 
+// The twentieth of the episode (cartpole-short20, 20 of 400 steps): a prefix
+// level too, with no spurious counterexample and fewer of the failures.
+TEST(TruncatedHorizon, CartpoleTwentiethIsAPrefixLevelWithoutSpuriousCounterexamples) {
+  System s = two_levels("cartpole-short20", "cartpole", "policy-cartpole", "spec-cartpole-code");
+  EXPECT_EQ(s.prefix_levels(), (std::vector<bool>{true, false}));
+  const Pairs p = compare(s, 60, true);
+  EXPECT_EQ(p.low_fails_top_not, 0);
+  EXPECT_GT(p.strict, 0);
+}
+
 TEST(TruncatedHorizon, LanderPrefixRobustnessBoundsTheWholeEpisodes) {
   // Most episodes end (land or crash) within the manifest's 300 steps: a
   // 100-step prefix, so that the prefix misses some.
