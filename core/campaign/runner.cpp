@@ -328,34 +328,47 @@ json measured_costs_of(Campaign &c, const plugin::Registry &registry, const std:
   return calibrate_costs(c, registry);
 }
 
-// worst_trace.json and counterexample_traces.json (counterexample_traces.hpp).
-void write_replayed_traces(const CampaignRecord &rec, const plugin::Registry &registry, const std::filesystem::path &out) {
-  const uint32_t top = static_cast<uint32_t>(rec.system.costs.size() - 1);
-  const RunRecord *best_run = nullptr;
-  const Evaluation *best = nullptr;
-  for (const auto &r : rec.runs)
-    for (const auto &e : r.evaluations)
-      if (e.request.level == top && e.result.ok() && (!best || e.result.robustness < best->result.robustness)) {
-        best = &e;
-        best_run = &r;
+// worst_trace.json and counterexample_traces.json (counterexample_traces.hpp):
+// the replays go to the evaluator the runs used (worker processes with the
+// campaign's timeout, unless it runs in process), so a plugin that crashes
+// or hangs on one costs its trace; each failed replay is recorded with why
+// and said on stderr.
+void replay_traces(const CampaignRecord &rec, const plugin::Registry &registry, const std::filesystem::path &out,
+                   const RunOptions &options) {
+  const std::vector<Replay> replays = replays_of(rec);
+  if (replays.empty()) return;
+  auto say = [&](const std::string &line) {
+    if (options.warn) options.warn(line);
+    else if (!options.quiet) std::cerr << "mfal: warning: " << line << "\n";
+  };
+  std::unique_ptr<System> system;
+  {
+    std::lock_guard<std::mutex> lock(registry_mutex);
+    system = std::make_unique<System>(rec.campaign, registry);
+  }
+  std::vector<json> entries(replays.size());
+  try {
+    const auto evaluator = local_evaluator(rec.campaign, registry, *system, options.workers,
+                                           static_cast<int>(replays.size()), options.hub, options.stop);
+    size_t next = 0, done = 0;
+    while (done < replays.size()) {
+      while (next < replays.size() && evaluator->in_flight() < evaluator->capacity()) {
+        evaluator->submit(replay_task(replays[next], next));
+        ++next;
       }
-  if (!best) return;
-  // The replays run in mfal's own process, where a crash or a hang ends the
-  // campaign: a system that crashed or hung in a worker is not replayed
-  // (its report has no traces; `mfal replay` replays in a process of its own).
-  for (const auto &r : rec.runs)
-    for (const auto &e : r.evaluations)
-      if (e.result.failure && (e.result.failure->reason == evaluation::FailureReason::crash ||
-                               e.result.failure->reason == evaluation::FailureReason::timeout)) {
-        std::cerr << "mfal: " << out.string()
-                  << ": the counterexamples' traces are not replayed: an evaluation crashed or timed out in its "
-                     "worker, and a replay runs in mfal's own process\n";
-        return;
-      }
-  std::lock_guard<std::mutex> lock(registry_mutex);
-  System system(rec.campaign, registry);
-  write_file_atomic(out / "worst_trace.json", replayed_trace(system, rec, *best_run, *best).dump() + "\n");
-  write_counterexample_traces(system, rec, out);
+      std::optional<evaluation::Outcome> o;
+      while (!(o = evaluator->wait_for(kStopPoll))) throw_if_stopped(options);
+      entries.at(o->ticket) = replay_entry(rec, replays[o->ticket], *o);
+      ++done;
+    }
+  } catch (const Interrupted &) {
+    throw;
+  } catch (const std::exception &e) {
+    // No evaluator for the replays (the machine cannot start a worker).
+    say(out.string() + ": the counterexamples' traces are not replayed: " + e.what());
+    return;
+  }
+  for (const json &f : write_replayed_traces(replays, entries, out)) say(out.string() + ": " + replay_failure_line(f));
 }
 
 struct Prepared {
@@ -365,9 +378,9 @@ struct Prepared {
   CampaignRecord record;
 };
 
-void finish(Prepared &p, const plugin::Registry &registry) {
+void finish(Prepared &p, const plugin::Registry &registry, const RunOptions &options) {
   write_results(p.record, p.out);
-  write_replayed_traces(p.record, registry, p.out);
+  replay_traces(p.record, registry, p.out, options);
 }
 
 std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, const std::vector<std::filesystem::path> &outs,
@@ -413,15 +426,13 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
         jobs.push_back({p.campaign, &m, seed, p.out, &p.record.runs[k++], jobs.size(), i});
   }
   Progress progress(runs, options.quiet);
-  {
-    evaluation::WorkerHub suite_hub;  // ends the idle workers once every run is done
-    RunOptions shared = options;
-    if (!shared.hub) shared.hub = &suite_hub;
-    run_jobs(jobs, registry, shared, progress);
-  }
+  evaluation::WorkerHub suite_hub;  // ends the idle workers once every run and replay is done
+  RunOptions shared = options;
+  if (!shared.hub) shared.hub = &suite_hub;
+  run_jobs(jobs, registry, shared, progress);
   std::vector<CampaignRecord> out;
   for (auto &p : prepared) {
-    finish(p, registry);
+    finish(p, registry, shared);  // the replays take the runs' idle workers of this thread
     out.push_back(std::move(p.record));
   }
   return out;

@@ -41,11 +41,13 @@ struct Task {
   std::vector<double> x;  // searched parameters (inside the campaign's box)
   uint32_t level = 0;
   uint64_t seed = 0;
+  bool trace = false;     // also record the episode (Outcome::trace): a replay
 };
 
 struct Outcome {
   uint64_t ticket = 0;
   campaign::EvalResult result;  // result.failure set when the evaluation failed
+  nlohmann::json trace;         // to_json(Trace) when the task asked for it and it succeeded; else null
 };
 
 class Evaluator {

@@ -22,7 +22,7 @@ campaign::EvalResult failed(campaign::System &system, uint32_t level, FailureRea
 
 }  // namespace
 
-campaign::EvalResult run_guarded(campaign::System &system, const Task &task) {
+campaign::EvalResult run_guarded(campaign::System &system, const Task &task, campaign::Trace *trace) {
   if (task.level >= system.num_levels())
     throw InputError("level " + std::to_string(task.level) + " out of range (the campaign has " +
                      std::to_string(system.num_levels()) + " levels)");
@@ -30,7 +30,7 @@ campaign::EvalResult run_guarded(campaign::System &system, const Task &task) {
   const auto start = std::chrono::steady_clock::now();
   campaign::EvalResult r;
   try {
-    r = system.evaluate(task.x, task.level, task.seed);
+    r = system.evaluate(task.x, task.level, task.seed, trace);
   } catch (const campaign::Interrupted &) {
     throw;  // asked to stop: no plugin failed
   } catch (const plugin::PluginError &e) {
@@ -47,10 +47,16 @@ campaign::EvalResult run_guarded(campaign::System &system, const Task &task) {
   return r;
 }
 
+Outcome run_task(campaign::System &system, const Task &task) {
+  campaign::Trace trace;
+  Outcome o{task.ticket, run_guarded(system, task, task.trace ? &trace : nullptr), nullptr};
+  if (task.trace && o.result.ok()) o.trace = campaign::to_json(trace);
+  return o;
+}
+
 void InProcessEvaluator::submit(Task task) {
   if (done_) throw RuntimeError("in-process evaluator: submit while an outcome is waiting (capacity 1)");
-  campaign::EvalResult r = run_guarded(system_, task);
-  done_ = Outcome{task.ticket, std::move(r)};
+  done_ = run_task(system_, task);
 }
 
 std::optional<Outcome> InProcessEvaluator::wait_for(std::chrono::milliseconds) {

@@ -13,7 +13,11 @@ namespace mfal::evaluation {
 // the task first (InputError for an x outside the box or a bad level). The
 // one place that decides what a plugin fault is: worker processes run it too.
 // campaign::Interrupted (a stop request) passes through.
-campaign::EvalResult run_guarded(campaign::System &system, const Task &task);
+campaign::EvalResult run_guarded(campaign::System &system, const Task &task, campaign::Trace *trace = nullptr);
+
+// run_guarded as an outcome: with the task's trace when it asked for one and
+// the evaluation succeeded. What every evaluator runs for a task.
+Outcome run_task(campaign::System &system, const Task &task);
 
 class InProcessEvaluator : public Evaluator {
  public:

@@ -12,7 +12,7 @@ int serve_tasks(campaign::System &system, int fd) {
       if (!frame) return 0;
       const auto task = protocol::decode_task(*frame);
       if (!task) return 2;
-      const Outcome outcome{task->ticket, run_guarded(system, *task)};
+      const Outcome outcome = run_task(system, *task);
       if (!protocol::send_frame(fd, protocol::encode(outcome))) return 0;
     }
   } catch (...) {

@@ -61,9 +61,9 @@ void ThreadPoolEvaluator::work(campaign::System &system) {
       task = std::move(queued_.front());
       queued_.pop_front();
     }
-    Done d{{task.ticket, {}}, nullptr};
+    Done d{{task.ticket, {}, nullptr}, nullptr};
     try {
-      d.outcome.result = run_guarded(system, task);
+      d.outcome = run_task(system, task);
     } catch (...) {
       d.error = std::current_exception();
     }

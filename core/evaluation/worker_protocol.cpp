@@ -101,6 +101,7 @@ std::string encode(const Task &t) {
   put(out, t.level);
   put(out, t.seed);
   put_doubles(out, t.x);
+  put(out, static_cast<uint8_t>(t.trace));
   return out;
 }
 
@@ -121,6 +122,9 @@ std::string encode(const Outcome &o) {
   // exact "regions found" needs it from worker processes too.
   put(out, static_cast<uint8_t>(r.region.has_value()));
   put(out, static_cast<int32_t>(r.region.value_or(0)));
+  const std::string trace = o.trace.is_null() ? std::string() : o.trace.dump();
+  put(out, static_cast<uint32_t>(trace.size()));
+  out += trace;
   return out;
 }
 
@@ -131,6 +135,7 @@ std::optional<Task> decode_task(const std::string &payload) {
   t.level = in.get<uint32_t>();
   t.seed = in.get<uint64_t>();
   t.x = in.doubles();
+  t.trace = in.get<uint8_t>() != 0;
   if (!in.done()) return std::nullopt;
   return t;
 }
@@ -149,7 +154,12 @@ std::optional<Outcome> decode_outcome(const std::string &payload) {
   const bool has_region = in.get<uint8_t>() != 0;
   const int32_t region = in.get<int32_t>();
   if (has_region) o.result.region = region;
+  const std::string trace = in.text();
   if (!in.done() || reason > static_cast<uint8_t>(FailureReason::plugin_error)) return std::nullopt;
+  if (!trace.empty()) {
+    o.trace = nlohmann::json::parse(trace, nullptr, /*allow_exceptions=*/false);
+    if (o.trace.is_discarded()) return std::nullopt;
+  }
   if (!ok) o.result.failure = Failure{static_cast<FailureReason>(reason), message};
   return o;
 }

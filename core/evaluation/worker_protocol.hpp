@@ -1,10 +1,11 @@
 // The frames between a WorkerPool and its workers, over one Unix stream
 // socket per worker (same machine, same binary: native byte order). Each
 // frame is a 4-byte length and a payload:
-//   task    ticket u64, level u32, seed u64, n u32, x[n] f64
+//   task    ticket u64, level u32, seed u64, n u32, x[n] f64, trace u8
 //   result  ticket u64, ok u8, reason u8, robustness f64, steps u64,
 //           wall_time f64, n u32, predicates[n] f64, m u32, message[m],
-//           has_region u8, region i32
+//           has_region u8, region i32, t u32, trace[t] (JSON text; t = 0:
+//           none)
 // The cost is not sent: the pool knows each level's.
 #pragma once
 

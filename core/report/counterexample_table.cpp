@@ -69,7 +69,8 @@ std::string counterexample_table(const std::vector<const CampaignRecord *> &reco
   std::map<std::pair<size_t, size_t>, const nlohmann::json *> episode;
   for (size_t k = 0; k < traces.size() && k < records.size(); ++k)
     if (traces[k] && traces[k]->is_array())
-      for (const auto &t : *traces[k]) episode[{k, t.at("counterexample").get<size_t>()}] = &t;
+      for (const auto &t : *traces[k])
+        if (t.contains("counterexample")) episode[{k, t.at("counterexample").get<size_t>()}] = &t;
   auto trace_id = [&](const Row &row) { return id_prefix + "-c" + std::to_string(row.campaign) + "-" + std::to_string(row.id); };
   const CampaignRecord &first = *records.front();
   const bool predicates = first.system.predicate_texts.size() > 1;
@@ -97,8 +98,15 @@ std::string counterexample_table(const std::vector<const CampaignRecord *> &reco
       os << "</td>";
     }
     os << "<td class=\"l\">" << to_string(c.status) << "</td><td class=\"l\">";
-    if (episode.count({row.campaign, row.id}))
-      os << "<button type=\"button\" class=\"trace\" data-trace=\"" << trace_id(row) << "\">signals</button> ";
+    if (const auto it = episode.find({row.campaign, row.id}); it != episode.end()) {
+      if (it->second->contains("trace"))
+        os << "<button type=\"button\" class=\"trace\" data-trace=\"" << trace_id(row) << "\">signals</button> ";
+      else
+        os << "<span class=\"replay-failed\">replay failed: "
+           << xml_escape(it->second->at("replay_failure").at("reason").get<std::string>() + ": " +
+                         it->second->at("replay_failure").at("message").get<std::string>())
+           << "</span> ";
+    }
     os << "<code>mfal replay DIR --counterexample " << row.id << "</code></td></tr>\n";
   }
   os << "</tbody>\n</table>\n</div>\n<p class=\"note\">" << rows.size()
@@ -110,7 +118,7 @@ std::string counterexample_table(const std::vector<const CampaignRecord *> &reco
   os << "</p>\n<div class=\"trace-view\"></div>\n";
   for (const Row &row : rows) {
     const auto it = episode.find({row.campaign, row.id});
-    if (it == episode.end()) continue;
+    if (it == episode.end() || !it->second->contains("trace")) continue;
     os << "<template id=\"" << trace_id(row) << "\">"
        << trace_section(*it->second, row.record->system.param_names,
                         "Counterexample " + std::to_string(row.id) + " of " + row.record->campaign.name + ": " +

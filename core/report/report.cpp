@@ -10,6 +10,7 @@
 #include "report/report_script.hpp"
 #include "report/svg_plot.hpp"
 #include "report/worst_trace_chart.hpp"
+#include "campaign/counterexample_traces.hpp"
 #include "common/errors.hpp"
 #include "config/json_file.hpp"
 
@@ -387,10 +388,14 @@ std::string experiment_section(const std::string &experiment, const std::vector<
   // The worst counterexample across the experiment's campaigns.
   const ReportInput *worst = nullptr;
   for (const ReportInput *in : inputs)
-    if (in->worst_trace.is_object() &&
+    if (in->worst_trace.is_object() && in->worst_trace.contains("trace") &&
         (!worst || in->worst_trace.at("robustness").get<double>() < worst->worst_trace.at("robustness").get<double>()))
       worst = in;
   if (worst) os << worst_trace_section(worst->worst_trace, worst->record.system.param_names);
+  for (const ReportInput *in : inputs)
+    if (in->worst_trace.is_object() && in->worst_trace.contains("replay_failure"))
+      os << "<p class=\"note\">" << xml_escape(in->record.campaign.name) << ": "
+         << xml_escape(replay_failure_line(in->worst_trace)) << ".</p>\n";
 
   std::vector<const json *> traces;
   for (const ReportInput *in : inputs) traces.push_back(&in->counterexample_traces);

@@ -134,6 +134,73 @@ TEST(CampaignWithFaults, WorkerProcessesTurnCrashesIntoFailedEvaluations) {
       << failed;
 }
 
+// The counterexamples' traces are replayed after the runs in worker
+// processes, with the campaign's timeout: a simulator that crashes (y <
+// -0.5) or hangs (y < -0.25) when an episode runs a second time costs those
+// traces alone; the others are replayed exactly, and each failed replay is
+// in counterexample_traces.json (or worst_trace.json), on stderr and in the
+// report, with why.
+TEST(CampaignWithFaults, ReplaysThatCrashOrHangCostTheirTraceAndSayWhy) {
+  const auto dir = mfal::test::scratch_dir("faulty-replays");
+  const auto out = dir / "out", marks = dir / "marks";
+  fs::create_directories(marks);
+  json doc = json::parse(std::ifstream(campaign_file(dir, 1.0, {{"timeout", 1}}, "fx-faulty", 0.0, 1)));
+  doc["system"]["levels"] = {{{"simulator", "fx-faulty"},
+                              {"config",
+                               {{"rerun_dir", marks.string()}, {"rerun_crash_below", -0.5}, {"rerun_hang_below", -0.25}}}}};
+  const auto file = mfal::test::write_file(dir, "replays.json", doc.dump());
+  const auto r = mfal_cli({"run", file, "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count(out, 0).failed, 0);  // the run itself met every episode once
+  const json listed = json::parse(std::ifstream(out / "counterexamples.json")).at("counterexamples");
+  const json traces = json::parse(std::ifstream(out / "counterexample_traces.json"));
+  std::stringstream report;
+  report << std::ifstream(out / "report.html").rdbuf();
+  std::map<std::string, int> kinds;
+  for (const auto &t : traces) {
+    const json &c = listed.at(t.at("counterexample").get<size_t>());
+    const double y = c.at("params").at("y").get<double>();
+    ASSERT_LT(y, 0.0);
+    EXPECT_EQ(t.at("robustness"), c.at("robustness"));
+    const std::string line = "counterexample " + std::to_string(t.at("counterexample").get<size_t>()) +
+                             " (random seed 0, evaluation " + std::to_string(t.at("evaluation").get<size_t>()) +
+                             "): its replay failed: ";
+    if (y < -0.5) {
+      ++kinds["crash"];
+      EXPECT_FALSE(t.contains("trace"));
+      EXPECT_EQ(t.at("replay_failure").at("reason"), "crash");
+      EXPECT_NE(t.at("replay_failure").at("message").get<std::string>().find(
+                    "killed by signal 11 (Segmentation fault) in reset of plugin 'fx-faulty'"),
+                std::string::npos)
+          << t.dump();
+      EXPECT_NE(r.err.find(line + "crash: "), std::string::npos) << r.err;
+    } else if (y < -0.25) {
+      ++kinds["timeout"];
+      EXPECT_FALSE(t.contains("trace"));
+      EXPECT_EQ(t.at("replay_failure").at("reason"), "timeout");
+      EXPECT_NE(r.err.find(line + "timeout: no result within the evaluation timeout of 1 s"), std::string::npos)
+          << r.err;
+    } else {
+      ++kinds["ok"];
+      EXPECT_FALSE(t.contains("replay_failure"));
+      EXPECT_EQ(t.at("replayed_robustness"), t.at("robustness"));
+      // The initial row and 3 steps, each the searched y.
+      EXPECT_EQ(t.at("trace").at("signal_values"), json::array({{y}, {y}, {y}, {y}}));
+    }
+  }
+  // Seed 0 meets all three, and every distinct counterexample has an entry.
+  EXPECT_GT(kinds["crash"] * kinds["timeout"] * kinds["ok"], 0) << traces.dump();
+  EXPECT_EQ(traces.size(), listed.size());
+  EXPECT_NE(report.str().find("replay failed: crash: the worker process was killed by signal 11"), std::string::npos);
+  EXPECT_NE(report.str().find("replay failed: timeout: "), std::string::npos);
+  // The worst evaluation (y < -0.5) crashed on its replay too.
+  const json worst = json::parse(std::ifstream(out / "worst_trace.json"));
+  EXPECT_LT(worst.at("robustness").get<double>(), -0.5);
+  EXPECT_EQ(worst.at("replay_failure").at("reason"), "crash");
+  EXPECT_NE(r.err.find("the worst top-level evaluation (random seed 0, evaluation "), std::string::npos) << r.err;
+  EXPECT_NE(report.str().find("faulty: the worst top-level evaluation (random seed 0"), std::string::npos);
+}
+
 // A run in which no evaluation of a level succeeded found nothing: exit 3
 // (not 0 with "0 confirmed"), the summary and stderr say why, and the crash
 // and the hang each name the plugin and the call.

@@ -7,6 +7,10 @@
 // fault. Config "reset_crash_above" / "reset_hang_above": reset crashes /
 // hangs when mode is above the number (what `plugins check` probes find);
 // "step_seconds": each step sleeps that long (a slow simulator, for Ctrl-C).
+// Config "rerun_dir" with "rerun_crash_below" / "rerun_hang_below": reset
+// leaves a mark in that folder for each (params, seed) it meets, and
+// crashes / hangs when it meets one a second time with y below the number
+// (a plugin that fails when an episode is run again: a replay).
 #include <mfal/plugin.hpp>
 
 #include <chrono>
@@ -17,6 +21,11 @@
 #include <stdexcept>
 #include <thread>
 
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+
 #include <dirent.h>
 
 namespace {
@@ -24,10 +33,14 @@ namespace {
 class Faulty : public mfal::sdk::Simulator {
  public:
   explicit Faulty(const mfal::sdk::CreateContext &ctx) {
-    const mfal::sdk::Config c(ctx.config_json(), {"reset_crash_above", "reset_hang_above", "step_seconds"});
+    const mfal::sdk::Config c(ctx.config_json(), {"reset_crash_above", "reset_hang_above", "step_seconds", "rerun_dir",
+                                                  "rerun_crash_below", "rerun_hang_below"});
     crash_above_ = c.number("reset_crash_above", HUGE_VAL);
     hang_above_ = c.number("reset_hang_above", HUGE_VAL);
     step_seconds_ = c.number("step_seconds", 0.0);
+    rerun_dir_ = c.text("rerun_dir", "");
+    rerun_crash_below_ = c.number("rerun_crash_below", -HUGE_VAL);
+    rerun_hang_below_ = c.number("rerun_hang_below", -HUGE_VAL);
   }
   mfal::sdk::SimulatorDescription describe() const override {
     mfal::sdk::SimulatorDescription d;
@@ -38,8 +51,13 @@ class Faulty : public mfal::sdk::Simulator {
     d.max_steps = 3;
     return d;
   }
-  void reset(const double *params, uint64_t, double *obs) override {
+  void reset(const double *params, uint64_t seed, double *obs) override {
     if (params[0] > crash_above_) std::raise(SIGSEGV);
+    if (!rerun_dir_.empty() && seen_before(params, seed)) {
+      if (params[1] < rerun_crash_below_) std::raise(SIGSEGV);
+      if (params[1] < rerun_hang_below_)
+        for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
     if (params[0] > hang_above_)
       for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
     mode_ = static_cast<int>(params[0]);
@@ -79,7 +97,24 @@ class Faulty : public mfal::sdk::Simulator {
     return n;
   }
 
+  // Whether reset met these params and seed before (in any process): the
+  // mark is a file named by their bits.
+  bool seen_before(const double *params, uint64_t seed) const {
+    uint64_t bits[2];
+    std::memcpy(&bits[0], &params[0], sizeof bits[0]);
+    std::memcpy(&bits[1], &params[1], sizeof bits[1]);
+    char name[64];
+    std::snprintf(name, sizeof name, "/%016llx-%016llx-%llu", static_cast<unsigned long long>(bits[0]),
+                  static_cast<unsigned long long>(bits[1]), static_cast<unsigned long long>(seed));
+    const std::string mark = rerun_dir_ + name;
+    if (std::ifstream(mark).good()) return true;
+    std::ofstream(mark) << "seen\n";
+    return false;
+  }
+
   double crash_above_ = HUGE_VAL, hang_above_ = HUGE_VAL, step_seconds_ = 0.0;
+  std::string rerun_dir_;
+  double rerun_crash_below_ = -HUGE_VAL, rerun_hang_below_ = -HUGE_VAL;
   int mode_ = 0;
   double y_ = 0.0;
 };
