@@ -72,7 +72,7 @@ class IsolatedProposer final : public Proposer {
     if (const auto why = start()) throw RuntimeError(*why);
   }
   ~IsolatedProposer() override {
-    if (pid_ > 0) stop(true);
+    if (worker_.pid > 0) stop(true);
   }
   IsolatedProposer(const IsolatedProposer &) = delete;
   IsolatedProposer &operator=(const IsolatedProposer &) = delete;
@@ -81,15 +81,15 @@ class IsolatedProposer final : public Proposer {
     const std::string task = json{{"iteration", iteration}, {"seed", seed}, {"data", to_json(data)}}.dump();
     std::string retried;  // why the proposal is on its second worker
     for (;;) {
-      if (pid_ < 0) {
+      if (worker_.pid < 0) {
         if (const auto why = start()) throw RuntimeError(name() + " could not start: " + *why + retried);
       }
       note_.clear();
-      if (!ev::protocol::send_frame(fd_, task)) {
+      if (!ev::protocol::send_frame(worker_.fd, task)) {
         // The worker died between proposals (nothing of ours was running): a fresh one gets it.
         stop(false);
         if (const auto why = start()) throw RuntimeError(name() + " could not start: " + *why);
-        if (!ev::protocol::send_frame(fd_, task))
+        if (!ev::protocol::send_frame(worker_.fd, task))
           throw RuntimeError(name() + ": a fresh worker process could not take the proposal: " +
                              ev::describe_status(stop(true), "the proposal"));
       }
@@ -118,10 +118,10 @@ class IsolatedProposer final : public Proposer {
   // Nothing when the worker is ready, else why not (it is then stopped).
   std::optional<std::string> start() {
     const ev::Connected c = ev::spawn_connected(binary_, note_.fd());
-    pid_ = c.pid;
-    fd_ = c.fd;
-    ev::protocol::send_frame(fd_, setup_);  // a worker that died already is seen below
-    const auto reply = ev::protocol::receive_frame(fd_, Clock::now() + ev::kWorkerSetupTimeout);
+    worker_.pid = c.pid;
+    worker_.fd = c.fd;
+    ev::protocol::send_frame(worker_.fd, setup_);  // a worker that died already is seen below
+    const auto reply = ev::protocol::receive_frame(worker_.fd, Clock::now() + ev::kWorkerSetupTimeout);
     if (reply && reply->empty()) return std::nullopt;
     bool killed_here = false;
     const int status = stop(reply.has_value(), &killed_here);
@@ -133,11 +133,7 @@ class IsolatedProposer final : public Proposer {
   }
 
   int stop(bool kill_first, bool *killed_here = nullptr) {
-    const int status = ev::stop_worker(pid_, kill_first, killed_here);
-    ::close(fd_);
-    pid_ = -1;
-    fd_ = -1;
-    return status;
+    return ev::end_worker(worker_, kill_first, killed_here);
   }
 
   // The worker's reply to the proposal just sent, or how it ended without one.
@@ -169,20 +165,20 @@ class IsolatedProposer final : public Proposer {
       // open is still noticed when it dies.
       auto wake = now + std::chrono::milliseconds(100);
       if (until) wake = std::min(wake, *until);
-      pollfd p{fd_, POLLIN, 0};
+      pollfd p{worker_.fd, POLLIN, 0};
       const int ms = static_cast<int>(
           std::max<long long>(1, std::chrono::duration_cast<std::chrono::milliseconds>(wake - now).count() + 1));
       const int n = ::poll(&p, 1, ms);
       if (n < 0 && errno != EINTR) throw RuntimeError(std::string("proposal worker: poll failed: ") + std::strerror(errno));
       if (n <= 0) {
-        if (!ev::has_died(pid_)) continue;
+        if (!ev::has_died(worker_.pid)) continue;
         const int status = stop(false);
         return {std::nullopt, ev::describe_status(status, "the proposal") + note_.where(),
                 ev::killed_from_outside(status)};
       }
       // A frame has started: it is written at once, so a second is plenty.
       bool oversized = false;
-      auto frame = ev::protocol::receive_frame(fd_, Clock::now() + std::chrono::seconds(1), &oversized);
+      auto frame = ev::protocol::receive_frame(worker_.fd, Clock::now() + std::chrono::seconds(1), &oversized);
       if (frame) return {std::move(frame), "", false};
       if (oversized) {
         stop(true);
@@ -220,8 +216,7 @@ class IsolatedProposer final : public Proposer {
   std::string setup_;
   std::optional<double> deadline_;
   ev::SharedNote note_;  // the plugin call the worker is in (kept across restarts)
-  pid_t pid_ = -1;
-  int fd_ = -1;
+  ev::WorkerProcess worker_;  // its note is note_
 };
 
 }  // namespace

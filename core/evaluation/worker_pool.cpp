@@ -64,7 +64,7 @@ WorkerPool::WorkerPool(campaign::System &system, size_t workers, Deadline deadli
       if (const auto why = await_ready(*w)) throw RuntimeError(*why);
   } catch (...) {
     for (auto &w : workers_)  // no destructor runs for a pool that was never made
-      if (w.pid > 0) stop(w, true);
+      if (w.pid > 0) end_worker(w, true);
     throw;
   }
 }
@@ -79,7 +79,7 @@ WorkerPool::~WorkerPool() {
       w.fd = -1;
       continue;
     }
-    stop(w, true);
+    end_worker(w, true);
   }
 }
 
@@ -109,17 +109,9 @@ std::optional<std::string> WorkerPool::await_ready(Worker &w) {
   const auto reply = protocol::receive_frame(w.fd, Clock::now() + kWorkerSetupTimeout);
   if (reply && reply->empty()) return std::nullopt;
   // The worker's own message, or how it ended (a crash while loading a plugin).
-  const std::string why = reply ? *reply : describe_status(stop(w, false), "its setup") + w.note->where();
-  if (w.pid > 0) stop(w, true);
+  const std::string why = reply ? *reply : describe_status(end_worker(w, false), "its setup") + w.note->where();
+  if (w.pid > 0) end_worker(w, true);
   return "the worker process " + exec_.binary.string() + " could not set up: " + why;
-}
-
-int WorkerPool::stop(Worker &w, bool kill_first, bool *killed_here) {
-  const int status = stop_worker(w.pid, kill_first, killed_here);
-  ::close(w.fd);
-  w.pid = -1;
-  w.fd = -1;
-  return status;
 }
 
 Outcome WorkerPool::fail(Worker &w, FailureReason reason, const std::string &message) {
@@ -179,10 +171,10 @@ bool WorkerPool::hand_over(Worker &w) {
   w.note->clear();  // what the last task called is no part of this one
   if (!protocol::send_frame(w.fd, protocol::encode(*w.task))) {
     // The worker died between tasks (nothing of ours was running): a fresh one gets the task.
-    stop(w, false);
+    end_worker(w, false);
     if (!restart()) return false;
     if (!protocol::send_frame(w.fd, protocol::encode(*w.task))) {
-      const int status = stop(w, true);
+      const int status = end_worker(w, true);
       ready_.push_back(fail(w, FailureReason::crash, "a fresh worker process could not take the task: " + describe_status(status)));
       return false;
     }
@@ -243,7 +235,7 @@ std::optional<Outcome> WorkerPool::wait_for(std::chrono::milliseconds limit) {
       if (const auto d = deadline(w)) {
         if (*d <= now) {
           const double allowed = *seconds_allowed(w.task->level);
-          stop(w, true);
+          end_worker(w, true);
           return fail(w, FailureReason::timeout,
                       "no result within the evaluation timeout of " + seconds_text(allowed) + " s" +
                           (deadline_.seconds ? "" : " (derived from the level's first evaluations)") +
@@ -270,7 +262,7 @@ std::optional<Outcome> WorkerPool::wait_for(std::chrono::milliseconds limit) {
       int status = 0;
       if (fds[i].revents == 0) {
         if (sweep && has_died(w.pid)) {
-          status = stop(w, /*kill_first=*/true);
+          status = end_worker(w, /*kill_first=*/true);
           if (!retry_after_outside_kill(w, status))
             ready_.push_back(fail(w, FailureReason::crash, describe_status(status) + retried_text(w)));
         }
@@ -280,7 +272,7 @@ std::optional<Outcome> WorkerPool::wait_for(std::chrono::milliseconds limit) {
       bool oversized = false;
       const auto frame = protocol::receive_frame(w.fd, Clock::now() + std::chrono::seconds(1), &oversized);
       if (oversized) {
-        stop(w, true);
+        end_worker(w, true);
         ready_.push_back(fail(w, FailureReason::crash,
                               "the worker process sent a frame longer than the protocol allows (something in it "
                               "wrote to its socket, descriptor 3); mfal killed it"));
@@ -290,7 +282,7 @@ std::optional<Outcome> WorkerPool::wait_for(std::chrono::milliseconds limit) {
       if (!outcome || outcome->ticket != w.task->ticket) {
         const bool garbled = frame.has_value();
         bool killed_here = false;
-        status = stop(w, garbled, &killed_here);
+        status = end_worker(w, garbled, &killed_here);
         if (!garbled && !killed_here && retry_after_outside_kill(w, status)) continue;
         ready_.push_back(fail(w, FailureReason::crash,
                               garbled ? "the worker process sent a malformed result (killed)"

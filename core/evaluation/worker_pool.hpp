@@ -116,10 +116,6 @@ class WorkerPool : public Evaluator {
   // worker is then stopped).
   std::optional<std::string> await_ready(Worker &w);
   std::optional<std::string> start(Worker &w);
-  // Kills (if asked, or if it does not end by itself within 2 s) and reaps
-  // the worker and its process group; returns its wait status.
-  // *killed_here: whether the signal that ended it was ours.
-  int stop(Worker &w, bool kill_first, bool *killed_here = nullptr);
   Outcome fail(Worker &w, FailureReason reason, const std::string &message);
   std::optional<double> seconds_allowed(uint32_t level) const;
   std::optional<std::chrono::steady_clock::time_point> deadline(const Worker &w) const;

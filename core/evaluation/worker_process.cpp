@@ -57,14 +57,15 @@ Connected spawn_connected(const std::filesystem::path &binary, int note) {
   return {pid, fds[0]};
 }
 
-std::string describe_status(int status, const char *during) {
+std::string describe_status(int status, const char *during, const char *process) {
+  const std::string who = process;
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    return "the worker process was killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) + ")";
+    return who + " was killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) + ")";
   }
   if (WIFEXITED(status))
-    return "the worker process exited with status " + std::to_string(WEXITSTATUS(status)) + " in the middle of " + during;
-  return "the worker process ended (wait status " + std::to_string(status) + ")";
+    return who + " exited with status " + std::to_string(WEXITSTATUS(status)) + " in the middle of " + during;
+  return who + " ended (wait status " + std::to_string(status) + ")";
 }
 
 bool killed_from_outside(int status) {
@@ -100,14 +101,36 @@ int stop_worker(pid_t pid, bool kill_first, bool *killed_here) {
   return reap(pid);
 }
 
-void end_worker(WorkerProcess &w) {
-  if (w.pid > 0) {
-    end_group(w.pid);
-    reap(w.pid);
-  }
+int end_worker(WorkerProcess &w, bool kill_first, bool *killed_here) {
+  const int status = w.pid > 0 ? stop_worker(w.pid, kill_first, killed_here) : 0;
   if (w.fd >= 0) ::close(w.fd);
   w.pid = -1;
   w.fd = -1;
+  return status;
+}
+
+WorkerProcess spawn_noted(const std::vector<std::string> &argv) {
+  WorkerProcess w;
+  w.note = std::make_unique<SharedNote>();
+  w.pid = spawn_process(argv, {{w.note->fd(), exec_worker_note_fd}}, /*stdout_on_stderr=*/false, /*own_group=*/true);
+  return w;
+}
+
+std::optional<int> wait_unless_stalled(WorkerProcess &w, std::chrono::duration<double> stall) {
+  using Clock = std::chrono::steady_clock;
+  uint64_t calls = w.note->calls();
+  auto progress = Clock::now();
+  for (;;) {
+    if (has_died(w.pid)) return end_worker(w, /*kill_first=*/true);  // what it forked goes with it
+    if (w.note->calls() != calls) {
+      calls = w.note->calls();
+      progress = Clock::now();
+    } else if (Clock::now() - progress > stall) {
+      end_worker(w, /*kill_first=*/true);
+      return std::nullopt;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
 }
 
 }  // namespace mfal::evaluation

@@ -1,7 +1,7 @@
 // One mfal-worker process on a socket, the pieces every user of worker
 // processes shares (the evaluation pool, the hub that keeps idle workers
-// between runs, the create-probe, the proposal worker): starting it
-// connected, telling how it ended, ending its group.
+// between runs, the create-probe, the proposal worker, the isolated plugin
+// check): starting it, telling how it ended, ending its group.
 #pragma once
 
 #include "evaluation/shared_note.hpp"
@@ -9,7 +9,9 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <sys/types.h>
 
@@ -37,8 +39,9 @@ struct WorkerProcess {
 Connected spawn_connected(const std::filesystem::path &binary, int note);
 
 // "the worker process was killed by signal 11 (Segmentation fault)", or
-// the exit status "in the middle of <during>".
-std::string describe_status(int status, const char *during = "the evaluation");
+// the exit status "in the middle of <during>"; `process` names the process.
+std::string describe_status(int status, const char *during = "the evaluation",
+                            const char *process = "the worker process");
 
 // Whether the wait status is a signal no plugin raises on itself by
 // faulting (SIGKILL, SIGTERM, SIGINT, SIGHUP, SIGQUIT): someone outside sent it.
@@ -60,7 +63,19 @@ int reap(pid_t pid);
 // *killed_here: whether the signal that ended it was ours.
 int stop_worker(pid_t pid, bool kill_first, bool *killed_here = nullptr);
 
-// Kills the worker and its group, reaps it and closes our socket end.
-void end_worker(WorkerProcess &w);
+// stop_worker on the worker, if one runs, then closes our socket end: it
+// holds none after. Its wait status (0 when none ran).
+int end_worker(WorkerProcess &w, bool kill_first = true, bool *killed_here = nullptr);
+
+// A process that notes its plugin calls in a fresh note (on
+// exec_worker_note_fd) and talks through its standard streams, not a
+// socket: `argv`, leading its own process group, with 0-2 inherited.
+// Throws RuntimeError when it cannot start.
+WorkerProcess spawn_noted(const std::vector<std::string> &argv);
+
+// Waits for `w` to end while its plugin calls keep returning, at least one
+// every `stall`: its wait status (reaped), or nothing when none returned in
+// time (its group is then ended and reaped).
+std::optional<int> wait_unless_stalled(WorkerProcess &w, std::chrono::duration<double> stall);
 
 }  // namespace mfal::evaluation
