@@ -31,6 +31,7 @@ add_library(mfal_campaign STATIC
   counterexample_traces.cpp
   progress.cpp
   measured_cost.cpp
+  request_hand_out.cpp
   runner.cpp
   run_failures.cpp
   folder_lock.cpp)

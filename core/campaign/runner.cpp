@@ -11,6 +11,7 @@
 #include "campaign/plugin_folders.hpp"
 #include "campaign/progress.hpp"
 #include "campaign/proposal_worker.hpp"
+#include "campaign/request_hand_out.hpp"
 #include "campaign/run_journal.hpp"
 #include "campaign/stall_watch.hpp"
 #include "analysis/stats.hpp"
@@ -170,35 +171,16 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   const auto evaluator = options.evaluators ? options.evaluators(job.campaign_index)
                                              : local_evaluator(c, registry, *system, options.workers, m.batch,
                                                                options.hub, options.stop);
-  std::map<uint64_t, Request> in_flight;  // by ticket: the request's index
   // Request lines only when several evaluations can be in flight: with one
   // at a time no result can follow a missing one, so a sequential journal
   // stays what it was before batches (evaluation lines only).
   const bool concurrent = std::min<size_t>(static_cast<size_t>(m.batch), evaluator->capacity()) > 1;
-  // Decided requests whose lines are written but not yet on disk: one fsync
-  // hands them out together. A request waits for the next decision only
-  // while decisions are quicker than an fsync and for no longer than one,
-  // so fast decisions (random search, many workers) share an fsync and a
-  // slow one (a model's proposal) goes out as soon as it is made.
-  using Clock = std::chrono::steady_clock;
-  std::vector<Request> deciding;
-  Clock::time_point decided_at;           // when the first of them was decided
-  Clock::duration sync_time{};            // what the last fsync of request lines took
-  auto hand_out = [&] {
-    const auto t = Clock::now();
-    writer->sync();  // every request line (and result before it) on disk before its evaluation starts
-    if (!deciding.empty()) sync_time = Clock::now() - t;
-    for (const Request &r : deciding) {
-      evaluator->submit({r.index, r.x, r.level, r.seed});
-      in_flight.emplace(r.index, r);
-    }
-    deciding.clear();
-  };
+  RequestHandOut requests(*writer, *evaluator);
   for (;;) {
     throw_if_stopped(options);
-    while (evaluator->in_flight() + deciding.size() < evaluator->capacity()) {
+    while (requests.room()) {
       std::vector<Request> asked;
-      const auto asking = Clock::now();
+      requests.asking();
       {
         // A proposal in this process runs the acquisition plugin here: it
         // gets a deadline that ends mfal (one in a worker meets its deadline
@@ -230,12 +212,9 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
         expect_same(was->second);
       else if (concurrent)
         writer->append(r, JournalWriter::Sync::deferred);
-      const auto now = Clock::now();
-      if (deciding.empty()) decided_at = now;
-      deciding.push_back(r);
-      if (now - asking >= sync_time || now - decided_at >= sync_time) hand_out();
+      requests.decided(r);
     }
-    hand_out();
+    requests.hand_out();
     if (engine.outstanding() == 0) break;  // nothing asked, nothing in flight: complete
     // Every outcome that is back, then one decision round for the free
     // workers: with many workers, results arrive faster than one fsync.
@@ -243,11 +222,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     while (!(waited = evaluator->wait_for(kStopPoll))) throw_if_stopped(options);
     do {
       evaluation::Outcome o = std::move(*waited);
-      const auto it = in_flight.find(o.ticket);
-      if (it == in_flight.end())
-        throw RuntimeError("evaluator: an outcome for ticket " + std::to_string(o.ticket) + ", which is not in flight");
-      const Evaluation e{o.ticket, it->second, std::move(o.result)};
-      in_flight.erase(it);
+      const Evaluation e{o.ticket, requests.finished(o.ticket), std::move(o.result)};
       writer->append(e, JournalWriter::Sync::deferred);
       told(e);
     } while (evaluator->in_flight() > 0 && evaluator->has_ready() && (waited = evaluator->wait_for(kStopPoll)));
