@@ -251,6 +251,8 @@ std::optional<Request> Engine::decide(size_t index, size_t horizon) {
           r.level = p.level;
           r.fit_time = p.fit_time;
           r.acq_time = p.acq_time;
+        } catch (const Interrupted &) {
+          throw;  // a stop request (Ctrl-C), not a failed proposal: nothing is recorded
         } catch (const std::exception &e) {
           // A failed proposal (a fit that breaks down, an acquisition
           // returning NaN) costs its iteration, never the run: the random

@@ -66,9 +66,9 @@ using Clock = std::chrono::steady_clock;
 class IsolatedProposer final : public Proposer {
  public:
   IsolatedProposer(std::string acquisition, std::filesystem::path binary, std::string setup,
-                   std::optional<double> deadline)
+                   std::optional<double> deadline, const std::atomic<bool> *stop)
       : acquisition_(std::move(acquisition)), binary_(std::move(binary)), setup_(std::move(setup)),
-        deadline_(deadline) {
+        deadline_(deadline), stop_(stop) {
     if (const auto why = start()) throw RuntimeError(*why);
   }
   ~IsolatedProposer() override {
@@ -145,6 +145,12 @@ class IsolatedProposer final : public Proposer {
                                  : std::nullopt;
     double next_note = deadline_ ? std::min(kProposalNoteAfter, *deadline_ / 2.0) : kProposalNoteAfter;
     for (;;) {
+      if (stop_ && stop_->load()) {
+        // Ctrl-C: the proposal is abandoned with its worker (nothing of it
+        // is in the journal; a resume asks for it again).
+        stop(true);
+        throw Interrupted("interrupted");
+      }
       const auto now = Clock::now();
       if (until && now >= *until) {
         stop(true);
@@ -215,6 +221,7 @@ class IsolatedProposer final : public Proposer {
   std::filesystem::path binary_;
   std::string setup_;
   std::optional<double> deadline_;
+  const std::atomic<bool> *stop_;  // when set and true: stop (Ctrl-C)
   ev::SharedNote note_;  // the plugin call the worker is in (kept across restarts)
   ev::WorkerProcess worker_;  // its note is note_
 };
@@ -223,13 +230,14 @@ class IsolatedProposer final : public Proposer {
 
 std::unique_ptr<Proposer> make_isolated_proposer(const Campaign &c, const MethodSpec &m,
                                                  const std::vector<double> &costs,
-                                                 const plugin::Registry &registry, uint64_t seed) {
+                                                 const plugin::Registry &registry, uint64_t seed,
+                                                 const std::atomic<bool> *stop) {
   const auto method = static_cast<size_t>(&m - c.methods.data());
   if (method >= c.methods.size()) throw RuntimeError("make_isolated_proposer: a method of another campaign");
   // The run's hash: the worker refuses to propose for a campaign that parses into another run.
   const json proposer{{"method", method}, {"seed", seed}, {"costs", costs}, {"run_hash", run_hash(c, m, seed)}};
   return std::make_unique<IsolatedProposer>(m.acquisition, ev::exec_worker_binary(),
-                                            ev::encode_setup(c, registry, proposer), c.evaluation.proposal_timeout);
+                                            ev::encode_setup(c, registry, proposer), c.evaluation.proposal_timeout, stop);
 }
 
 int serve_proposals(const ev::WorkerSetup &setup, int fd) {

@@ -33,6 +33,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -46,10 +47,13 @@ bool proposals_isolated(const Campaign &c);
 // The proposer of method `m` in a worker process, started (and set up) now.
 // `costs`: the level costs the run charges. Throws RuntimeError when no
 // worker can start or set up (the worker's own message: a plugin that does
-// not load, a config the acquisition refuses).
+// not load, a config the acquisition refuses). `stop`: when set, looked at
+// every 100 ms while a proposal runs; once true, the worker is killed and
+// the proposal throws Interrupted (system.hpp).
 std::unique_ptr<Proposer> make_isolated_proposer(const Campaign &c, const MethodSpec &m,
                                                  const std::vector<double> &costs,
-                                                 const plugin::Registry &registry, uint64_t seed);
+                                                 const plugin::Registry &registry, uint64_t seed,
+                                                 const std::atomic<bool> *stop = nullptr);
 
 // In mfal-worker, for a setup with a "proposer" member: builds the
 // proposer, then serves proposals on `fd` until the socket closes. The

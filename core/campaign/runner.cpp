@@ -128,7 +128,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     system = std::make_unique<System>(c, registry);
     if (m.kind != MethodKind::random && !isolated_proposals) proposer = make_proposer(c, m, *system, registry, job.seed);
   }
-  if (isolated_proposals) proposer = make_isolated_proposer(c, m, system->costs(), registry, job.seed);
+  if (isolated_proposals) proposer = make_isolated_proposer(c, m, system->costs(), registry, job.seed, options.stop);
   EngineConfig config = engine_config(c, m, job.seed, system->space().lower, system->space().upper, system->costs());
   config.prefix_levels = system->prefix_levels();
   Engine engine(std::move(config), std::move(proposer));

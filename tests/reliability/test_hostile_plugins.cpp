@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -288,6 +289,53 @@ TEST(HostilePlugins, AnAcquisitionThatCrashesExitsOrHangsInItsWorkerCostsThatPro
       EXPECT_NE(r.err.find("has been running for"), std::string::npos) << r.err;
     }
   }
+}
+
+// Ctrl-C (SIGINT) while a proposal runs in its worker process (an
+// acquisition whose prepare takes 2 s, like a long model fit) stops mfal
+// within a second: the proposal worker is killed, the journal holds the
+// initial design and nothing of the proposal, and --resume ends with the
+// journal of the run that was never stopped.
+TEST(HostilePlugins, SigintDuringAProposalInItsWorkerStopsPromptlyAndResumeRepeatsTheRun) {
+  const auto dir = scratch_dir("hostile-slow-proposal");
+  json doc = hostile_campaign("fx-hostile-calm", json::object(), 3, 1);
+  doc["method"] = {{"name", "bo"}, {"acquisition", "fx-hostile-acquisition-slow"}};
+  const auto file = write_campaign(dir, doc);
+  const auto without_times = [](std::vector<json> lines) {
+    for (auto &j : lines)
+      for (const char *k : {"wall_time", "fit_time", "acq_time", "crc"}) j.erase(k);
+    return lines;
+  };
+  const auto whole = hostile_cli({"run", file, "--out", (dir / "whole").string(), "--quiet"});
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const auto reference = without_times(evaluation_lines(dir / "whole", "bo"));
+  ASSERT_EQ(reference.size(), 4u);
+
+  const auto stopped = dir / "stopped";
+  const auto journal = stopped / "runs" / "bo" / "seed-0" / "journal.jsonl";
+  std::optional<std::chrono::steady_clock::time_point> sent;
+  const auto r = run_with_limit({"run", file, "--out", stopped.string(), "--quiet"}, {}, 30.0, [&](pid_t pid) {
+    if (sent) return;
+    std::ifstream in(journal);
+    size_t evaluations = 0;
+    for (std::string line; std::getline(in, line);) evaluations += line.find("\"type\":\"evaluation\"") != std::string::npos;
+    if (evaluations < 3) return;
+    // The initial design is in: the proposal's 2 s have begun.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_EQ(::kill(pid, SIGINT), 0);
+    sent = std::chrono::steady_clock::now();
+  });
+  ASSERT_TRUE(sent.has_value()) << r.err;
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - *sent).count();
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_LT(took, 1.0);  // the proposal had 1.7 s to go (run_with_limit looks every 50 ms)
+  EXPECT_FALSE(fs::exists(stopped / "summary.json"));
+  EXPECT_EQ(without_times(evaluation_lines(stopped, "bo")),
+            std::vector<json>(reference.begin(), reference.begin() + 3));
+  const auto resumed = hostile_cli({"run", file, "--out", stopped.string(), "--resume", "--quiet"});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(without_times(evaluation_lines(stopped, "bo")), reference);
+  for (const auto &j : reference) EXPECT_FALSE(j.contains("proposal_failure")) << j;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 //   crash  prepare segfaults
 //   exit   prepare calls _exit(7)
 //   crash-create  create segfaults
+//   slow   prepare takes 2 s, then every point is as good as any (a long fit)
 #include "fault_of.hpp"
 
 #include <mfal/plugin.hpp>
@@ -25,6 +26,10 @@ class HostileAcquisition : public mfal::sdk::Acquisition {
   void prepare(const mfal::sdk::ModelView &, uint64_t) override {
     if (fault_ == "crash") std::raise(SIGSEGV);
     if (fault_ == "exit") ::_exit(7);
+    if (fault_ == "slow") {
+      std::this_thread::sleep_for(std::chrono::seconds(2));
+      return;
+    }
     for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
   }
   double evaluate(const double *, uint32_t, double *) override { return 0.0; }
@@ -36,4 +41,4 @@ class HostileAcquisition : public mfal::sdk::Acquisition {
 }  // namespace
 
 MFAL_PLUGIN(HostileAcquisition, "fx-hostile-acquisition", "1.0.0",
-            "fixture: an acquisition that hangs, crashes or exits in prepare (config \"fault\")")
+            "fixture: an acquisition that hangs, crashes, exits or is slow in prepare (config \"fault\")")
