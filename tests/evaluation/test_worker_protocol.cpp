@@ -27,6 +27,28 @@ TEST(WorkerProtocol, OutcomeRoundTripKeepsTheRegion) {
   }
 }
 
+// A replay's task asks for the trace; its outcome carries it (JSON), and
+// an outcome without one decodes to null.
+TEST(WorkerProtocol, TraceRequestAndTraceRoundTrip) {
+  const Task t{9, {0.5, -1.0}, 1, 42, true};
+  const auto task = decode_task(encode(t));
+  ASSERT_TRUE(task.has_value());
+  EXPECT_TRUE(task->trace);
+  EXPECT_EQ(task->x, t.x);
+  Task plain = t;
+  plain.trace = false;
+  EXPECT_FALSE(decode_task(encode(plain))->trace);
+  Outcome o;
+  o.ticket = 9;
+  o.result.robustness = 0.5;
+  o.trace = {{"signals", {"y"}}, {"signal_values", {{0.5}, {0.25}}}};
+  const auto back = decode_outcome(encode(o));
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->trace, o.trace);
+  o.trace = nullptr;
+  EXPECT_TRUE(decode_outcome(encode(o))->trace.is_null());
+}
+
 TEST(WorkerProtocol, TruncatedOutcomeIsRejected) {
   Outcome o;
   o.result.region = 2;
