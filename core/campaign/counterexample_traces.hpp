@@ -40,7 +40,7 @@ struct Replay {
 // counterexamples counterexample_traces.json is for.
 std::vector<Replay> replays_of(const CampaignRecord &rec);
 
-// The task that replays `r` with its trace; ticket: its position in replays_of.
+// The task that replays `r` with its trace, under `ticket`.
 evaluation::Task replay_task(const Replay &r, uint64_t ticket);
 
 // The entry of `r` given the outcome of its replay_task.

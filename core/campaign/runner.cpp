@@ -321,19 +321,25 @@ void replay_traces(const CampaignRecord &rec, const plugin::Registry &registry, 
     std::lock_guard<std::mutex> lock(registry_mutex);
     system = std::make_unique<System>(rec.campaign, registry);
   }
-  std::vector<json> entries(replays.size());
+  // The worst evaluation is most often a counterexample too: each
+  // evaluation is replayed once (a top-level episode may take long).
+  std::map<const Evaluation *, size_t> task_of;  // evaluation -> its task (ticket)
+  std::vector<const Replay *> tasks;
+  for (const Replay &r : replays)
+    if (task_of.emplace(r.evaluation, tasks.size()).second) tasks.push_back(&r);
+  std::vector<evaluation::Outcome> outcomes(tasks.size());
   try {
     const auto evaluator = local_evaluator(rec.campaign, registry, *system, options.workers,
-                                           static_cast<int>(replays.size()), options.hub, options.stop);
+                                           static_cast<int>(tasks.size()), options.hub, options.stop);
     size_t next = 0, done = 0;
-    while (done < replays.size()) {
-      while (next < replays.size() && evaluator->in_flight() < evaluator->capacity()) {
-        evaluator->submit(replay_task(replays[next], next));
+    while (done < tasks.size()) {
+      while (next < tasks.size() && evaluator->in_flight() < evaluator->capacity()) {
+        evaluator->submit(replay_task(*tasks[next], next));
         ++next;
       }
       std::optional<evaluation::Outcome> o;
       while (!(o = evaluator->wait_for(kStopPoll))) throw_if_stopped(options);
-      entries.at(o->ticket) = replay_entry(rec, replays[o->ticket], *o);
+      outcomes.at(o->ticket) = std::move(*o);
       ++done;
     }
   } catch (const Interrupted &) {
@@ -343,6 +349,8 @@ void replay_traces(const CampaignRecord &rec, const plugin::Registry &registry, 
     say(out.string() + ": the counterexamples' traces are not replayed: " + e.what());
     return;
   }
+  std::vector<json> entries;
+  for (const Replay &r : replays) entries.push_back(replay_entry(rec, r, outcomes[task_of.at(r.evaluation)]));
   for (const json &f : write_replayed_traces(replays, entries, out)) say(out.string() + ": " + replay_failure_line(f));
 }
 
