@@ -50,13 +50,16 @@ inline constexpr std::chrono::milliseconds kStopPoll{100};
 // When RunOptions::stop is set, run_campaign and run_suite throw
 // Interrupted (system.hpp): the runs stopped at their next evaluation
 // boundary (evaluations in worker processes are abandoned, their workers
-// killed; one in this process stops at its next step). The journals hold
+// killed; one in this process stops at its next step; a proposal in its
+// worker process is abandoned within kStopPoll, its worker killed; a model
+// fit in this process ends first). The journals hold
 // every result that came back and nothing half-written, so a resume
 // continues them and ends as the uninterrupted run would; no results files
 // are written.
 
 // Runs (or resumes) every run of `campaign` into `out` and writes the
-// results files and worst_trace.json. Throws InputError when `out` already
+// results files, worst_trace.json and counterexample_traces.json (the
+// replays through the campaign's evaluator: counterexample_traces.hpp). Throws InputError when `out` already
 // holds results and resume is off, or when a journal belongs to another
 // campaign.
 CampaignRecord run_campaign(const Campaign &campaign, const plugin::Registry &registry,
