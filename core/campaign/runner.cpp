@@ -21,6 +21,7 @@
 #include "campaign/folder_lock.hpp"
 #include "evaluation/make_evaluator.hpp"
 #include "evaluation/thread_pool.hpp"
+#include "evaluation/worker_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -87,13 +88,15 @@ std::string failure_line(const std::string &label, uint64_t run_seed, const Eval
 // make_evaluator), or with isolation "in-process" this process, on one
 // thread (and System) per worker when there are several.
 // Evaluations in this process stop at their next step when asked.
+// `seen_times`: evaluation::Deadline::seen.
 std::unique_ptr<evaluation::Evaluator> local_evaluator(const Campaign &c, const plugin::Registry &registry,
                                                        System &system, int workers, int batch,
-                                                       evaluation::WorkerHub *hub, const std::atomic<bool> *stop) {
+                                                       evaluation::WorkerHub *hub, const std::atomic<bool> *stop,
+                                                       std::vector<std::vector<double>> seen_times = {}) {
   const size_t n = static_cast<size_t>(std::clamp(workers, 1, batch));
   system.stop_when(stop);
   if (c.evaluation.isolation != Isolation::in_process || n == 1)
-    return evaluation::make_evaluator(c, registry, system, n, hub);
+    return evaluation::make_evaluator(c, registry, system, n, hub, std::move(seen_times));
   std::vector<std::unique_ptr<System>> systems;
   std::lock_guard<std::mutex> lock(registry_mutex);
   while (systems.size() < n) {
@@ -303,6 +306,21 @@ json measured_costs_of(Campaign &c, const plugin::Registry &registry, const std:
   return calibrate_costs(c, registry);
 }
 
+// Per level, the wall times of each run's first kAutoDeadlineSamples
+// successful evaluations of the level: a pool for the replays derives its
+// automatic deadline from them as the runs' pools did (not from
+// kAutoDeadlineBefore, ten minutes).
+std::vector<std::vector<double>> first_evaluation_times(const CampaignRecord &rec) {
+  std::vector<std::vector<double>> times(rec.system.costs.size());
+  for (const auto &run : rec.runs) {
+    std::vector<size_t> taken(times.size(), 0);
+    for (const auto &e : run.evaluations)
+      if (e.result.ok() && e.request.level < times.size() && taken[e.request.level]++ < evaluation::kAutoDeadlineSamples)
+        times[e.request.level].push_back(e.result.wall_time);
+  }
+  return times;
+}
+
 // worst_trace.json and counterexample_traces.json (counterexample_traces.hpp):
 // the replays go to the evaluator the runs used (worker processes with the
 // campaign's timeout, unless it runs in process), so a plugin that crashes
@@ -330,7 +348,8 @@ void replay_traces(const CampaignRecord &rec, const plugin::Registry &registry, 
   std::vector<evaluation::Outcome> outcomes(tasks.size());
   try {
     const auto evaluator = local_evaluator(rec.campaign, registry, *system, options.workers,
-                                           static_cast<int>(tasks.size()), options.hub, options.stop);
+                                           static_cast<int>(tasks.size()), options.hub, options.stop,
+                                           first_evaluation_times(rec));
     size_t next = 0, done = 0;
     while (done < tasks.size()) {
       while (next < tasks.size() && evaluator->in_flight() < evaluator->capacity()) {

@@ -9,6 +9,7 @@
 #include "plugin/registry.hpp"
 
 #include <memory>
+#include <vector>
 
 namespace mfal::evaluation {
 
@@ -18,9 +19,10 @@ class WorkerHub;
 // in-process evaluator always has 1). `system` is `campaign`'s, built from
 // `registry`, and must outlive the evaluator. `hub`: where worker processes
 // come from and go back to (worker_hub.hpp; nothing: the pool's own).
-// Throws RuntimeError when worker processes are needed and the worker
-// binary is missing.
+// `seen_times`: Deadline::seen (worker_pool.hpp). Throws RuntimeError
+// when worker processes are needed and the worker binary is missing.
 std::unique_ptr<Evaluator> make_evaluator(const campaign::Campaign &campaign, const plugin::Registry &registry,
-                                          campaign::System &system, size_t capacity = 1, WorkerHub *hub = nullptr);
+                                          campaign::System &system, size_t capacity = 1, WorkerHub *hub = nullptr,
+                                          std::vector<std::vector<double>> seen_times = {});
 
 }  // namespace mfal::evaluation

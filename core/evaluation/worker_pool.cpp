@@ -48,6 +48,7 @@ WorkerPool::WorkerPool(campaign::System &system, size_t workers, Deadline deadli
       workers_(std::max<size_t>(1, workers)) {
   if (deadline_.seconds && (!(*deadline_.seconds > 0.0) || !std::isfinite(*deadline_.seconds)))
     throw InputError("evaluation timeout must be a positive number of seconds");
+  for (size_t l = 0; l < deadline_.seen.size() && l < first_times_.size(); ++l) first_times_[l] = deadline_.seen[l];
   try {
     // Idle workers of the same setup first; the others all at once: they
     // set up (load their plugins) in parallel.

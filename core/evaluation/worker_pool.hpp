@@ -70,6 +70,11 @@ inline constexpr double kLongEvaluationNote = 10.0;    // seconds
 struct Deadline {
   std::optional<double> seconds;  // a fixed deadline (positive)
   bool automatic = false;         // without one: derived per level (above)
+  // Per level, the times of first evaluations seen before this pool (the
+  // runs' first kAutoDeadlineSamples of each level, for the replays after
+  // them): the automatic deadline starts from them instead of from
+  // kAutoDeadlineBefore.
+  std::vector<std::vector<double>> seen;
 };
 
 class WorkerHub;

@@ -144,6 +144,21 @@ TEST(HostilePlugins, AHangWithTheDefaultSettingsTimesOutAndIsReported) {
   // The long evaluation had a line while it ran (at half its deadline).
   EXPECT_NE(r.err.find("has been running for 5"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("it is stopped after 10 s (evaluation.timeout)"), std::string::npos) << r.err;
+  // The replays after the run (on the worker the fifth evaluation had: its
+  // fourth task hangs) meet the deadline the run derived, not ten minutes:
+  // one trace is lost, and its entry says why.
+  int lost = 0;
+  for (const auto &t : json::parse(std::ifstream(out / "counterexample_traces.json")))
+    if (t.contains("replay_failure")) {
+      ++lost;
+      EXPECT_NE(t.at("replay_failure").at("message").get<std::string>().find(
+                    "no result within the evaluation timeout of 10 s (derived from the level's first evaluations)"),
+                std::string::npos)
+          << t.dump();
+    } else {
+      EXPECT_EQ(t.at("replayed_robustness"), t.at("robustness"));
+    }
+  EXPECT_EQ(lost, 1);
 
   // "timeout": null still means no deadline (checked on the schema and the parser: a run would hang).
   const auto none = write_campaign(dir, hostile_campaign("fx-hostile-hang-late", {{"timeout", nullptr}}));
