@@ -11,6 +11,7 @@
 #include "campaign/plugin_folders.hpp"
 #include "campaign/progress.hpp"
 #include "campaign/proposal_worker.hpp"
+#include "campaign/request_hand_out.hpp"
 #include "campaign/run_journal.hpp"
 #include "campaign/stall_watch.hpp"
 #include "analysis/stats.hpp"
@@ -20,6 +21,7 @@
 #include "campaign/folder_lock.hpp"
 #include "evaluation/make_evaluator.hpp"
 #include "evaluation/thread_pool.hpp"
+#include "evaluation/worker_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -86,13 +88,15 @@ std::string failure_line(const std::string &label, uint64_t run_seed, const Eval
 // make_evaluator), or with isolation "in-process" this process, on one
 // thread (and System) per worker when there are several.
 // Evaluations in this process stop at their next step when asked.
+// `seen_times`: evaluation::Deadline::seen.
 std::unique_ptr<evaluation::Evaluator> local_evaluator(const Campaign &c, const plugin::Registry &registry,
                                                        System &system, int workers, int batch,
-                                                       evaluation::WorkerHub *hub, const std::atomic<bool> *stop) {
+                                                       evaluation::WorkerHub *hub, const std::atomic<bool> *stop,
+                                                       std::vector<std::vector<double>> seen_times = {}) {
   const size_t n = static_cast<size_t>(std::clamp(workers, 1, batch));
   system.stop_when(stop);
   if (c.evaluation.isolation != Isolation::in_process || n == 1)
-    return evaluation::make_evaluator(c, registry, system, n, hub);
+    return evaluation::make_evaluator(c, registry, system, n, hub, std::move(seen_times));
   std::vector<std::unique_ptr<System>> systems;
   std::lock_guard<std::mutex> lock(registry_mutex);
   while (systems.size() < n) {
@@ -127,7 +131,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     system = std::make_unique<System>(c, registry);
     if (m.kind != MethodKind::random && !isolated_proposals) proposer = make_proposer(c, m, *system, registry, job.seed);
   }
-  if (isolated_proposals) proposer = make_isolated_proposer(c, m, system->costs(), registry, job.seed);
+  if (isolated_proposals) proposer = make_isolated_proposer(c, m, system->costs(), registry, job.seed, options.stop);
   EngineConfig config = engine_config(c, m, job.seed, system->space().lower, system->space().upper, system->costs());
   config.prefix_levels = system->prefix_levels();
   Engine engine(std::move(config), std::move(proposer));
@@ -170,35 +174,16 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   const auto evaluator = options.evaluators ? options.evaluators(job.campaign_index)
                                              : local_evaluator(c, registry, *system, options.workers, m.batch,
                                                                options.hub, options.stop);
-  std::map<uint64_t, Request> in_flight;  // by ticket: the request's index
   // Request lines only when several evaluations can be in flight: with one
   // at a time no result can follow a missing one, so a sequential journal
   // stays what it was before batches (evaluation lines only).
   const bool concurrent = std::min<size_t>(static_cast<size_t>(m.batch), evaluator->capacity()) > 1;
-  // Decided requests whose lines are written but not yet on disk: one fsync
-  // hands them out together. A request waits for the next decision only
-  // while decisions are quicker than an fsync and for no longer than one,
-  // so fast decisions (random search, many workers) share an fsync and a
-  // slow one (a model's proposal) goes out as soon as it is made.
-  using Clock = std::chrono::steady_clock;
-  std::vector<Request> deciding;
-  Clock::time_point decided_at;           // when the first of them was decided
-  Clock::duration sync_time{};            // what the last fsync of request lines took
-  auto hand_out = [&] {
-    const auto t = Clock::now();
-    writer->sync();  // every request line (and result before it) on disk before its evaluation starts
-    if (!deciding.empty()) sync_time = Clock::now() - t;
-    for (const Request &r : deciding) {
-      evaluator->submit({r.index, r.x, r.level, r.seed});
-      in_flight.emplace(r.index, r);
-    }
-    deciding.clear();
-  };
+  RequestHandOut requests(*writer, *evaluator);
   for (;;) {
     throw_if_stopped(options);
-    while (evaluator->in_flight() + deciding.size() < evaluator->capacity()) {
+    while (requests.room()) {
       std::vector<Request> asked;
-      const auto asking = Clock::now();
+      requests.asking();
       {
         // A proposal in this process runs the acquisition plugin here: it
         // gets a deadline that ends mfal (one in a worker meets its deadline
@@ -230,12 +215,9 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
         expect_same(was->second);
       else if (concurrent)
         writer->append(r, JournalWriter::Sync::deferred);
-      const auto now = Clock::now();
-      if (deciding.empty()) decided_at = now;
-      deciding.push_back(r);
-      if (now - asking >= sync_time || now - decided_at >= sync_time) hand_out();
+      requests.decided(r);
     }
-    hand_out();
+    requests.hand_out();
     if (engine.outstanding() == 0) break;  // nothing asked, nothing in flight: complete
     // Every outcome that is back, then one decision round for the free
     // workers: with many workers, results arrive faster than one fsync.
@@ -243,11 +225,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     while (!(waited = evaluator->wait_for(kStopPoll))) throw_if_stopped(options);
     do {
       evaluation::Outcome o = std::move(*waited);
-      const auto it = in_flight.find(o.ticket);
-      if (it == in_flight.end())
-        throw RuntimeError("evaluator: an outcome for ticket " + std::to_string(o.ticket) + ", which is not in flight");
-      const Evaluation e{o.ticket, it->second, std::move(o.result)};
-      in_flight.erase(it);
+      const Evaluation e{o.ticket, requests.finished(o.ticket), std::move(o.result)};
       writer->append(e, JournalWriter::Sync::deferred);
       told(e);
     } while (evaluator->in_flight() > 0 && evaluator->has_ready() && (waited = evaluator->wait_for(kStopPoll)));
@@ -328,34 +306,71 @@ json measured_costs_of(Campaign &c, const plugin::Registry &registry, const std:
   return calibrate_costs(c, registry);
 }
 
-// worst_trace.json and counterexample_traces.json (counterexample_traces.hpp).
-void write_replayed_traces(const CampaignRecord &rec, const plugin::Registry &registry, const std::filesystem::path &out) {
-  const uint32_t top = static_cast<uint32_t>(rec.system.costs.size() - 1);
-  const RunRecord *best_run = nullptr;
-  const Evaluation *best = nullptr;
-  for (const auto &r : rec.runs)
-    for (const auto &e : r.evaluations)
-      if (e.request.level == top && e.result.ok() && (!best || e.result.robustness < best->result.robustness)) {
-        best = &e;
-        best_run = &r;
+// Per level, the wall times of each run's first kAutoDeadlineSamples
+// successful evaluations of the level: a pool for the replays derives its
+// automatic deadline from them as the runs' pools did (not from
+// kAutoDeadlineBefore, ten minutes).
+std::vector<std::vector<double>> first_evaluation_times(const CampaignRecord &rec) {
+  std::vector<std::vector<double>> times(rec.system.costs.size());
+  for (const auto &run : rec.runs) {
+    std::vector<size_t> taken(times.size(), 0);
+    for (const auto &e : run.evaluations)
+      if (e.result.ok() && e.request.level < times.size() && taken[e.request.level]++ < evaluation::kAutoDeadlineSamples)
+        times[e.request.level].push_back(e.result.wall_time);
+  }
+  return times;
+}
+
+// worst_trace.json and counterexample_traces.json (counterexample_traces.hpp):
+// the replays go to the evaluator the runs used (worker processes with the
+// campaign's timeout, unless it runs in process), so a plugin that crashes
+// or hangs on one costs its trace; each failed replay is recorded with why
+// and said on stderr.
+void replay_traces(const CampaignRecord &rec, const plugin::Registry &registry, const std::filesystem::path &out,
+                   const RunOptions &options) {
+  const std::vector<Replay> replays = replays_of(rec);
+  if (replays.empty()) return;
+  auto say = [&](const std::string &line) {
+    if (options.warn) options.warn(line);
+    else if (!options.quiet) std::cerr << "mfal: warning: " << line << "\n";
+  };
+  std::unique_ptr<System> system;
+  {
+    std::lock_guard<std::mutex> lock(registry_mutex);
+    system = std::make_unique<System>(rec.campaign, registry);
+  }
+  // The worst evaluation is most often a counterexample too: each
+  // evaluation is replayed once (a top-level episode may take long).
+  std::map<const Evaluation *, size_t> task_of;  // evaluation -> its task (ticket)
+  std::vector<const Replay *> tasks;
+  for (const Replay &r : replays)
+    if (task_of.emplace(r.evaluation, tasks.size()).second) tasks.push_back(&r);
+  std::vector<evaluation::Outcome> outcomes(tasks.size());
+  try {
+    const auto evaluator = local_evaluator(rec.campaign, registry, *system, options.workers,
+                                           static_cast<int>(tasks.size()), options.hub, options.stop,
+                                           first_evaluation_times(rec));
+    size_t next = 0, done = 0;
+    while (done < tasks.size()) {
+      while (next < tasks.size() && evaluator->in_flight() < evaluator->capacity()) {
+        evaluator->submit(replay_task(*tasks[next], next));
+        ++next;
       }
-  if (!best) return;
-  // The replays run in mfal's own process, where a crash or a hang ends the
-  // campaign: a system that crashed or hung in a worker is not replayed
-  // (its report has no traces; `mfal replay` replays in a process of its own).
-  for (const auto &r : rec.runs)
-    for (const auto &e : r.evaluations)
-      if (e.result.failure && (e.result.failure->reason == evaluation::FailureReason::crash ||
-                               e.result.failure->reason == evaluation::FailureReason::timeout)) {
-        std::cerr << "mfal: " << out.string()
-                  << ": the counterexamples' traces are not replayed: an evaluation crashed or timed out in its "
-                     "worker, and a replay runs in mfal's own process\n";
-        return;
-      }
-  std::lock_guard<std::mutex> lock(registry_mutex);
-  System system(rec.campaign, registry);
-  write_file_atomic(out / "worst_trace.json", replayed_trace(system, rec, *best_run, *best).dump() + "\n");
-  write_counterexample_traces(system, rec, out);
+      std::optional<evaluation::Outcome> o;
+      while (!(o = evaluator->wait_for(kStopPoll))) throw_if_stopped(options);
+      outcomes.at(o->ticket) = std::move(*o);
+      ++done;
+    }
+  } catch (const Interrupted &) {
+    throw;
+  } catch (const std::exception &e) {
+    // No evaluator for the replays (the machine cannot start a worker).
+    say(out.string() + ": the counterexamples' traces are not replayed: " + e.what());
+    return;
+  }
+  std::vector<json> entries;
+  for (const Replay &r : replays) entries.push_back(replay_entry(rec, r, outcomes[task_of.at(r.evaluation)]));
+  for (const json &f : write_replayed_traces(replays, entries, out)) say(out.string() + ": " + replay_failure_line(f));
 }
 
 struct Prepared {
@@ -365,9 +380,9 @@ struct Prepared {
   CampaignRecord record;
 };
 
-void finish(Prepared &p, const plugin::Registry &registry) {
+void finish(Prepared &p, const plugin::Registry &registry, const RunOptions &options) {
   write_results(p.record, p.out);
-  write_replayed_traces(p.record, registry, p.out);
+  replay_traces(p.record, registry, p.out, options);
 }
 
 std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, const std::vector<std::filesystem::path> &outs,
@@ -413,15 +428,13 @@ std::vector<CampaignRecord> run_all(const std::vector<Campaign> &campaigns, cons
         jobs.push_back({p.campaign, &m, seed, p.out, &p.record.runs[k++], jobs.size(), i});
   }
   Progress progress(runs, options.quiet);
-  {
-    evaluation::WorkerHub suite_hub;  // ends the idle workers once every run is done
-    RunOptions shared = options;
-    if (!shared.hub) shared.hub = &suite_hub;
-    run_jobs(jobs, registry, shared, progress);
-  }
+  evaluation::WorkerHub suite_hub;  // ends the idle workers once every run and replay is done
+  RunOptions shared = options;
+  if (!shared.hub) shared.hub = &suite_hub;
+  run_jobs(jobs, registry, shared, progress);
   std::vector<CampaignRecord> out;
   for (auto &p : prepared) {
-    finish(p, registry);
+    finish(p, registry, shared);  // the replays take the runs' idle workers of this thread
     out.push_back(std::move(p.record));
   }
   return out;
