@@ -70,6 +70,11 @@ inline constexpr double kLongEvaluationNote = 10.0;    // seconds
 struct Deadline {
   std::optional<double> seconds;  // a fixed deadline (positive)
   bool automatic = false;         // without one: derived per level (above)
+  // Per level, the times of first evaluations seen before this pool (the
+  // runs' first kAutoDeadlineSamples of each level, for the replays after
+  // them): the automatic deadline starts from them instead of from
+  // kAutoDeadlineBefore.
+  std::vector<std::vector<double>> seen;
 };
 
 class WorkerHub;
@@ -116,10 +121,6 @@ class WorkerPool : public Evaluator {
   // worker is then stopped).
   std::optional<std::string> await_ready(Worker &w);
   std::optional<std::string> start(Worker &w);
-  // Kills (if asked, or if it does not end by itself within 2 s) and reaps
-  // the worker and its process group; returns its wait status.
-  // *killed_here: whether the signal that ended it was ours.
-  int stop(Worker &w, bool kill_first, bool *killed_here = nullptr);
   Outcome fail(Worker &w, FailureReason reason, const std::string &message);
   std::optional<double> seconds_allowed(uint32_t level) const;
   std::optional<std::chrono::steady_clock::time_point> deadline(const Worker &w) const;
