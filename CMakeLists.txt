@@ -10,15 +10,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(MFAL_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(MFAL_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# The tests and benchmarks are left out of a plain build (they are most of
+# its compile time: docs/performance.md#building); README's test command
+# turns them on with -DMFAL_BUILD_TESTS=ON.
+option(MFAL_BUILD_TESTS "Build the test suite and register it with ctest" OFF)
+set(MFAL_BUILD_BENCH AUTO CACHE STRING "Build the benchmarks in bench/: ON, OFF, or AUTO (with the tests, so the test command keeps them compiling)")
+set_property(CACHE MFAL_BUILD_BENCH PROPERTY STRINGS AUTO ON OFF)
+if(MFAL_BUILD_BENCH STREQUAL "AUTO")
+  set(mfal_build_bench ${MFAL_BUILD_TESTS})
+else()
+  set(mfal_build_bench ${MFAL_BUILD_BENCH})
+endif()
 option(MFAL_SANITIZE "Instrument everything with ASan/UBSan (the sanitizer tree ctest builds, cmake/MfalSanitize.cmake)" OFF)
 # On by default, so in CI (when clang-14 and compiler-rt are installed):
 # nothing forks while other threads run any more (evaluation workers are
 # posix_spawn'ed mfal-worker processes), so clang 14's ASan, which does not
 # lock its allocator around fork(), can no longer hang a worker (why it was
 # off once: cmake/MfalSanitize.cmake).
-option(MFAL_SANITIZE_TESTS "Add the sanitize.* tests: every unit test under ASan/UBSan (needs clang)" ON)
+option(MFAL_SANITIZE_TESTS "Add the sanitize.* tests: the unit tests under ASan/UBSan (needs clang; which: cmake/MfalSanitize.cmake)" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -64,7 +73,7 @@ if(MFAL_BUILD_TESTS)
     endif()
   endif()
 endif()
-if(MFAL_BUILD_BENCH)
+if(mfal_build_bench)
   add_subdirectory(bench)
 endif()
 include(MfalUnity)

@@ -1,4 +1,4 @@
-# Every unit test under AddressSanitizer and UndefinedBehaviorSanitizer, when
+# The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer, when
 # clang with compiler-rt is installed (Debian: clang-14, libclang-rt-14-dev).
 # ctest's sanitize_build (fixture mfal_sanitize_build) configures this
 # repository a second time in <build>/sanitize with clang and MFAL_SANITIZE=ON
@@ -6,7 +6,9 @@
 # (with the plugins and the mfal binary they load or run, all instrumented);
 # then sanitize.<test> runs each one. Without clang none of these tests
 # exist, and configure says so. The Python tests are not unit test binaries
-# (the interpreter is not instrumented) and are left out.
+# (the interpreter is not instrumented) and are left out, and so are the
+# executables of MFAL_SANITIZE_SKIP below; every other one, including any
+# added later, is in the pass (docs/testing.md says what it covers).
 # On by default (-DMFAL_SANITIZE_TESTS=OFF leaves them out). They were
 # taken out of CI once (7961e1e) because a forked evaluation worker hung in
 #   __sanitizer::SizeClassAllocator64<...>::GetFromAllocator <- asan_memalign
@@ -23,14 +25,37 @@
 include(MfalClang)
 mfal_clang_runtime(sanitize_ok asan)
 get_property(unit_tests GLOBAL PROPERTY MFAL_UNIT_TESTS)
-message(STATUS "mfal: sanitize.* tests (the unit test executables under ASan/UBSan): ${MFAL_CLANG_STATUS}")
+# Left out: executables that drive whole campaigns or foreign programs end to
+# end. Under the sanitizers they cost most of the pass (about half its run
+# time, measured: docs/performance.md#building) and reach no memory-unsafe
+# code that the pass does not already run through a unit test of its own:
+# the parsers (foundation_config_test, spec_stl_tests, the policy format,
+# test_reliability, the fuzzers), the journal and resume (test_campaign_core,
+# test_scale_workers), the model numerics (the model and acquisition tests),
+# the plugin ABI and hostile plugins (foundation_*, test_env_plugins,
+# test_hardening), the worker protocol (test_evaluation, test_evaluation_cli)
+# and FMU archives (test_fmu). They still run, uninstrumented, in the main tree.
+set(MFAL_SANITIZE_SKIP
+  test_campaign_cli             # the command line in every method, reproducibility, --resume
+  test_campaign_default         # the default campaign (label slow)
+  test_failure_search_campaign  # failure search's efficacy on whole campaigns
+  test_campaign_rescale         # whole campaigns at 13 robustness scales
+  test_sparse_campaign          # whole campaigns on the sparse GP through the command line
+  test_arch_cli                 # the ARCH-COMP quick campaign end to end
+  test_scale_mpi                # mpirun; OpenMPI's own leaks already turn the leak check off
+  test_controller_policy_eval   # 100-episode evaluations of the shipped policies (label slow)
+  test_controller_convert       # torch in an uninstrumented python3 converts policies
+  test_report_browser)          # Chromium lays out the report of test_report_page's campaign
+list(REMOVE_ITEM unit_tests ${MFAL_SANITIZE_SKIP})
+list(JOIN MFAL_SANITIZE_SKIP ", " skipped)
+message(STATUS "mfal: sanitize.* tests (the unit test executables under ASan/UBSan): ${MFAL_CLANG_STATUS}; not in that pass: ${skipped}")
 if(NOT sanitize_ok)
   return()
 endif()
 
 set(sanitize_bin "${PROJECT_BINARY_DIR}/sanitize")
 mfal_add_clang_build(sanitize_build SOURCE ${PROJECT_SOURCE_DIR} BINARY ${sanitize_bin}
-  ARGS -DCMAKE_BUILD_TYPE=None -DMFAL_SANITIZE=ON -DMFAL_BUILD_BENCH=OFF TARGETS ${unit_tests})
+  ARGS -DCMAKE_BUILD_TYPE=None -DMFAL_SANITIZE=ON -DMFAL_BUILD_TESTS=ON -DMFAL_BUILD_BENCH=OFF TARGETS ${unit_tests})
 # The longest test: COST makes ctest start it first.
 set_tests_properties(sanitize_build PROPERTIES FIXTURES_SETUP mfal_sanitize_build TIMEOUT 2400 COST 10000
   LABELS sanitize)

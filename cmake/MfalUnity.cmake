@@ -13,18 +13,21 @@ set(MFAL_UNITY_TARGETS
   mfal_config mfal_plugin_host mfal_model mfal_acquisition_opt mfal_campaign_system mfal_campaign_engine mfal_campaign
   mfal_evaluation mfal_sim_common mfal_mlp_policy mfal_stl mfal_acquisition_common mfal_train mfal mfal_python
   test_campaign_core test_campaign_cli mfal_test_model foundation_plugin_test
-  foundation_config_test acquisition_benchmarks_test)
+  foundation_config_test acquisition_benchmarks_test test_evaluation test_fmu test_reliability
+  test_hardening)
 # Sources of those targets that define a name another source of theirs
 # defines too, so they compile on their own.
 set(MFAL_UNITY_SKIP tests/model/test_fit_edges.cpp)
 if(MFAL_UNITY_BUILD)
+  # Targets of a folder left out of this build (the tests without
+  # MFAL_BUILD_TESTS) do not exist and are passed over.
   foreach(target IN LISTS MFAL_UNITY_TARGETS)
     if(TARGET ${target})
       set_target_properties(${target} PROPERTIES UNITY_BUILD ON)
+      foreach(source IN LISTS MFAL_UNITY_SKIP)
+        set_property(SOURCE ${PROJECT_SOURCE_DIR}/${source} TARGET_DIRECTORY ${target}
+          PROPERTY SKIP_UNITY_BUILD_INCLUSION ON)
+      endforeach()
     endif()
-  endforeach()
-  foreach(source IN LISTS MFAL_UNITY_SKIP)
-    get_filename_component(dir ${PROJECT_SOURCE_DIR}/${source} DIRECTORY)
-    set_property(SOURCE ${PROJECT_SOURCE_DIR}/${source} DIRECTORY ${dir} PROPERTY SKIP_UNITY_BUILD_INCLUSION ON)
   endforeach()
 endif()

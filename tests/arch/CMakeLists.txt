@@ -4,16 +4,16 @@
 # leaves the model test out and says so).
 set(arch_test_plugins mfal_plugin_arch mfal_plugin_stl)
 mfal_add_test(test_arch_inputs
-  SOURCES test_input_signal.cpp ../campaign/helpers.cpp
-  LINK mfal_campaign
+  SOURCES test_input_signal.cpp
+  LINK mfal_campaign_test_helpers
   DEPENDS ${arch_test_plugins}
   LABELS arch)
 target_include_directories(test_arch_inputs PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   mfal_add_test(test_arch_models
-    SOURCES test_arch_models.cpp ../campaign/helpers.cpp
-    LINK mfal_campaign
+    SOURCES test_arch_models.cpp
+    LINK mfal_campaign_test_helpers
     DEPENDS ${arch_test_plugins}
     LABELS arch)
   target_compile_definitions(test_arch_models PRIVATE MFAL_PYTHON="${Python3_EXECUTABLE}")
@@ -25,8 +25,8 @@ mfal_add_test(test_arch_table
   LINK mfal_campaign
   LABELS arch)
 mfal_add_test(test_arch_cli CLI
-  SOURCES test_arch_cli.cpp ../campaign/helpers.cpp
-  LINK mfal_campaign
+  SOURCES test_arch_cli.cpp
+  LINK mfal_campaign_test_helpers
   DEPENDS ${arch_test_plugins} mfal_plugin_failure-search mfal_plugin_benchmarks
   LABELS arch)
 target_include_directories(test_arch_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -7,17 +7,21 @@ find_package(Boost 1.74 REQUIRED)
 mfal_add_test(test_report
   SOURCES test_worst_trace_chart.cpp test_pair_plot.cpp test_progress_curves.cpp
   LINK mfal_report Boost::headers)
+# The campaign whose report the page and browser tests read, compiled once for both.
+add_library(mfal_report_test_page STATIC page_fixture.cpp)
+target_link_libraries(mfal_report_test_page PUBLIC mfal_campaign_test_helpers)
+mfal_test_definitions(mfal_report_test_page)
 set(report_page_plugins mfal_plugin_benchmarks mfal_plugin_stl mfal_plugin_ei mfal_plugin_random)
 mfal_add_test(test_report_page CLI
-  SOURCES test_report_page.cpp page_fixture.cpp
-  LINK mfal_campaign_test_helpers
+  SOURCES test_report_page.cpp
+  LINK mfal_report_test_page
   DEPENDS ${report_page_plugins})
 
 find_program(MFAL_CHROMIUM NAMES chromium chromium-browser google-chrome-stable google-chrome)
 if(MFAL_CHROMIUM)
   mfal_add_test(test_report_browser CLI
-    SOURCES test_report_browser.cpp page_fixture.cpp
-    LINK mfal_campaign_test_helpers
+    SOURCES test_report_browser.cpp
+    LINK mfal_report_test_page
     DEPENDS ${report_page_plugins})
   target_compile_definitions(test_report_browser PRIVATE MFAL_CHROMIUM="${MFAL_CHROMIUM}")
   message(STATUS "mfal: the report's browser test runs in ${MFAL_CHROMIUM}")
