@@ -68,9 +68,9 @@ set_tests_properties(sanitize_build PROPERTIES FIXTURES_SETUP mfal_sanitize_buil
 # still checked).
 set(no_leak_check test_scale_mpi)
 # A hang fails in this many seconds instead of stalling CI (its 30 min
-# budget). The slowest executables, measured three times each at load 4-6
-# (ctest -j2): test_campaign_cli 42-100 s, test_campaign_default 42-70 s,
-# test_campaign_rescale 52 s; every other one under 45 s.
+# budget). The slowest ones in the pass, in ctest's recorded costs (ctest
+# -j2 on a loaded 2-core machine, the mean of two runs): test_evaluation_cli
+# 37 s, test_hardening 35 s; every other one under 25 s.
 set(MFAL_SANITIZE_TEST_TIMEOUT 300 CACHE STRING "Seconds one sanitize.<test> may run")
 foreach(test IN LISTS unit_tests)
   get_target_property(dir ${test} BINARY_DIR)
