@@ -39,6 +39,7 @@ set(MFAL_SANITIZE_SKIP
   test_campaign_cli             # the command line in every method, reproducibility, --resume
   test_campaign_default         # the default campaign (label slow)
   test_failure_search_campaign  # failure search's efficacy on whole campaigns
+  test_faithful_levels          # the same, multi-fidelity against the top level alone
   test_campaign_rescale         # whole campaigns at 13 robustness scales
   test_sparse_campaign          # whole campaigns on the sparse GP through the command line
   test_arch_cli                 # the ARCH-COMP quick campaign end to end
