@@ -1,7 +1,8 @@
 # The ARCH-COMP problems: the input-signal parametrisation, and the arch
 # models and requirements against the independent references of
 # reference.py (python3 from the test install line; a build without it
-# leaves the model test out and says so).
+# leaves the model test out and says so) and, for F16, against stored
+# reference trajectories (data/f16_reference.json).
 set(arch_test_plugins mfal_plugin_arch mfal_plugin_stl)
 mfal_add_test(test_arch_inputs
   SOURCES test_input_signal.cpp ../campaign/helpers.cpp
@@ -20,6 +21,12 @@ if(Python3_FOUND)
 else()
   message(STATUS "python3 not found: test_arch_models left out")
 endif()
+mfal_add_test(test_arch_f16
+  SOURCES test_arch_f16.cpp ../campaign/helpers.cpp
+  LINK mfal_campaign
+  DEPENDS ${arch_test_plugins}
+  LABELS arch)
+target_include_directories(test_arch_f16 PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 mfal_add_test(test_arch_table
   SOURCES test_falsification_table.cpp
   LINK mfal_campaign

@@ -6,7 +6,7 @@ std::vector<sdk::InputSignal> ChasingCars::inputs() const { return {{"throttle",
 
 std::vector<std::string> ChasingCars::outputs() const { return {"y1", "y2", "y3", "y4", "y5"}; }
 
-void ChasingCars::reset() {
+void ChasingCars::reset(const double *) {
   s_ = {0.0, 10.0, 20.0, 30.0, 40.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   mode_.fill(Mode::keeping);
 }

@@ -32,7 +32,7 @@ class ChasingCars : public Model {
   std::vector<sdk::InputSignal> inputs() const override;
   std::vector<std::string> outputs() const override;
   double horizon() const override { return 100.0; }
-  void reset() override;
+  void reset(const double *params) override;
   void advance(const double *u, double h, int substeps) override;
   void read(double *out) const override;
 

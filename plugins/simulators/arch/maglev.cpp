@@ -69,7 +69,7 @@ void Maglev::check_step(double h) const {
                                std::to_string(net_.Ts) + " s");
 }
 
-void Maglev::reset() {
+void Maglev::reset(const double *) {
   y_ = 0.5;
   v_ = 0.0;
   i_ = 0.0;

@@ -40,7 +40,7 @@ class Maglev : public Model {
   std::vector<std::string> outputs() const override { return {"Pos", "current"}; }
   double horizon() const override { return 40.0; }
   void check_step(double h) const override;
-  void reset() override;
+  void reset(const double *params) override;
   void advance(const double *u, double h, int substeps) override;
   void read(double *out) const override;
 

@@ -1,5 +1,6 @@
 // One ARCH-COMP falsification model as the arch simulator plugin drives it:
-// inputs held constant over each output step, the state advanced by a
+// parameters (initial conditions) set at reset, inputs held constant over
+// each output step, the state advanced by a
 // fixed-step integrator whose step the plugin's configuration sets (that is
 // what the cheap level changes).
 #pragma once
@@ -14,6 +15,8 @@ namespace mfal::plugins::arch {
 class Model {
  public:
   virtual ~Model() = default;
+  // Searched initial conditions (none for most problems).
+  virtual std::vector<sdk::Parameter> params() const { return {}; }
   virtual std::vector<sdk::InputSignal> inputs() const = 0;
   // The output signals (the plugin adds the inputs after them).
   virtual std::vector<std::string> outputs() const = 0;
@@ -21,8 +24,8 @@ class Model {
   virtual double horizon() const = 0;
   // Rejects an integration step the model cannot take (InvalidArgument).
   virtual void check_step(double /*h*/) const {}
-  // The initial state (the models have fixed initial conditions).
-  virtual void reset() = 0;
+  // The initial state, from one value per params() entry.
+  virtual void reset(const double *params) = 0;
   // Advances `substeps` integration steps of `h` seconds with the inputs u.
   virtual void advance(const double *u, double h, int substeps) = 0;
   // One value per outputs() name.

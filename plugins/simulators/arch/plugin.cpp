@@ -1,16 +1,19 @@
 // The ARCH-COMP falsification models behind the simulator ABI, one library
 // for every problem: a manifest picks the problem and the integration step.
-// The models have no parameters; what is searched are their input signals
-// (ABI 1.4), whose values at each step are published as signals after the
-// model's outputs, so a requirement may refer to them (NN's reference).
+// What is searched are the models' input signals (ABI 1.4), whose values
+// at each step are published as signals after the model's outputs, so a
+// requirement may refer to them (NN's reference), and for F16 its initial
+// attitude as parameters.
 //
-// Config: "problem": "at" | "cc" | "nn"; "time_step": seconds between outputs
+// Config: "problem": "at" | "cc" | "nn" | "f16"; "time_step": seconds between outputs
 // (the trace the requirements are evaluated on); "substeps": integration
 // steps per output step (time_step / substeps is the integrator's step);
 // "locate_switches" (cc only, default true): locate each mode switch inside
-// a step instead of taking it at the step's end.
+// a step instead of taking it at the step's end; "initial_altitude" (f16
+// only, default 2338 ft).
 #include "chasing_cars.hpp"
 #include "common/config.hpp"
+#include "f16.hpp"
 #include "maglev.hpp"
 #include "transmission.hpp"
 
@@ -28,7 +31,13 @@ std::unique_ptr<Model> make_model(const std::string &problem, const cfg::Json &c
   if (problem == "cc") return std::make_unique<ChasingCars>(cfg::bool_or(c, "", "locate_switches", true));
   if (problem == "nn") return std::make_unique<Maglev>(NarmaL2::load(ctx.resource_path("narmamaglev.json")));
   if (problem == "at") return std::make_unique<Transmission>();
-  throw sdk::InvalidArgument("/problem: unknown problem '" + problem + "' (known: at, cc, nn)");
+  if (problem == "f16") {
+    const double altitude = cfg::number_or(c, "", "initial_altitude", 2338.0);
+    if (!(altitude > 0.0 && altitude < 40000.0))
+      throw sdk::InvalidArgument("/initial_altitude: must be in (0, 40000) ft");
+    return std::make_unique<F16>(altitude);
+  }
+  throw sdk::InvalidArgument("/problem: unknown problem '" + problem + "' (known: at, cc, nn, f16)");
 }
 
 }  // namespace
@@ -37,7 +46,7 @@ class ArchSimulator : public sdk::Simulator {
  public:
   explicit ArchSimulator(const sdk::CreateContext &ctx) {
     const auto c = cfg::parse_config(ctx.config_json());
-    cfg::check_keys(c, "", {"problem", "time_step", "substeps", "locate_switches"});
+    cfg::check_keys(c, "", {"problem", "time_step", "substeps", "locate_switches", "initial_altitude"});
     if (!c.contains("problem") || !c.at("problem").is_string())
       throw sdk::InvalidArgument("/problem: a string naming the model is required");
     model_ = make_model(c.at("problem").get<std::string>(), c, ctx);
@@ -50,6 +59,7 @@ class ArchSimulator : public sdk::Simulator {
       throw sdk::InvalidArgument("/time_step: must divide the horizon of " + std::to_string(model_->horizon()) + " s");
     max_steps_ = static_cast<uint64_t>(std::llround(steps));
     model_->check_step(time_step_ / substeps_);
+    params_ = model_->params();
     inputs_ = model_->inputs();
     outputs_ = model_->outputs();
     u_.resize(inputs_.size());
@@ -57,6 +67,7 @@ class ArchSimulator : public sdk::Simulator {
 
   sdk::SimulatorDescription describe() const override {
     sdk::SimulatorDescription d;
+    d.params = params_;
     d.inputs = inputs_;
     d.layout.obs_names = outputs_;
     d.signal_names = outputs_;
@@ -66,10 +77,9 @@ class ArchSimulator : public sdk::Simulator {
     return d;
   }
 
-  // No parameters; the inputs start at their lower bounds until the host
-  // sets them.
-  void reset(const double *, uint64_t, double *obs) override {
-    model_->reset();
+  // The inputs start at their lower bounds until the host sets them.
+  void reset(const double *params, uint64_t, double *obs) override {
+    model_->reset(params);
     for (size_t i = 0; i < inputs_.size(); ++i) u_[i] = inputs_[i].lower;
     steps_ = 0;
     model_->read(obs);
@@ -91,6 +101,7 @@ class ArchSimulator : public sdk::Simulator {
 
  private:
   std::unique_ptr<Model> model_;
+  std::vector<sdk::Parameter> params_;
   std::vector<sdk::InputSignal> inputs_;
   std::vector<std::string> outputs_;
   std::vector<double> u_;
@@ -103,4 +114,5 @@ class ArchSimulator : public sdk::Simulator {
 }  // namespace mfal::plugins::arch
 
 MFAL_PLUGIN(mfal::plugins::arch::ArchSimulator, "arch", "1.0.0",
-            "ARCH-COMP falsification models (automatic transmission, chasing cars, magnetic levitation with its NARMA-L2 controller)")
+            "ARCH-COMP falsification models (automatic transmission, chasing cars, magnetic levitation with its NARMA-L2 "
+            "controller, F-16 ground-collision avoidance)")

@@ -95,7 +95,7 @@ void Transmission::check_step(double h) const {
     throw sdk::InvalidArgument("/substeps: the integration step must divide the shift logic's sample time of 0.04 s");
 }
 
-void Transmission::reset() {
+void Transmission::reset(const double *) {
   x_ = {0.0, kNe0};
   // The chart is entered at t = 0: first gear, steady state.
   gear_ = 1;

@@ -35,7 +35,7 @@ class Transmission : public Model {
   std::vector<std::string> outputs() const override;
   double horizon() const override { return 30.0; }
   void check_step(double h) const override;
-  void reset() override;
+  void reset(const double *params) override;
   void advance(const double *u, double h, int substeps) override;
   void read(double *out) const override;
 

@@ -43,4 +43,5 @@ mfal_add_plugin(stl
     spec-arch-nn-003.plugin.json
     spec-arch-nn-004.plugin.json
     spec-arch-nnx.plugin.json
+    spec-arch-f16.plugin.json
   LINK mfal_stl nlohmann_json::nlohmann_json)
