@@ -103,7 +103,7 @@ F16::State F16::derivative(const State &x) const {
     aileron -= kLat[0][i] * lat[i];
     rudder -= kLat[1][i] * lat[i];
   }
-  const double throttle = std::clamp(kTrimThrottle, 0.0, 1.0);
+  const double throttle = kTrimThrottle;  // the GCAS commands no change of throttle
   elevator = std::clamp(elevator, -25.0, 25.0);
   aileron = std::clamp(aileron, -21.5, 21.5);
   rudder = std::clamp(rudder, -30.0, 30.0);

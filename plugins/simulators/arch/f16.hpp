@@ -41,8 +41,8 @@ class F16 : public Model {
   void advance(const double *u, double h, int substeps) override;
   void read(double *out) const override;
 
-
  private:
+  // The closed loop's derivative in the current GCAS mode.
   State derivative(const State &x) const;
   void update_mode();
 
