@@ -107,7 +107,6 @@ class BoProposer final : public Proposer {
     const auto t_fit = Clock::now();
     const size_t num_components = per_predicate_ ? num_predicates_ : 1;
     std::vector<std::shared_ptr<const model::Surrogate>> gps;
-    std::vector<model::Ar1Hyperparameters> hypers;
     std::vector<Eigen::VectorXd> targets;
     // The exact GP that fits the hyperparameters to the first `count` rows
     // of component comp: all of them, or for the sparse model the subset of
@@ -164,7 +163,6 @@ class BoProposer final : public Proposer {
       Eigen::VectorXd y(static_cast<long>(rows.size()));
       for (size_t r = 0; r < rows.size(); ++r) y[static_cast<long>(r)] = target(comp, r);
       gps.push_back(model_for(sparse_at(rows.size()), x, lv, y, *h));
-      hypers.push_back(*h);
       targets.push_back(std::move(y));
     }
     std::shared_ptr<const model::Surrogate> surrogate;
@@ -176,7 +174,7 @@ class BoProposer final : public Proposer {
       surrogate = gps.front();
     }
     const Pending pending = pending_rows(data);
-    if (!pending.levels.empty()) surrogate = believe(gps, hypers, targets, surrogate, x, lv, pending);
+    if (!pending.levels.empty()) surrogate = believe(gps, targets, surrogate, x, lv, pending);
     Proposal p;
     p.fit_time = seconds_since(t_fit);
 
@@ -261,7 +259,6 @@ class BoProposer final : public Proposer {
   // entropy search's and LCB's values are not in general. The fantasies are
   // the last rows of the model's data.
   std::shared_ptr<const model::Surrogate> believe(const std::vector<std::shared_ptr<const model::Surrogate>> &gps,
-                                                  const std::vector<model::Ar1Hyperparameters> &hypers,
                                                   const std::vector<Eigen::VectorXd> &targets,
                                                   const std::shared_ptr<const model::Surrogate> &real,
                                                   const model::RowMatrix &x, const std::vector<uint32_t> &lv,
@@ -284,9 +281,19 @@ class BoProposer final : public Proposer {
       }
       return y;
     };
+    // The model of the observations grows by the pending rows, without a
+    // refactorisation (model/multifidelity_gp.hpp, model/sparse_gp.hpp:
+    // appended): O(n² m) for the exact GP, O(n k m) for the sparse one,
+    // where a pending point nothing explains becomes an inducing point.
     std::vector<std::shared_ptr<const model::Surrogate>> believed;
-    for (size_t c = 0; c < gps.size(); ++c)
-      believed.push_back(model_for(sparse_at(static_cast<size_t>(n)), xs, ls, fantasy(*gps[c], targets[c]), hypers[c]));
+    for (size_t c = 0; c < gps.size(); ++c) {
+      const Eigen::VectorXd y = fantasy(*gps[c], targets[c]).tail(m);
+      if (const auto exact = std::dynamic_pointer_cast<const model::MultiFidelityGp>(gps[c]))
+        believed.push_back(exact->appended(xs.bottomRows(m), pending.levels, y));
+      else
+        believed.push_back(std::dynamic_pointer_cast<const model::SparseGp>(gps[c])->appended(xs.bottomRows(m),
+                                                                                               pending.levels, y));
+    }
     if (!per_predicate_) return believed.front();
     Eigen::VectorXd whole(n);
     for (long r = 0; r < n; ++r) {

@@ -5,6 +5,8 @@
 
 #include <mfal/cpp/errors.hpp>
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -113,6 +115,50 @@ void MultiFidelityGp::set_hyperparameters(const Ar1Hyperparameters &params) {
 
 Eigen::VectorXd MultiFidelityGp::normalised_targets() const { return (y_.array() - y_mean_) / y_std_; }
 
+std::shared_ptr<MultiFidelityGp> MultiFidelityGp::appended(const RowMatrix &x, const std::vector<uint32_t> &levels,
+                                                           const Eigen::VectorXd &y) const {
+  check_data(x, levels, y, dim_, num_levels_);
+  auto out = std::make_shared<MultiFidelityGp>(*this);
+  const Eigen::Index n0 = y_.size(), k = y.size();
+  out->x_.conservativeResize(n0 + k, static_cast<Eigen::Index>(dim_));
+  out->x_.bottomRows(k) = x;
+  out->levels_.insert(out->levels_.end(), levels.begin(), levels.end());
+  out->y_.conservativeResize(n0 + k);
+  out->y_.tail(k) = y;
+  const OutputScale scale = output_scale(out->y_);
+  out->y_mean_ = scale.mean;
+  out->y_std_ = scale.sd;
+  if (n0 == 0 || jitter_ > 0.0) {
+    out->factorise();
+    return out;
+  }
+  // K21ᵀ (n0 × k) and K22, entry by entry as factorise builds K.
+  const Ar1Covariance &cov = *covariance_;
+  Eigen::MatrixXd l21t(n0, k), s(k, k);
+  for (Eigen::Index a = 0; a < k; ++a) {
+    const double *xa = x.row(a).data();
+    const uint32_t la = levels[static_cast<size_t>(a)];
+    for (Eigen::Index i = 0; i < n0; ++i)
+      l21t(i, a) = cov(xa, la, x_.row(i).data(), levels_[static_cast<size_t>(i)]);
+    for (Eigen::Index b = 0; b <= a; ++b) s(a, b) = s(b, a) = cov(xa, la, x.row(b).data(), levels[static_cast<size_t>(b)]);
+    s(a, a) += hyperparameters().noise[la];
+  }
+  chol_.triangularView<Eigen::Lower>().solveInPlace(l21t);  // L11⁻¹ K12
+  s.noalias() -= l21t.transpose() * l21t;
+  Eigen::LLT<Eigen::MatrixXd> schur(s);
+  if (schur.info() != Eigen::Success) {
+    out->factorise();
+    return out;
+  }
+  out->chol_.setZero(n0 + k, n0 + k);
+  out->chol_.topLeftCorner(n0, n0) = chol_;
+  out->chol_.bottomLeftCorner(k, n0) = l21t.transpose();
+  out->chol_.bottomRightCorner(k, k) = schur.matrixL();
+  out->version_ = ++g_factor_versions;
+  out->update_alpha();
+  return out;
+}
+
 void MultiFidelityGp::factorise() {
   version_ = ++g_factor_versions;
   const Eigen::Index n = y_.size();
@@ -194,6 +240,16 @@ void MultiFidelityGp::predict(const double *x, uint32_t level, double &mean, dou
     }
   }
   if (grad_var) cov.add_grad_variance(x, level, s2, grad_var);
+}
+
+double MultiFidelityGp::posterior_mean(const double *x, uint32_t level) const {
+  check_point(x, level);
+  const size_t n = num_observations();
+  if (n == 0) return y_mean_;
+  PredictScratch &ws = scratch(n, dim_);
+  VecMap k(ws.k.data(), static_cast<Eigen::Index>(n));
+  cross_prior(x, &level, 1, k.data());
+  return y_mean_ + y_std_ * k.dot(alpha_);
 }
 
 void MultiFidelityGp::joint(const double *xs, const uint32_t *levels, size_t m, double *mean, double *cov) const {

@@ -30,6 +30,7 @@ class MultiFidelityGp final : public Surrogate {
   double noise_variance(uint32_t level) const override;
   void predict(const double *x, uint32_t level, double &mean, double &var, double *grad_mean,
                double *grad_var) const override;
+  double posterior_mean(const double *x, uint32_t level) const override;
   void joint(const double *xs, const uint32_t *levels, size_t n, double *mean, double *cov) const override;
   void cross_covariance(const double *x, uint32_t level, const double *xs, const uint32_t *levels, size_t n,
                         double *cov, double *grad) const override;
@@ -44,6 +45,13 @@ class MultiFidelityGp final : public Surrogate {
   // factorisation. Throws sdk::InvalidArgument on non-finite values, a
   // level out of range or mismatched sizes.
   void set_data(const RowMatrix &x, const std::vector<uint32_t> &levels, const Eigen::VectorXd &y);
+  // This model with k more observations at the same hyperparameters (q > 1
+  // fantasies): the factor grows by the new rows, L21 = K21 L11⁻ᵀ and
+  // L22 = chol(K22 - L21 L21ᵀ), O(n² k + k³) instead of the O((n + k)³)
+  // refactorisation. Where the factor needed jitter, or the Schur complement
+  // does not factorise, it refactorises all the data (as set_data would).
+  std::shared_ptr<MultiFidelityGp> appended(const RowMatrix &x, const std::vector<uint32_t> &levels,
+                                            const Eigen::VectorXd &y) const;
 
   // Hyperparameters in normalised units; setting them refactorises.
   const Ar1Hyperparameters &hyperparameters() const { return covariance_->params(); }

@@ -59,12 +59,14 @@ void SparseGp::build() {
   z_.resize(0, static_cast<Eigen::Index>(dim_));
   z_levels_.clear();
   luu_.resize(0, 0);
+  g_.resize(0, 0);
+  residual_.resize(0);
+  b_mat_.resize(0, 0);
   lb_.resize(0, 0);
   w_.resize(0);
   bound_ = 0.0;
   if (n == 0) return;
   const Ar1Covariance &cov = *covariance_;
-  const Eigen::VectorXd yn = (y_.array() - y_mean_) / y_std_;
 
   Eigen::VectorXd diag(n);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -83,13 +85,8 @@ void SparseGp::build() {
     cov.against(x_.row(static_cast<Eigen::Index>(p)).data(), &levels_[p], 1, x_.data(), levels_.data(),
                 static_cast<size_t>(n), out);
   };
-  // What is left unexplained must also be far below the smallest noise: the
-  // noise floor is low (1e-11 of the variance), and a residual above it
-  // would dominate the bound and the predictions near the data.
-  const auto &noise = hyperparameters().noise;
-  const double least_noise = *std::min_element(noise.begin(), noise.end());
-  const double tolerance = std::min(options_.relative_tolerance * diag.maxCoeff(), 1e-2 * least_noise);
-  const PartialCholesky pc = pivoted_cholesky(diag, column, options_.max_inducing, tolerance, lowest);
+  prior_max_ = diag.maxCoeff();
+  PartialCholesky pc = pivoted_cholesky(diag, column, options_.max_inducing, tolerance(), lowest);
   inducing_ = pc.pivots;
   const Eigen::Index m = static_cast<Eigen::Index>(inducing_.size());
   z_.resize(m, static_cast<Eigen::Index>(dim_));
@@ -101,16 +98,34 @@ void SparseGp::build() {
     luu_.row(j) = pc.g.row(row);
   }
   luu_.triangularView<Eigen::StrictlyUpper>().setZero();
+  g_ = std::move(pc.g);
+  residual_ = std::move(pc.residual);
+  Eigen::VectorXd inv_noise(n);
+  for (Eigen::Index i = 0; i < n; ++i) inv_noise[i] = 1.0 / hyperparameters().noise[levels_[static_cast<size_t>(i)]];
+  const Eigen::MatrixXd scaled = inv_noise.cwiseSqrt().asDiagonal() * g_;
+  b_mat_ = Eigen::MatrixXd::Identity(m, m);
+  b_mat_.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose(), 1.0);
+  b_mat_.triangularView<Eigen::StrictlyUpper>() = b_mat_.transpose();
+  solve();
+}
 
+double SparseGp::tolerance() const {
+  // What is left unexplained must also be far below the smallest noise: the
+  // noise floor is low (1e-11 of the variance), and a residual above it
+  // would dominate the bound and the predictions near the data.
+  const auto &noise = hyperparameters().noise;
+  const double least_noise = *std::min_element(noise.begin(), noise.end());
+  return std::min(options_.relative_tolerance * prior_max_, 1e-2 * least_noise);
+}
+
+void SparseGp::solve() {
+  const Eigen::Index n = y_.size();
+  const Eigen::VectorXd yn = (y_.array() - y_mean_) / y_std_;
   // G = K_fu L_uu⁻ᵀ = Vᵀ; B = I + Gᵀ Λ⁻¹ G, b = Gᵀ Λ⁻¹ y.
   Eigen::VectorXd inv_noise(n);
   for (Eigen::Index i = 0; i < n; ++i) inv_noise[i] = 1.0 / hyperparameters().noise[levels_[static_cast<size_t>(i)]];
-  const Eigen::MatrixXd scaled = inv_noise.cwiseSqrt().asDiagonal() * pc.g;
-  Eigen::MatrixXd b_mat = Eigen::MatrixXd::Identity(m, m);
-  b_mat.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose(), 1.0);
-  b_mat.triangularView<Eigen::StrictlyUpper>() = b_mat.transpose();
-  robust_cholesky(b_mat, lb_);
-  const Eigen::VectorXd b = pc.g.transpose() * inv_noise.cwiseProduct(yn);
+  robust_cholesky(b_mat_, lb_);
+  const Eigen::VectorXd b = g_.transpose() * inv_noise.cwiseProduct(yn);
   Eigen::VectorXd c = b;
   lb_.triangularView<Eigen::Lower>().solveInPlace(c);  // L_B⁻¹ b
   w_ = c;
@@ -121,8 +136,86 @@ void SparseGp::build() {
   // yᵀ(Q_ff + Λ)⁻¹y = yᵀΛ⁻¹y - |L_B⁻¹ b|² (Woodbury).
   const double quad = yn.dot(inv_noise.cwiseProduct(yn)) - c.squaredNorm();
   const double logdet = -inv_noise.array().log().sum() + 2.0 * lb_.diagonal().array().log().sum();
-  const double trace = pc.residual.dot(inv_noise);
+  const double trace = residual_.dot(inv_noise);
   bound_ = -0.5 * (quad + logdet + static_cast<double>(n) * kLog2Pi) - 0.5 * trace;
+}
+
+std::shared_ptr<SparseGp> SparseGp::appended(const RowMatrix &x, const std::vector<uint32_t> &levels,
+                                             const Eigen::VectorXd &y) const {
+  check_data(x, levels, y, dim_, num_levels_);
+  auto out = std::make_shared<SparseGp>(*this);
+  const Eigen::Index n0 = y_.size(), k = y.size();
+  out->x_.conservativeResize(n0 + k, static_cast<Eigen::Index>(dim_));
+  out->x_.bottomRows(k) = x;
+  out->levels_.insert(out->levels_.end(), levels.begin(), levels.end());
+  out->y_.conservativeResize(n0 + k);
+  out->y_.tail(k) = y;
+  if (n0 == 0 || inducing_.empty()) {
+    out->build();
+    return out;
+  }
+  const OutputScale scale = output_scale(out->y_);
+  out->y_mean_ = scale.mean;
+  out->y_std_ = scale.sd;
+  out->append_rows(n0);
+  out->solve();
+  return out;
+}
+
+void SparseGp::append_rows(Eigen::Index first) {
+  const Ar1Covariance &cov = *covariance_;
+  const double tol = tolerance();
+  const Eigen::Index n = y_.size();
+  g_.conservativeResize(n, Eigen::NoChange);
+  residual_.conservativeResize(n);
+  Eigen::VectorXd gr, col;
+  for (Eigen::Index r = first; r < n; ++r) {
+    const Eigen::Index m = static_cast<Eigen::Index>(inducing_.size());
+    const double *xr = x_.row(r).data();
+    const uint32_t lr = levels_[static_cast<size_t>(r)];
+    const double inv_noise = 1.0 / hyperparameters().noise[lr];
+    // The row over the inducing variables so far, L_uu⁻¹ k_u(x_r), and its
+    // share of B.
+    gr.resize(m);
+    against_inducing(xr, lr, gr.data());
+    luu_.triangularView<Eigen::Lower>().solveInPlace(gr);
+    g_.row(r) = gr.transpose();
+    b_mat_.selfadjointView<Eigen::Lower>().rankUpdate(gr, inv_noise);
+    const double left = cov(xr, lr, xr, lr) - gr.squaredNorm();
+    residual_[r] = std::max(0.0, left);
+    if (!(left > tol)) continue;
+    // x_r becomes inducing point m: G's column m over the rows so far, as
+    // the pivoted Cholesky computes it (earlier pivots exactly zero).
+    const double pivot = std::sqrt(left);
+    col.resize(r + 1);
+    cov.against(xr, &lr, 1, x_.data(), levels_.data(), static_cast<size_t>(r + 1), col.data());
+    col.noalias() -= g_.topRows(r + 1) * gr;
+    col /= pivot;
+    col[r] = pivot;
+    for (size_t p : inducing_) col[static_cast<Eigen::Index>(p)] = 0.0;
+    g_.conservativeResize(Eigen::NoChange, m + 1);
+    g_.col(m).setZero();
+    g_.col(m).head(r + 1) = col;
+    residual_.head(r + 1) = (residual_.head(r + 1) - col.cwiseAbs2()).cwiseMax(0.0);
+    residual_[r] = 0.0;
+    for (size_t p : inducing_) residual_[static_cast<Eigen::Index>(p)] = 0.0;
+    // B's new row and column: Gᵀ Λ⁻¹ g_m over the rows so far.
+    Eigen::VectorXd scaled_col(r + 1);
+    for (Eigen::Index i = 0; i <= r; ++i) scaled_col[i] = col[i] / hyperparameters().noise[levels_[static_cast<size_t>(i)]];
+    b_mat_.conservativeResize(m + 1, m + 1);
+    b_mat_.col(m).head(m) = g_.topLeftCorner(r + 1, m).transpose() * scaled_col;
+    b_mat_(m, m) = 1.0 + col.dot(scaled_col);
+    b_mat_.row(m).head(m) = b_mat_.col(m).head(m).transpose();
+    luu_.conservativeResize(m + 1, m + 1);
+    luu_.col(m).setZero();
+    luu_.row(m).head(m) = gr.transpose();
+    luu_(m, m) = pivot;
+    inducing_.push_back(static_cast<size_t>(r));
+    z_.conservativeResize(m + 1, Eigen::NoChange);
+    z_.row(m) = x_.row(r);
+    z_levels_.push_back(lr);
+  }
+  b_mat_.triangularView<Eigen::StrictlyUpper>() = b_mat_.transpose();
 }
 
 double SparseGp::normalised_variational_bound() const { return bound_; }
@@ -170,6 +263,16 @@ void SparseGp::predict(const double *x, uint32_t level, double &mean, double &va
       if (grad_var) grad_var[c] += wv * g[c];
     }
   }
+}
+
+double SparseGp::posterior_mean(const double *x, uint32_t level) const {
+  check_point(x, level, dim_, num_levels_);
+  const Eigen::Index m = static_cast<Eigen::Index>(inducing_.size());
+  if (m == 0) return y_mean_;
+  thread_local Eigen::VectorXd k;
+  k.resize(m);
+  against_inducing(x, level, k.data());
+  return y_mean_ + y_std_ * k.dot(w_);
 }
 
 void SparseGp::joint(const double *xs, const uint32_t *levels, size_t p, double *mean, double *cov) const {

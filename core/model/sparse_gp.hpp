@@ -52,6 +52,7 @@ class SparseGp final : public Surrogate {
   double noise_variance(uint32_t level) const override;
   void predict(const double *x, uint32_t level, double &mean, double &var, double *grad_mean,
                double *grad_var) const override;
+  double posterior_mean(const double *x, uint32_t level) const override;
   void joint(const double *xs, const uint32_t *levels, size_t n, double *mean, double *cov) const override;
   void cross_covariance(const double *x, uint32_t level, const double *xs, const uint32_t *levels, size_t n,
                         double *cov, double *grad) const override;
@@ -67,6 +68,15 @@ class SparseGp final : public Surrogate {
   // model does, before anything changes (B = I + V Λ⁻¹ Vᵀ is positive
   // definite by construction, so the build itself does not fail).
   void set_data(const RowMatrix &x, const std::vector<uint32_t> &levels, const Eigen::VectorXd &y);
+  // This model with k more observations at the same hyperparameters (q > 1
+  // fantasies), without rebuilding: each new row whose prior variance the
+  // inducing variables leave unexplained (above the build's tolerance)
+  // becomes an inducing point too, so that a fantasy where no inducing
+  // point was still lowers the variance there; the factor grows by the new
+  // rows and columns, O(n m k + m³) instead of the O(n m²) build. The
+  // inducing points are the source's, then the new rows taken, in order.
+  std::shared_ptr<SparseGp> appended(const RowMatrix &x, const std::vector<uint32_t> &levels,
+                                     const Eigen::VectorXd &y) const;
 
   const Eigen::VectorXd &targets() const { return y_; }  // observation units
   double y_mean() const { return y_mean_; }
@@ -82,6 +92,12 @@ class SparseGp final : public Surrogate {
 
  private:
   void build();
+  // From B, G, the residuals and the data: B's factor, w and the bound.
+  void solve();
+  // Rows first.. of the data join G (and B) over the inducing variables;
+  // each one the inducing points leave unexplained becomes one.
+  void append_rows(Eigen::Index first);
+  double tolerance() const;
   // k(x, level) against the inducing variables (m values), normalised units.
   void against_inducing(const double *x, uint32_t level, double *out) const;
 
@@ -100,6 +116,10 @@ class SparseGp final : public Surrogate {
   RowMatrix z_;                     // inducing inputs (m × dim)
   std::vector<uint32_t> z_levels_;  // and their levels
   Eigen::MatrixXd luu_;             // lower Cholesky factor of K_uu
+  Eigen::MatrixXd g_;               // G = K_fu L_uu⁻ᵀ (n × m): what appended() grows
+  Eigen::VectorXd residual_;        // k(x_i, x_i) - |G_i|², per observation
+  Eigen::MatrixXd b_mat_;           // B = I + Gᵀ Λ⁻¹ G
+  double prior_max_ = 0.0;          // the largest prior variance of the build's data
   Eigen::MatrixXd lb_;              // lower Cholesky factor of B
   Eigen::VectorXd w_;               // L_uu⁻ᵀ B⁻¹ b: mean(x) = k_uᵀ w
   double bound_ = 0.0;

@@ -37,6 +37,12 @@ void Surrogate::cross_covariance_batch(const double *xs, const uint32_t *levels,
   for (size_t i = 0; i < n; ++i) cross_covariance(xs + i * d, levels[i], rs, rs_levels, r, cov + i * r, nullptr);
 }
 
+double Surrogate::posterior_mean(const double *x, uint32_t level) const {
+  double mean = 0.0, var = 0.0;
+  predict(x, level, mean, var, nullptr, nullptr);
+  return mean;
+}
+
 bool find_incumbent(const Surrogate &model, double *x, double &mean) {
   const uint32_t top = model.num_levels() - 1;
   const size_t d = model.dim();
@@ -47,8 +53,7 @@ bool find_incumbent(const Surrogate &model, double *x, double &mean) {
     double y = 0.0;
     model.observation(i, xi.data(), level, y);
     if (level != top) continue;
-    double m = 0.0, v = 0.0;
-    model.predict(xi.data(), top, m, v, nullptr, nullptr);
+    const double m = model.posterior_mean(xi.data(), top);
     if (!found || m < mean) {
       found = true;
       mean = m;

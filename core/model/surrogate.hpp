@@ -31,6 +31,9 @@ class Surrogate {
   // grad_mean / grad_var (dim() values) may be null.
   virtual void predict(const double *x, uint32_t level, double &mean, double &var, double *grad_mean,
                        double *grad_var) const = 0;
+  // predict's mean alone, bit for bit; a GP overrides it to skip the
+  // variance's triangular solves (O(n) or O(m) work, not O(n²) or O(m²)).
+  virtual double posterior_mean(const double *x, uint32_t level) const;
   // Joint posterior of n points (xs: n × dim row-major): mean (n), cov (n × n row-major).
   virtual void joint(const double *xs, const uint32_t *levels, size_t n, double *mean, double *cov) const = 0;
   // Posterior covariance of (x, level) with n points: cov (n); grad (n × dim

@@ -10,6 +10,6 @@ mfal_add_test(mfal_test_model_cli
   LABELS model
   CLI)
 mfal_add_test(mfal_test_sparse_model
-  SOURCES test_sparse_gp.cpp
+  SOURCES test_sparse_gp.cpp test_appended.cpp
   LINK mfal_model
   LABELS model)
