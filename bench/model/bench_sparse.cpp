@@ -1,6 +1,8 @@
 // The sparse GP (model/sparse_gp.hpp) against the exact GP, measured in the
 // same run: CPU milliseconds per proposal (the model's build from data and
-// hyperparameters, then next_point with an acquisition plugin at the
+// hyperparameters — for the sparse model as campaigns do it: built at the
+// refit's data, then grown by one row per proposal until the next refit,
+// SparseGp::appended — then next_point with an acquisition plugin at the
 // optimiser's campaign defaults: 256 candidates, 4 + 2 local searches of at
 // most 100 evaluations), the hyperparameter fit (sparse: the exact fit on
 // fit_points observations, model/fit_subset.hpp) amortised over refit_every
@@ -182,8 +184,8 @@ int main(int argc, char **argv) {
   std::printf("sparse GP vs exact GP, 2 levels, acquisition %s, m <= %zu inducing, fit on <= %zu points, "
               "fit amortised over %d proposals; CPU ms\n",
               o.acquisition.c_str(), o.inducing, o.fit_points, o.refit_every);
-  std::printf("%7s %3s | %9s %9s %9s %11s %9s | %9s %9s %9s %11s %9s | %7s | %9s %9s\n", "n", "d", "fit",
-              "build", "acquire", "per-prop", "B/obs", "x-fit", "x-build", "x-acquire", "x-per-prop", "x-B/obs",
+  std::printf("%7s %3s | %9s %9s %9s %9s %11s %9s | %9s %9s %9s %11s %9s | %7s | %9s %9s\n", "n", "d", "fit",
+              "build", "append", "acquire", "per-prop", "B/obs", "x-fit", "x-build", "x-acquire", "x-per-prop", "x-B/obs",
               "ratio", "mean-rms", "sd-err");
   for (const auto &[n, d] : o.sizes) {
     const Data data = make_data(n, d);
@@ -212,19 +214,33 @@ int main(int argc, char **argv) {
     Ar1Hyperparameters h(KernelType::Rbf, d, 2);
     const double fit_ms = fit_ms_on(xs, ls, ys, &h);
 
+    // Built on all but the last refit_every - 1 rows, which then join one
+    // at a time: the model of the last proposal before the next refit.
+    double anchor_ms = 0.0, append_ms = 0.0;
     const Figures s = measure(
         [&] {
           SparseOptions so;
           so.max_inducing = o.inducing;
+          const auto grown = static_cast<Eigen::Index>(std::min<size_t>(n - 1, static_cast<size_t>(o.refit_every - 1)));
+          const Eigen::Index first = static_cast<Eigen::Index>(n) - grown;
+          double t0 = cpu_ms();
           auto gp = std::make_shared<SparseGp>(d, 2, KernelType::Rbf, so);
           gp->set_hyperparameters(h);
-          gp->set_data(data.x, data.levels, data.y);
+          gp->set_data(data.x.topRows(first),
+                       std::vector<uint32_t>(data.levels.begin(), data.levels.begin() + first), data.y.head(first));
+          anchor_ms = cpu_ms() - t0;
+          t0 = cpu_ms();
+          for (Eigen::Index r = first; r < static_cast<Eigen::Index>(n); ++r)
+            gp = gp->appended(data.x.middleRows(r, 1), {data.levels[static_cast<size_t>(r)]}, data.y.segment(r, 1));
+          append_ms = grown > 0 ? (cpu_ms() - t0) / static_cast<double>(grown) : 0.0;
           return gp;
         },
         d, o, registry);
-    const double per_prop = fit_ms / o.refit_every + s.build_ms + s.proposal_ms;
-    std::printf("%7zu %3zu | %9.1f %9.1f %9.1f %11.1f %9.0f |", n, d, fit_ms, s.build_ms, s.proposal_ms, per_prop,
-                s.bytes_per_obs);
+    const double r_every = static_cast<double>(o.refit_every);
+    const double build_per_prop = (anchor_ms + (r_every - 1.0) * append_ms) / r_every;
+    const double per_prop = fit_ms / r_every + build_per_prop + s.proposal_ms;
+    std::printf("%7zu %3zu | %9.1f %9.1f %9.2f %9.1f %11.1f %9.0f |", n, d, fit_ms, anchor_ms, append_ms, s.proposal_ms,
+                per_prop, s.bytes_per_obs);
     if (n <= o.exact_up_to) {
       const Figures e = measure(
           [&] {

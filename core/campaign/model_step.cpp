@@ -149,8 +149,11 @@ class BoProposer final : public Proposer {
     };
     for (size_t comp = 0; comp < num_components; ++comp) {
       const model::Ar1Hyperparameters *h = nullptr;
+      int fitted_at = refit_at;  // the iteration whose refit h is
       if (refit_ == RefitPolicy::when_moved) {
-        h = &moved_hyperparameters(iteration, refit_at, comp, fit_at, model_of, rows_seen_at).h;
+        const MovedState &s = moved_hyperparameters(iteration, refit_at, comp, fit_at, model_of, rows_seen_at);
+        h = &s.h;
+        fitted_at = s.fitted_at;
       } else {
         const auto key = std::make_pair(refit_at, comp);
         if (!hypers_.count(key)) {
@@ -162,7 +165,10 @@ class BoProposer final : public Proposer {
       }
       Eigen::VectorXd y(static_cast<long>(rows.size()));
       for (size_t r = 0; r < rows.size(); ++r) y[static_cast<long>(r)] = target(comp, r);
-      gps.push_back(model_for(sparse_at(rows.size()), x, lv, y, *h));
+      if (sparse_at(rows.size()))
+        gps.push_back(grown_sparse(comp, fitted_at, rows_seen_at(fitted_at), x, lv, y, *h));
+      else
+        gps.push_back(model_for(false, x, lv, y, *h));
       targets.push_back(std::move(y));
     }
     std::shared_ptr<const model::Surrogate> surrogate;
@@ -306,6 +312,47 @@ class BoProposer final : public Proposer {
     const Eigen::VectorXd w = fantasy(*real, whole);
     return std::make_shared<TreeSurrogate>(believed, tree_, xs, ls, std::vector<double>(w.data(), w.data() + w.size()));
   }
+  // The sparse model between refits: built on the rows the refit of
+  // iteration `fitted_at` saw (the first `anchor_rows`), then grown by the
+  // rows since (model::SparseGp::appended: O(n m) per row, not the build's
+  // O(n m²)). A function of the data and the refit iteration alone, so a
+  // resumed run that appends every later row at once gets the same model
+  // bit for bit; the cache lets the next iteration append only its own.
+  struct GrownSparse {
+    int fitted_at = 0;
+    std::vector<double> h;  // packed hyperparameters
+    std::shared_ptr<const model::SparseGp> model;
+  };
+  std::shared_ptr<const model::SparseGp> grown_sparse(size_t comp, int fitted_at, size_t anchor_rows,
+                                                      const model::RowMatrix &x, const std::vector<uint32_t> &lv,
+                                                      const Eigen::VectorXd &y, const model::Ar1Hyperparameters &h) {
+    std::vector<double> packed(h.packed_size());
+    h.pack(packed.data());
+    GrownSparse &c = grown_[comp];
+    const long n = x.rows();
+    bool reuse = c.model && c.fitted_at == fitted_at && c.h == packed && c.model->num_observations() <= static_cast<size_t>(n);
+    for (long r = 0; reuse && r < static_cast<long>(c.model->num_observations()); ++r) {
+      std::vector<double> xr(static_cast<size_t>(x.cols()));
+      uint32_t level;
+      double yr;
+      c.model->observation(static_cast<size_t>(r), xr.data(), level, yr);
+      reuse = level == lv[static_cast<size_t>(r)] && yr == y[r] &&
+              std::equal(xr.begin(), xr.end(), x.row(r).data());
+    }
+    if (!reuse) {
+      const long a = std::min(static_cast<long>(anchor_rows), n);
+      std::vector<uint32_t> la(lv.begin(), lv.begin() + a);
+      c = {fitted_at, packed,
+           std::static_pointer_cast<const model::SparseGp>(model_for(true, x.topRows(a), la, y.head(a), h))};
+    }
+    const long have = static_cast<long>(c.model->num_observations());
+    if (have < n)
+      c.model = c.model->appended(x.bottomRows(n - have), std::vector<uint32_t>(lv.begin() + have, lv.end()),
+                                  y.tail(n - have));
+    return c.model;
+  }
+  std::map<size_t, GrownSparse> grown_;  // per component
+
   // Whether the model of `count` observations is the sparse GP.
   bool sparse_at(size_t count) const {
     return approximation_ == ModelApproximation::sparse ||
@@ -346,6 +393,7 @@ class BoProposer final : public Proposer {
     int iteration;
     model::Ar1Hyperparameters h;
     Eigen::MatrixXd curvature;
+    int fitted_at;  // the refit iteration h comes from
   };
   // The state at `iteration`: from the state of the previous iteration when
   // it is cached (the usual case: one gain evaluation), else replayed from
@@ -356,7 +404,7 @@ class BoProposer final : public Proposer {
                                           ModelOf &model_of, RowsSeenAt &rows_seen_at) {
     auto refit = [&](int at) {
       const model::MultiFidelityGp fitted = fit_at(at, comp);
-      MovedState s{at, fitted.hyperparameters(), {}};
+      MovedState s{at, fitted.hyperparameters(), {}, at};
       try {
         s.curvature = model::objective_curvature(fitted, width_, fit_options(at, comp));
       } catch (const sdk::NumericalError &) {

@@ -241,6 +241,33 @@ TEST_P(AppendedAtScale, EveryObservationInducingStaysTheExactGp) {
 
 INSTANTIATE_TEST_SUITE_P(Scales, AppendedAtScale, ::testing::Values(1e-4, 1.0, 1e4));
 
+// Campaigns append each iteration's results to the model of the last
+// refit, and a resumed run appends them all at once: the same model, bit
+// for bit.
+TEST(Appended, SparseRowsAppendedInStepsAreTheRowsAppendedAtOnce) {
+  const Ar1Hyperparameters h = appended_prior(1e-6);
+  const Rows base = random_rows(60, 2.0, 15);
+  const SparseGp gp = sparse_on(base, h, 20);
+  const Rows more = random_rows(5, 2.0, 60);
+  const std::shared_ptr<SparseGp> once = gp.appended(more.x, more.levels, more.y);
+  std::shared_ptr<SparseGp> steps = gp.appended(more.x.topRows(2), {more.levels[0], more.levels[1]}, more.y.head(2));
+  steps = steps->appended(more.x.bottomRows(3), {more.levels[2], more.levels[3], more.levels[4]}, more.y.tail(3));
+  EXPECT_EQ(once->inducing_rows(), steps->inducing_rows());
+  EXPECT_EQ(once->normalised_variational_bound(), steps->normalised_variational_bound());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int t = 0; t < 10; ++t) {
+    const std::vector<double> x{u(rng), u(rng), u(rng)};
+    double m1, v1, m2, v2;
+    std::vector<double> g1(kAppendDim), g2(kAppendDim);
+    once->predict(x.data(), 1, m1, v1, g1.data(), nullptr);
+    steps->predict(x.data(), 1, m2, v2, g2.data(), nullptr);
+    EXPECT_EQ(m1, m2);
+    EXPECT_EQ(v1, v2);
+    EXPECT_EQ(g1, g2);
+  }
+}
+
 TEST(Appended, ASparseFantasyWhereNoInducingPointWasLowersTheVarianceThere) {
   const Ar1Hyperparameters h = appended_prior(1e-6);
   const Rows base = random_rows(60, 1.0, 14);
