@@ -15,5 +15,6 @@ add_library(mfal_model STATIC
   model_data.cpp
   pivoted_cholesky.cpp
   sparse_gp.cpp
+  grown_factor.cpp
   fit_subset.cpp)
 target_link_libraries(mfal_model PUBLIC mfal_common mfal::sdk Eigen3::Eigen NLopt::nlopt)

@@ -59,7 +59,7 @@ void SparseGp::build() {
   z_.resize(0, static_cast<Eigen::Index>(dim_));
   z_levels_.clear();
   luu_.resize(0, 0);
-  g_.resize(0, 0);
+  g_ = GrownFactor();
   residual_.resize(0);
   b_mat_.resize(0, 0);
   lb_.resize(0, 0);
@@ -98,11 +98,11 @@ void SparseGp::build() {
     luu_.row(j) = pc.g.row(row);
   }
   luu_.triangularView<Eigen::StrictlyUpper>().setZero();
-  g_ = std::move(pc.g);
+  g_ = GrownFactor(std::move(pc.g));
   residual_ = std::move(pc.residual);
   Eigen::VectorXd inv_noise(n);
   for (Eigen::Index i = 0; i < n; ++i) inv_noise[i] = 1.0 / hyperparameters().noise[levels_[static_cast<size_t>(i)]];
-  const Eigen::MatrixXd scaled = inv_noise.cwiseSqrt().asDiagonal() * g_;
+  const Eigen::MatrixXd scaled = inv_noise.cwiseSqrt().asDiagonal() * g_.base();
   b_mat_ = Eigen::MatrixXd::Identity(m, m);
   b_mat_.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose(), 1.0);
   b_mat_.triangularView<Eigen::StrictlyUpper>() = b_mat_.transpose();
@@ -125,7 +125,7 @@ void SparseGp::solve() {
   Eigen::VectorXd inv_noise(n);
   for (Eigen::Index i = 0; i < n; ++i) inv_noise[i] = 1.0 / hyperparameters().noise[levels_[static_cast<size_t>(i)]];
   robust_cholesky(b_mat_, lb_);
-  const Eigen::VectorXd b = g_.transpose() * inv_noise.cwiseProduct(yn);
+  const Eigen::VectorXd b = g_.transpose_times(inv_noise.cwiseProduct(yn));
   Eigen::VectorXd c = b;
   lb_.triangularView<Eigen::Lower>().solveInPlace(c);  // L_B⁻¹ b
   w_ = c;
@@ -166,21 +166,19 @@ void SparseGp::append_rows(Eigen::Index first) {
   const Ar1Covariance &cov = *covariance_;
   const double tol = tolerance();
   const Eigen::Index n = y_.size();
-  g_.conservativeResize(n, Eigen::NoChange);
   residual_.conservativeResize(n);
-  Eigen::VectorXd gr, col;
+  Eigen::VectorXd gr, col, scaled_col;
   for (Eigen::Index r = first; r < n; ++r) {
     const Eigen::Index m = static_cast<Eigen::Index>(inducing_.size());
     const double *xr = x_.row(r).data();
     const uint32_t lr = levels_[static_cast<size_t>(r)];
-    const double inv_noise = 1.0 / hyperparameters().noise[lr];
     // The row over the inducing variables so far, L_uu⁻¹ k_u(x_r), and its
     // share of B.
     gr.resize(m);
     against_inducing(xr, lr, gr.data());
     luu_.triangularView<Eigen::Lower>().solveInPlace(gr);
-    g_.row(r) = gr.transpose();
-    b_mat_.selfadjointView<Eigen::Lower>().rankUpdate(gr, inv_noise);
+    g_.add_row(gr);
+    b_mat_.selfadjointView<Eigen::Lower>().rankUpdate(gr, 1.0 / hyperparameters().noise[lr]);
     const double left = cov(xr, lr, xr, lr) - gr.squaredNorm();
     residual_[r] = std::max(0.0, left);
     if (!(left > tol)) continue;
@@ -189,23 +187,20 @@ void SparseGp::append_rows(Eigen::Index first) {
     const double pivot = std::sqrt(left);
     col.resize(r + 1);
     cov.against(xr, &lr, 1, x_.data(), levels_.data(), static_cast<size_t>(r + 1), col.data());
-    col.noalias() -= g_.topRows(r + 1) * gr;
+    col -= g_.times(gr);
     col /= pivot;
     col[r] = pivot;
     for (size_t p : inducing_) col[static_cast<Eigen::Index>(p)] = 0.0;
-    g_.conservativeResize(Eigen::NoChange, m + 1);
-    g_.col(m).setZero();
-    g_.col(m).head(r + 1) = col;
     residual_.head(r + 1) = (residual_.head(r + 1) - col.cwiseAbs2()).cwiseMax(0.0);
     residual_[r] = 0.0;
     for (size_t p : inducing_) residual_[static_cast<Eigen::Index>(p)] = 0.0;
     // B's new row and column: Gᵀ Λ⁻¹ g_m over the rows so far.
-    Eigen::VectorXd scaled_col(r + 1);
+    scaled_col.resize(r + 1);
     for (Eigen::Index i = 0; i <= r; ++i) scaled_col[i] = col[i] / hyperparameters().noise[levels_[static_cast<size_t>(i)]];
     b_mat_.conservativeResize(m + 1, m + 1);
-    b_mat_.col(m).head(m) = g_.topLeftCorner(r + 1, m).transpose() * scaled_col;
+    b_mat_.row(m).head(m) = g_.transpose_times(scaled_col).transpose();
     b_mat_(m, m) = 1.0 + col.dot(scaled_col);
-    b_mat_.row(m).head(m) = b_mat_.col(m).head(m).transpose();
+    g_.add_column(col);
     luu_.conservativeResize(m + 1, m + 1);
     luu_.col(m).setZero();
     luu_.row(m).head(m) = gr.transpose();

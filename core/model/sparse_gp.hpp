@@ -22,6 +22,7 @@
 #pragma once
 
 #include "model/ar1_prior.hpp"
+#include "model/grown_factor.hpp"
 #include "model/surrogate.hpp"
 
 #include <Eigen/Core>
@@ -116,7 +117,7 @@ class SparseGp final : public Surrogate {
   RowMatrix z_;                     // inducing inputs (m × dim)
   std::vector<uint32_t> z_levels_;  // and their levels
   Eigen::MatrixXd luu_;             // lower Cholesky factor of K_uu
-  Eigen::MatrixXd g_;               // G = K_fu L_uu⁻ᵀ (n × m): what appended() grows
+  GrownFactor g_;                   // G = K_fu L_uu⁻ᵀ (n × m): what appended() grows
   Eigen::VectorXd residual_;        // k(x_i, x_i) - |G_i|², per observation
   Eigen::MatrixXd b_mat_;           // B = I + Gᵀ Λ⁻¹ G
   double prior_max_ = 0.0;          // the largest prior variance of the build's data
