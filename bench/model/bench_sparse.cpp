@@ -10,7 +10,10 @@
 // building) and the process's peak resident set; where the exact GP is
 // measured, how far the sparse posterior is from it (mean-rms: RMS of the
 // mean difference over 500 points, in units of the data's standard
-// deviation; sd-err: median relative error of the posterior sd). Two levels (a third of the
+// deviation; sd-err: median relative error of the posterior sd), and for
+// the sparse model always how far its mean is from the function itself
+// (truth-rms, same units: what the fit's hyperparameters and the inducing
+// points together give up). Two levels (a third of the
 // points on the top one), RBF kernels, data on a Latin hypercube of a
 // smooth function.
 //
@@ -126,6 +129,18 @@ std::pair<double, double> accuracy(const Surrogate &sparse, const Surrogate &exa
   return {std::sqrt(sq / 500.0) / y_sd, sd_err[250]};
 }
 
+// RMS of the top-level posterior mean minus the function at the 500 points
+// of accuracy(), in units of the data's standard deviation.
+double truth_error(const Surrogate &model, size_t d, double y_sd) {
+  const std::vector<double> pts = mfal::acquisition::latin_hypercube(500, d, 99);
+  double sq = 0.0;
+  for (size_t i = 0; i < 500; ++i) {
+    const double e = model.posterior_mean(&pts[i * d], 1) - top(&pts[i * d], d);
+    sq += e * e;
+  }
+  return std::sqrt(sq / 500.0) / y_sd;
+}
+
 // Builds the model `repeats` times (keeps the last) and proposes `proposals`
 // times on it (seeds 1..P); medians are not needed at these repeat counts:
 // means of CPU time.
@@ -184,9 +199,9 @@ int main(int argc, char **argv) {
   std::printf("sparse GP vs exact GP, 2 levels, acquisition %s, m <= %zu inducing, fit on <= %zu points, "
               "fit amortised over %d proposals; CPU ms\n",
               o.acquisition.c_str(), o.inducing, o.fit_points, o.refit_every);
-  std::printf("%7s %3s | %9s %9s %9s %9s %11s %9s | %9s %9s %9s %11s %9s | %7s | %9s %9s\n", "n", "d", "fit",
+  std::printf("%7s %3s | %9s %9s %9s %9s %11s %9s | %9s %9s %9s %11s %9s | %7s | %9s %9s %9s\n", "n", "d", "fit",
               "build", "append", "acquire", "per-prop", "B/obs", "x-fit", "x-build", "x-acquire", "x-per-prop", "x-B/obs",
-              "ratio", "mean-rms", "sd-err");
+              "ratio", "mean-rms", "sd-err", "truth-rms");
   for (const auto &[n, d] : o.sizes) {
     const Data data = make_data(n, d);
     // Hyperparameters: the campaign's sparse fit.
@@ -236,6 +251,8 @@ int main(int argc, char **argv) {
           return gp;
         },
         d, o, registry);
+    const double y_sd = std::sqrt((data.y.array() - data.y.mean()).square().mean());
+    const double truth_rms = truth_error(*s.model, d, y_sd);
     const double r_every = static_cast<double>(o.refit_every);
     const double build_per_prop = (anchor_ms + (r_every - 1.0) * append_ms) / r_every;
     const double per_prop = fit_ms / r_every + build_per_prop + s.proposal_ms;
@@ -252,13 +269,13 @@ int main(int argc, char **argv) {
           d, o, registry);
       const double exact_fit = n <= o.exact_fit_up_to ? fit_ms_on(data.x, data.levels, data.y, nullptr) : 0.0;
       const double exact_per_prop = exact_fit / o.refit_every + e.build_ms + e.proposal_ms;
-      const double y_sd = std::sqrt((data.y.array() - data.y.mean()).square().mean());
       const auto [mean_err, sd_err] = accuracy(*s.model, *e.model, d, y_sd);
-      std::printf(" %9s %9.1f %9.1f %11.1f %9.0f | %7.3f | %9.2e %9.2e\n",
+      std::printf(" %9s %9.1f %9.1f %11.1f %9.0f | %7.3f | %9.2e %9.2e %9.2e\n",
                   n <= o.exact_fit_up_to ? std::to_string(static_cast<long>(exact_fit)).c_str() : "-", e.build_ms,
-                  e.proposal_ms, exact_per_prop, e.bytes_per_obs, per_prop / exact_per_prop, mean_err, sd_err);
+                  e.proposal_ms, exact_per_prop, e.bytes_per_obs, per_prop / exact_per_prop, mean_err, sd_err,
+                  truth_rms);
     } else {
-      std::printf(" %9s %9s %9s %11s %9s | %7s |\n", "-", "-", "-", "-", "-", "-");
+      std::printf(" %9s %9s %9s %11s %9s | %7s | %9s %9s %9.2e\n", "-", "-", "-", "-", "-", "-", "-", "-", truth_rms);
     }
     std::fflush(stdout);
   }
