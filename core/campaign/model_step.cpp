@@ -55,8 +55,8 @@ double configured_kappa(const MethodSpec &m) {
 class BoProposer final : public Proposer {
  public:
   BoProposer(const Campaign &c, const MethodSpec &m, const ProposerSpace &space,
-             plugin::AcquisitionInstance acquisition, uint64_t seed)
-      : multi_(m.kind == MethodKind::mfbo), top_(static_cast<uint32_t>(space.costs.size() - 1)), seed_(seed),
+             plugin::AcquisitionInstance acquisition, uint64_t seed, const std::atomic<bool> *stop)
+      : multi_(m.kind == MethodKind::mfbo), top_(static_cast<uint32_t>(space.costs.size() - 1)), seed_(seed), stop_(stop),
         lower_(space.lower), upper_(space.upper),
         kernel_(c.model.kernel),
         refit_(c.model.refit), refit_every_(c.model.refit_every), restarts_(c.model.restarts),
@@ -85,6 +85,15 @@ class BoProposer final : public Proposer {
   }
 
   Proposal propose(const Observations &data, int iteration, uint64_t seed) override {
+    try {
+      return decide(data, iteration, seed);
+    } catch (const model::FitStopped &) {
+      throw Interrupted("interrupted");  // Ctrl-C during a fit: nothing of it is cached or recorded
+    }
+  }
+
+ private:
+  Proposal decide(const Observations &data, int iteration, uint64_t seed) {
     // The rows the model sees (bo: the top level only, as its level 0).
     std::vector<size_t> rows;
     for (size_t i = 0; i < data.size(); ++i)
@@ -206,10 +215,10 @@ class BoProposer final : public Proposer {
     return p;
   }
 
- private:
   bool multi_;
   uint32_t top_;
   uint64_t seed_;
+  const std::atomic<bool> *stop_;  // Ctrl-C: breaks off a fit (model/fit.hpp)
   std::vector<double> lower_, upper_, costs_;
   Eigen::VectorXd width_;
   model::KernelType kernel_;
@@ -384,6 +393,7 @@ class BoProposer final : public Proposer {
     fo.priors = priors_;
     fo.polish_evaluations = model::FitOptions::kCampaignPolishEvaluations;  // the stop is the optimum's, not the path's
     fo.seed = derive_seed(seed_, Stream::Fit, static_cast<uint64_t>(at) * 1024 + comp);
+    fo.stop = stop_;
     return fo;
   }
 
@@ -442,12 +452,12 @@ ProposerSpace proposer_space(const System &system) {
 }
 
 std::unique_ptr<Proposer> make_proposer(const Campaign &c, const MethodSpec &m, const System &system,
-                                        const plugin::Registry &registry, uint64_t seed) {
-  return make_proposer(c, m, proposer_space(system), registry, seed);
+                                        const plugin::Registry &registry, uint64_t seed, const std::atomic<bool> *stop) {
+  return make_proposer(c, m, proposer_space(system), registry, seed, stop);
 }
 
 std::unique_ptr<Proposer> make_proposer(const Campaign &c, const MethodSpec &m, const ProposerSpace &space,
-                                        const plugin::Registry &registry, uint64_t seed) {
+                                        const plugin::Registry &registry, uint64_t seed, const std::atomic<bool> *stop) {
   try {
     registry.find(m.acquisition, "acquisition");
   } catch (const InputError &e) {
@@ -461,7 +471,7 @@ std::unique_ptr<Proposer> make_proposer(const Campaign &c, const MethodSpec &m, 
       throw InputError(c.file.string() + ": " + m.pointer + at + ": " + e.what());
     }
   }();
-  return std::make_unique<BoProposer>(c, m, space, std::move(acquisition), seed);
+  return std::make_unique<BoProposer>(c, m, space, std::move(acquisition), seed, stop);
 }
 
 }  // namespace mfal::campaign

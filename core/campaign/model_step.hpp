@@ -12,6 +12,7 @@
 #include "campaign/system.hpp"
 #include "plugin/registry.hpp"
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -31,10 +32,14 @@ struct ProposerSpace {
 ProposerSpace proposer_space(const System &system);
 
 // seed: the run seed (hyperparameter fits derive theirs from it and the
-// refit iteration).
+// refit iteration). stop: when set, the model fits look at it before every
+// evaluation of their objective; once true, propose throws Interrupted
+// (system.hpp) and caches nothing of the fit it broke off.
 std::unique_ptr<Proposer> make_proposer(const Campaign &campaign, const MethodSpec &method, const System &system,
-                                        const plugin::Registry &registry, uint64_t seed);
+                                        const plugin::Registry &registry, uint64_t seed,
+                                        const std::atomic<bool> *stop = nullptr);
 std::unique_ptr<Proposer> make_proposer(const Campaign &campaign, const MethodSpec &method,
-                                        const ProposerSpace &space, const plugin::Registry &registry, uint64_t seed);
+                                        const ProposerSpace &space, const plugin::Registry &registry, uint64_t seed,
+                                        const std::atomic<bool> *stop = nullptr);
 
 }  // namespace mfal::campaign

@@ -129,7 +129,8 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
   {
     std::lock_guard<std::mutex> lock(registry_mutex);
     system = std::make_unique<System>(c, registry);
-    if (m.kind != MethodKind::random && !isolated_proposals) proposer = make_proposer(c, m, *system, registry, job.seed);
+    if (m.kind != MethodKind::random && !isolated_proposals)
+      proposer = make_proposer(c, m, *system, registry, job.seed, options.stop);
   }
   if (isolated_proposals) proposer = make_isolated_proposer(c, m, system->costs(), registry, job.seed, options.stop);
   EngineConfig config = engine_config(c, m, job.seed, system->space().lower, system->space().upper, system->costs());

@@ -41,6 +41,10 @@ Eigen::VectorXd random_start(const Eigen::VectorXd &width, uint32_t q, LevelScal
 
 }  // namespace
 
+void throw_if_stopped(const FitOptions &options) {
+  if (options.stop && options.stop->load(std::memory_order_relaxed)) throw FitStopped();
+}
+
 void hyperparameter_bounds(const Eigen::VectorXd &width, uint32_t q, const FitOptions &options,
                            Eigen::VectorXd &lower, Eigen::VectorXd &upper, LevelScale scale) {
   const size_t d = static_cast<size_t>(width.size());
@@ -85,7 +89,10 @@ FitResult fit_hyperparameters(MultiFidelityGp &gp, const Eigen::VectorXd &box_wi
   Ar1Likelihood likelihood(gp.inputs(), gp.levels(), gp.normalised_targets(), gp.kernel_type(), q, gp.level_scale());
   const std::vector<GaussianPrior> priors = make_priors(box_width, q, scale);
   const std::vector<GaussianPrior> *used_priors = options.priors ? &priors : nullptr;
+  // A stop request unwinds through the optimiser (box_lbfgs.cpp: NLopt's
+  // force_stop, then rethrown) and out of the fit.
   const BoxObjective objective = [&](const double *x, double *grad) {
+    throw_if_stopped(options);
     return log_posterior(likelihood, used_priors, x, grad);
   };
   Eigen::VectorXd lower, upper;

@@ -23,7 +23,9 @@
 
 #include <Eigen/Core>
 
+#include <atomic>
 #include <cstdint>
+#include <stdexcept>
 
 namespace mfal::model {
 
@@ -73,7 +75,21 @@ struct FitOptions {
   // be factorised at all, the Cholesky's jitter (cholesky.hpp) stands in.
   double noise_floor = 1e-11;
   bool priors = true;
+  // Looked at before every evaluation of the objective (screening, every
+  // optimiser iteration, every start and the polish): once true, the fit
+  // throws FitStopped within one evaluation and gp keeps its
+  // hyperparameters. A Ctrl-C in mfal's own process thus stops a long fit
+  // as promptly as a proposal in its worker process.
+  const std::atomic<bool> *stop = nullptr;
 };
+
+// A fit broken off by FitOptions::stop: a request, not a failure.
+struct FitStopped : std::runtime_error {
+  FitStopped() : std::runtime_error("the model fit was stopped") {}
+};
+
+// Throws FitStopped when options.stop is set and true.
+void throw_if_stopped(const FitOptions &options);
 
 struct FitResult {
   double log_posterior = 0.0;            // objective at the optimum (normalised units)

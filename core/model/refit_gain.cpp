@@ -20,18 +20,20 @@ struct Objective {
   Ar1Likelihood likelihood;
   std::vector<GaussianPrior> priors;
   bool use_priors;
+  const FitOptions &options;
   Eigen::VectorXd lower, upper, at;
 
   Objective(const MultiFidelityGp &gp, const Eigen::VectorXd &width, const FitOptions &o)
       : likelihood(gp.inputs(), gp.levels(), gp.normalised_targets(), gp.kernel_type(), gp.num_levels(),
                    gp.level_scale()),
-        priors(make_priors(width, gp.num_levels(), gp.level_scale().kind)), use_priors(o.priors) {
+        priors(make_priors(width, gp.num_levels(), gp.level_scale().kind)), use_priors(o.priors), options(o) {
     hyperparameter_bounds(width, gp.num_levels(), o, lower, upper, gp.level_scale().kind);
     at.resize(lower.size());
     gp.hyperparameters().pack(at.data());
     at = at.cwiseMax(lower).cwiseMin(upper);
   }
   Eigen::VectorXd gradient(const Eigen::VectorXd &x) {
+    throw_if_stopped(options);  // a curvature takes one gradient per hyperparameter
     Eigen::VectorXd g(x.size());
     log_posterior(likelihood, use_priors ? &priors : nullptr, x.data(), g.data());
     return g;
