@@ -306,15 +306,14 @@ TEST(HostilePlugins, AnAcquisitionThatCrashesExitsOrHangsInItsWorkerCostsThatPro
   }
 }
 
-// Ctrl-C (SIGINT) while a proposal runs in its worker process (an
-// acquisition whose prepare takes 2 s, like a long model fit) stops mfal
-// within a second: the proposal worker is killed, the journal holds the
-// initial design and nothing of the proposal, and --resume ends with the
-// journal of the run that was never stopped.
-TEST(HostilePlugins, SigintDuringAProposalInItsWorkerStopsPromptlyAndResumeRepeatsTheRun) {
-  const auto dir = scratch_dir("hostile-slow-proposal");
-  json doc = hostile_campaign("fx-hostile-calm", json::object(), 3, 1);
-  doc["method"] = {{"name", "bo"}, {"acquisition", "fx-hostile-acquisition-slow"}};
+// Runs campaign `doc` (bo, `points` initial points, one search iteration)
+// once to its end, then again with Ctrl-C (SIGINT) 0.3 s into the
+// proposal (once the initial design is in the journal): mfal must exit 130
+// within a second, the journal hold the initial design and nothing of the
+// proposal, no results be written, and --resume end with the journal of
+// the run that was never stopped.
+void expect_sigint_during_the_proposal_stops_promptly(const std::string &name, const json &doc, size_t points) {
+  const auto dir = scratch_dir(name);
   const auto file = write_campaign(dir, doc);
   const auto without_times = [](std::vector<json> lines) {
     for (auto &j : lines)
@@ -324,18 +323,18 @@ TEST(HostilePlugins, SigintDuringAProposalInItsWorkerStopsPromptlyAndResumeRepea
   const auto whole = hostile_cli({"run", file, "--out", (dir / "whole").string(), "--quiet"});
   ASSERT_EQ(whole.exit_code, 0) << whole.err;
   const auto reference = without_times(evaluation_lines(dir / "whole", "bo"));
-  ASSERT_EQ(reference.size(), 4u);
+  ASSERT_EQ(reference.size(), points + 1);
 
   const auto stopped = dir / "stopped";
   const auto journal = stopped / "runs" / "bo" / "seed-0" / "journal.jsonl";
   std::optional<std::chrono::steady_clock::time_point> sent;
-  const auto r = run_with_limit({"run", file, "--out", stopped.string(), "--quiet"}, {}, 30.0, [&](pid_t pid) {
+  const auto r = run_with_limit({"run", file, "--out", stopped.string(), "--quiet"}, {}, 60.0, [&](pid_t pid) {
     if (sent) return;
     std::ifstream in(journal);
     size_t evaluations = 0;
     for (std::string line; std::getline(in, line);) evaluations += line.find("\"type\":\"evaluation\"") != std::string::npos;
-    if (evaluations < 3) return;
-    // The initial design is in: the proposal's 2 s have begun.
+    if (evaluations < points) return;
+    // The initial design is in: the proposal has begun.
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     ASSERT_EQ(::kill(pid, SIGINT), 0);
     sent = std::chrono::steady_clock::now();
@@ -343,14 +342,34 @@ TEST(HostilePlugins, SigintDuringAProposalInItsWorkerStopsPromptlyAndResumeRepea
   ASSERT_TRUE(sent.has_value()) << r.err;
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - *sent).count();
   EXPECT_EQ(r.exit_code, 130) << r.err;
-  EXPECT_LT(took, 1.0);  // the proposal had 1.7 s to go (run_with_limit looks every 50 ms)
+  EXPECT_LT(took, 1.0);  // run_with_limit looks every 50 ms
   EXPECT_FALSE(fs::exists(stopped / "summary.json"));
   EXPECT_EQ(without_times(evaluation_lines(stopped, "bo")),
-            std::vector<json>(reference.begin(), reference.begin() + 3));
+            std::vector<json>(reference.begin(), reference.begin() + static_cast<long>(points)));
   const auto resumed = hostile_cli({"run", file, "--out", stopped.string(), "--resume", "--quiet"});
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(without_times(evaluation_lines(stopped, "bo")), reference);
   for (const auto &j : reference) EXPECT_FALSE(j.contains("proposal_failure")) << j;
+}
+
+// A proposal in its worker process: an acquisition whose prepare takes 2 s
+// (like a long model fit); the proposal worker is killed.
+TEST(HostilePlugins, SigintDuringAProposalInItsWorkerStopsPromptlyAndResumeRepeatsTheRun) {
+  json doc = hostile_campaign("fx-hostile-calm", json::object(), 3, 1);
+  doc["method"] = {{"name", "bo"}, {"acquisition", "fx-hostile-acquisition-slow"}};
+  expect_sigint_during_the_proposal_stops_promptly("hostile-slow-proposal", doc, 3);
+}
+
+// A model fit in mfal's own process: 500 observations and 24 optimised
+// starts make a fit of 3 s of CPU (4.3 s on a loaded machine; a Ctrl-C
+// waited 1.2 s for the end of one 60 % as long), which the stop request
+// breaks off between two evaluations of its objective.
+TEST(HostilePlugins, SigintDuringAnInProcessModelFitStopsPromptlyAndResumeRepeatsTheRun) {
+  constexpr int kPoints = 500;
+  json doc = hostile_campaign("fx-hostile-calm", {{"isolation", "in-process"}}, kPoints, 1);
+  doc["method"] = {{"name", "bo"}, {"acquisition", "lcb"}};
+  doc["model"] = {{"restarts", 24}, {"approximation", "exact"}};
+  expect_sigint_during_the_proposal_stops_promptly("hostile-long-fit", doc, kPoints);
 }
 
 }  // namespace
