@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <iostream>
 #include <random>
 
@@ -170,6 +171,26 @@ TEST(Fit, IsDeterministicAndImprovesTheObjective) {
   a.hyperparameters().pack(pa.data());
   b.hyperparameters().pack(pb.data());
   EXPECT_EQ(pa, pb);
+
+  // A stop flag that stays false changes nothing, bit for bit; one that is
+  // true breaks the fit off and leaves the hyperparameters as they were.
+  std::atomic<bool> stop{false};
+  options.stop = &stop;
+  MultiFidelityGp c(3, 2);
+  c.set_data(x, levels, y);
+  const FitResult rc = fit_hyperparameters(c, Eigen::VectorXd::Ones(3), options);
+  std::vector<double> pc(pa.size());
+  c.hyperparameters().pack(pc.data());
+  EXPECT_EQ(pc, pa);
+  EXPECT_EQ(rc.evaluations, ra.evaluations);
+  stop = true;
+  MultiFidelityGp d(3, 2);
+  d.set_data(x, levels, y);
+  std::vector<double> before_fit(pa.size()), after_stop(pa.size());
+  d.hyperparameters().pack(before_fit.data());
+  EXPECT_THROW(fit_hyperparameters(d, Eigen::VectorXd::Ones(3), options), FitStopped);
+  d.hyperparameters().pack(after_stop.data());
+  EXPECT_EQ(after_stop, before_fit);
 }
 
 }  // namespace
