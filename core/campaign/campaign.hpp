@@ -85,7 +85,7 @@ struct MethodSpec {
 struct ModelSpec {
   ModelType type = ModelType::whole;
   model::KernelType kernel = model::KernelType::Rbf;
-  model::LevelScale level_scale = model::LevelScale::constant;
+  model::LevelScaleSetting level_scale = model::LevelScaleSetting::constant;
   RefitPolicy refit = RefitPolicy::always;
   int refit_every = 1;  // when_moved: 10 unless given
   double refit_gain = 0.5;  // when_moved: refit above this expected gain, in nats

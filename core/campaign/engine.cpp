@@ -251,6 +251,7 @@ std::optional<Request> Engine::decide(size_t index, size_t horizon) {
           r.level = p.level;
           r.fit_time = p.fit_time;
           r.acq_time = p.acq_time;
+          r.level_scales = p.level_scales;
         } catch (const Interrupted &) {
           throw;  // a stop request (Ctrl-C), not a failed proposal: nothing is recorded
         } catch (const std::exception &e) {

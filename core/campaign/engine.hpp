@@ -77,6 +77,8 @@ struct Proposal {
   std::vector<double> x;
   uint32_t level = 0;
   double fit_time = 0.0, acq_time = 0.0;  // seconds
+  // Level scale "auto": the form each modelled component's fit kept (empty otherwise).
+  std::vector<model::LevelScale> level_scales;
 };
 
 // One BO step: data → next (x, level). Implementations must be a pure

@@ -18,6 +18,14 @@ namespace mfal::campaign {
 
 using nlohmann::json;
 
+namespace {
+json level_scale_names(const std::vector<model::LevelScale> &scales) {
+  json names = json::array();
+  for (model::LevelScale s : scales) names.push_back(model::level_scale_name(s));
+  return names;
+}
+}  // namespace
+
 json to_json(const Request &q) {
   json j{{"type", "request"},
          {"index", q.index},
@@ -27,6 +35,7 @@ json to_json(const Request &q) {
          {"x", q.x},
          {"seed", q.seed}};
   if (q.confirms) j["confirms"] = *q.confirms;
+  if (!q.level_scales.empty()) j["level_scale"] = level_scale_names(q.level_scales);
   return j;
 }
 
@@ -45,6 +54,8 @@ Request request_from_json(const json &j) {
   q.fit_time = j.value("fit_time", 0.0);
   q.acq_time = j.value("acq_time", 0.0);
   q.proposal_failure = j.value("proposal_failure", std::string());
+  if (j.contains("level_scale"))
+    for (const auto &name : j.at("level_scale")) q.level_scales.push_back(model::parse_level_scale(name.get<std::string>()));
   return q;
 }
 

@@ -40,6 +40,8 @@ struct Request {
   std::optional<size_t> confirms;  // confirm: index of the evaluation it confirms
   double fit_time = 0.0;  // seconds spent fitting / optimising the acquisition for it
   double acq_time = 0.0;
+  // Level scale "auto": the form the model of each component had (written only then).
+  std::vector<model::LevelScale> level_scales;
   // search: why the proposer failed (empty: it did not); x and level are
   // then the engine's fallback, a uniform point on the top level.
   std::string proposal_failure;

@@ -6,6 +6,7 @@
 #include "common/errors.hpp"
 #include "model/fit.hpp"
 #include "model/fit_subset.hpp"
+#include "model/level_scale_choice.hpp"
 #include "model/refit_gain.hpp"
 #include "model/sparse_gp.hpp"
 
@@ -75,11 +76,14 @@ class BoProposer final : public Proposer {
     costs_ = multi_ ? all : std::vector<double>{all.back()};
     width_.resize(static_cast<long>(lower_.size()));
     for (size_t k = 0; k < lower_.size(); ++k) width_[static_cast<long>(k)] = upper_[k] - lower_[k];
-    level_scale_.kind = c.model.level_scale;
+    // "auto" starts every fit from the constant form and may end in the linear one.
+    level_scale_.kind =
+        c.model.level_scale == model::LevelScaleSetting::linear ? model::LevelScale::linear : model::LevelScale::constant;
     for (size_t k = 0; k < lower_.size(); ++k) {
       level_scale_.centre.push_back(0.5 * (lower_[k] + upper_[k]));
       level_scale_.width.push_back(upper_[k] - lower_[k]);
     }
+    choose_scale_ = multi_ && c.model.level_scale == model::LevelScaleSetting::automatic;
     if (per_predicate_ && num_predicates_ == 0)
       throw InputError(c.file.string() + ": /model/type: the specification has no predicates to model one by one");
   }
@@ -108,6 +112,7 @@ class BoProposer final : public Proposer {
     const size_t num_components = per_predicate_ ? num_predicates_ : 1;
     std::vector<std::shared_ptr<const model::Surrogate>> gps;
     std::vector<Eigen::VectorXd> targets;
+    std::vector<model::LevelScale> level_scales;  // "auto": the form each component's fit kept
     // The exact GP that fits the hyperparameters to the first `count` rows
     // of component comp: all of them, or for the sparse model the subset of
     // model/fit_subset.hpp (hyperparameters first: each setter factorises,
@@ -119,7 +124,7 @@ class BoProposer final : public Proposer {
       if (sparse_at(count))
         use = model::fit_subset(std::vector<uint32_t>(lv.begin(), lv.begin() + static_cast<long>(count)), levels,
                                 fit_points_);
-      model::MultiFidelityGp gp(d, levels, kernel_, level_scale_);
+      model::MultiFidelityGp gp(d, levels, kernel_, h ? h->form : level_scale_);
       if (h) gp.set_hyperparameters(*h);
       model::RowMatrix xu(static_cast<long>(use.size()), static_cast<long>(d));
       std::vector<uint32_t> lu;
@@ -144,6 +149,11 @@ class BoProposer final : public Proposer {
     // The fit of iteration `at`: the data it saw, seeded by it.
     auto fit_at = [&](int at, size_t comp) {
       model::MultiFidelityGp fit_gp = model_of(comp, rows_seen_at(at), nullptr);
+      if (choose_scale_) {
+        model::LevelScaleForm linear = level_scale_;
+        linear.kind = model::LevelScale::linear;
+        return model::fit_either_level_scale(fit_gp, linear, width_, fit_options(at, comp));
+      }
       model::fit_hyperparameters(fit_gp, width_, fit_options(at, comp));
       return fit_gp;
     };
@@ -163,6 +173,7 @@ class BoProposer final : public Proposer {
         }
         h = &hypers_.at(key);
       }
+      if (choose_scale_) level_scales.push_back(h->form.kind);
       Eigen::VectorXd y(static_cast<long>(rows.size()));
       for (size_t r = 0; r < rows.size(); ++r) y[static_cast<long>(r)] = target(comp, r);
       if (sparse_at(rows.size()))
@@ -183,6 +194,7 @@ class BoProposer final : public Proposer {
     if (!pending.levels.empty()) surrogate = believe(gps, targets, surrogate, x, lv, pending);
     Proposal p;
     p.fit_time = seconds_since(t_fit);
+    if (choose_scale_) p.level_scales = std::move(level_scales);
 
     const auto t_acq = Clock::now();
     // The acquisition may keep the table until its next prepare (model.h),
@@ -213,7 +225,8 @@ class BoProposer final : public Proposer {
   std::vector<double> lower_, upper_, costs_;
   Eigen::VectorXd width_;
   model::KernelType kernel_;
-  model::LevelScaleForm level_scale_;
+  model::LevelScaleForm level_scale_;  // the form fits start from
+  bool choose_scale_ = false;          // "auto": each refit keeps the form BIC prefers
   RefitPolicy refit_;
   int refit_every_, restarts_;
   double refit_gain_;

@@ -210,6 +210,8 @@ class IsolatedProposer final : public Proposer {
       p.level = j.at("level").get<uint32_t>();
       p.fit_time = j.at("fit_time").get<double>();
       p.acq_time = j.at("acq_time").get<double>();
+      if (j.contains("level_scale"))
+        for (const auto &name : j.at("level_scale")) p.level_scales.push_back(model::parse_level_scale(name.get<std::string>()));
       return p;
     } catch (const json::exception &) {
       stop(true);  // a worker that garbles its replies serves no more
@@ -273,6 +275,7 @@ int serve_proposals(const ev::WorkerSetup &setup, int fd) {
       try {
         const Proposal p = proposer->propose(data, iteration, seed);
         reply = {{"x", p.x}, {"level", p.level}, {"fit_time", p.fit_time}, {"acq_time", p.acq_time}};
+        for (model::LevelScale s : p.level_scales) reply["level_scale"].push_back(model::level_scale_name(s));
       } catch (const std::exception &e) {
         reply = {{"error", e.what()}};  // what the engine would catch in process
       }

@@ -16,5 +16,6 @@ add_library(mfal_model STATIC
   pivoted_cholesky.cpp
   sparse_gp.cpp
   grown_factor.cpp
-  fit_subset.cpp)
+  fit_subset.cpp
+  level_scale_choice.cpp)
 target_link_libraries(mfal_model PUBLIC mfal_common mfal::sdk Eigen3::Eigen NLopt::nlopt)

@@ -26,6 +26,24 @@ inline LevelScale parse_level_scale(const std::string &name) {
   throw sdk::InvalidArgument("unknown level scale \"" + name + "\" (expected \"constant\" or \"linear\")");
 }
 
+// What a campaign asks for: one of the forms, or "auto", both fitted at
+// every refit and the one the data support kept (level_scale_choice.hpp).
+enum class LevelScaleSetting { constant, linear, automatic };
+
+inline const char *level_scale_setting_name(LevelScaleSetting s) {
+  return s == LevelScaleSetting::constant ? "constant" : s == LevelScaleSetting::linear ? "linear" : "auto";
+}
+
+// "constant" / "linear" / "auto"; throws sdk::InvalidArgument on anything else.
+inline LevelScaleSetting parse_level_scale_setting(const std::string &name) {
+  if (name == "auto") return LevelScaleSetting::automatic;
+  try {
+    return parse_level_scale(name) == LevelScale::constant ? LevelScaleSetting::constant : LevelScaleSetting::linear;
+  } catch (const sdk::InvalidArgument &) {
+    throw sdk::InvalidArgument("unknown level scale \"" + name + "\" (expected \"constant\", \"linear\" or \"auto\")");
+  }
+}
+
 // The form and, for "linear", the box that u(x) is measured in (empty
 // centre: u = x).
 struct LevelScaleForm {

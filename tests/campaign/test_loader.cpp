@@ -107,7 +107,7 @@ TEST(CampaignLoader, ModelAndDesignRoundTripThroughTheirEnums) {
     const Campaign c = parse_campaign(doc, "c.json");
     EXPECT_EQ(c.model.type, other ? ModelType::per_predicate : ModelType::whole);
     EXPECT_EQ(c.model.kernel, other ? model::KernelType::Matern52 : model::KernelType::Rbf);
-    EXPECT_EQ(c.model.level_scale, other ? model::LevelScale::linear : model::LevelScale::constant);
+    EXPECT_EQ(c.model.level_scale, other ? model::LevelScaleSetting::linear : model::LevelScaleSetting::constant);
     EXPECT_EQ(c.initial.design, other ? InitialDesign::uniform : InitialDesign::lhs);
     const json j = to_json(c);
     EXPECT_EQ(j.at("model").at("type"), doc["model"]["type"]);
@@ -159,6 +159,12 @@ TEST(CampaignLoader, BadValuesNameTheirPointer) {
   doc["model"] = {{"fit", "ml"}};
   EXPECT_EQ(parse_campaign(doc, "c.json").model.fit, HyperparameterFit::maximum_likelihood);
   EXPECT_EQ(to_json(parse_campaign(doc, "c.json")).at("model").at("fit"), "ml");
+  doc = minimal();
+  doc["model"] = {{"level_scale", "quadratic"}};
+  EXPECT_NE(error_of(doc).find("/model/level_scale"), std::string::npos) << error_of(doc);
+  doc["model"] = {{"level_scale", "auto"}};
+  EXPECT_EQ(parse_campaign(doc, "c.json").model.level_scale, model::LevelScaleSetting::automatic);
+  EXPECT_EQ(to_json(parse_campaign(doc, "c.json")).at("model").at("level_scale"), "auto");
   doc = minimal();
   doc["confirm"] = "later";
   EXPECT_NE(error_of(doc).find("/confirm"), std::string::npos) << error_of(doc);
