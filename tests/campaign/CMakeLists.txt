@@ -62,3 +62,7 @@ mfal_add_test(test_faithful_levels
   SOURCES test_faithful_levels.cpp
   LINK mfal_campaign_test_helpers
   DEPENDS mfal_plugin_benchmarks mfal_plugin_cartpole mfal_plugin_mlp mfal_plugin_stl mfal_plugin_failure-search)
+mfal_add_test(test_auto_level_scale
+  SOURCES test_auto_level_scale.cpp
+  LINK mfal_campaign_test_helpers
+  DEPENDS mfal_plugin_benchmarks mfal_plugin_stl mfal_plugin_failure-search)

@@ -28,6 +28,7 @@ Evaluation sample(size_t index) {
   e.request.x = {0.1 * static_cast<double>(index) + 1.0 / 3.0, -std::sqrt(2.0)};
   e.request.seed = 0xfedcba9876543210ULL + index;
   if (index == 2) e.request.confirms = 1;
+  if (index == 1) e.request.level_scales = {model::LevelScale::linear, model::LevelScale::constant};
   e.result.robustness = std::exp(-static_cast<double>(index)) - 0.5;
   e.result.predicates = {e.result.robustness, 1e-300};
   e.result.steps = 400 + index;
@@ -51,9 +52,14 @@ TEST(Journal, RoundTripsBitForBitAndCutsATornLine) {
     EXPECT_EQ(j.evaluations[i].request.x, e.request.x);
     EXPECT_EQ(j.evaluations[i].request.seed, e.request.seed);
     EXPECT_EQ(j.evaluations[i].request.confirms, e.request.confirms);
+    EXPECT_EQ(j.evaluations[i].request.level_scales, e.request.level_scales);
     EXPECT_EQ(j.evaluations[i].result.robustness, e.result.robustness);
     EXPECT_EQ(j.evaluations[i].result.predicates, e.result.predicates);
   }
+  // The forms "auto" kept, only where there are any.
+  const std::string text = test::read_text(file);
+  EXPECT_NE(text.find(R"("level_scale":["linear","constant"])"), std::string::npos);
+  EXPECT_EQ(text.find("level_scale"), text.rfind("level_scale"));
   const uint64_t size = std::filesystem::file_size(file);
   EXPECT_EQ(j.valid_bytes, size);
   test::write_text(file, test::read_text(file) + R"({"type":"evaluation","ind)");
