@@ -193,8 +193,10 @@ class FailureSearch : public mfal::sdk::Acquisition {
                                    search_log_level_failure(joint_.mean_level, observed_var, cost,
                                                             model_.cost(top_))));
     const ProbeOutcome probe = probe_then_confirm(joint_.mean_top, sd, beta, threshold_, quantile_, intervals_);
+    // Evaluated in this order (penalty * reward, then / cost) on every other
+    // level: another rounding breaks near-ties otherwise and moves runs.
+    if (!prefix_.counts(level)) return penalty * probe.reward / (cost + model_.cost(top_) * probe.go);
     const double plan = probe.reward / (cost + model_.cost(top_) * probe.go);
-    if (!prefix_.counts(level)) return penalty * plan;
     const double found = failure_probability(joint_.mean_level, std::sqrt(std::max(joint_.var_level, 0.0))) / cost;
     return penalty * std::max(plan, found);  // prefix_levels.hpp
   }
