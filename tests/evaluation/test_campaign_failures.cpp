@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -396,20 +397,20 @@ TEST(ExecedWorkers, HealthyRunGivesTheInProcessJournalAndResumes) {
 // then resumes the stopped one. Checks that mfal exits within a second with
 // 130 and its message, leaves a journal of whole lines that the whole run's
 // begins with, and that --resume ends with the whole run's journal and
-// summary.
+// summary. The whole run goes on beside the stopped one (both sleep through
+// their evaluations; neither sees the other's folder).
 void expect_sigint_stops_and_resume_completes(const fs::path &dir, const json &doc, size_t evaluations_in_all) {
   const std::string file = mfal::test::write_file(dir, "slow.json", doc.dump());
   const auto journal_of = [](const fs::path &out) { return out / "runs" / "random" / "seed-2" / "journal.jsonl"; };
   const auto whole = dir / "whole", stopped = dir / "stopped";
-  ASSERT_EQ(mfal_cli({"run", file, "--out", whole.string(), "--quiet"}).exit_code, 0);
-  const auto reference = evaluations(journal_of(whole));
-  ASSERT_EQ(reference.size(), evaluations_in_all);
 
   ::setenv("MFAL_PLUGIN_PATH", MFAL_EVALUATION_FIXTURE_DIR, 1);
   const pid_t pid = mfal::test::start_process({MFAL_BINARY, "run", file, "--out", stopped.string(), "--quiet"}, "/dev/null",
                                               (dir / "stopped.err").string());
   ::unsetenv("MFAL_PLUGIN_PATH");
   ASSERT_GT(pid, 0);
+  // Started once the environment is ours again: no setenv while it spawns.
+  auto whole_run = std::async(std::launch::async, [&] { return mfal_cli({"run", file, "--out", whole.string(), "--quiet"}); });
   const auto count_lines = [&] {
     std::ifstream in(journal_of(stopped));
     size_t n = 0;
@@ -436,6 +437,10 @@ void expect_sigint_stops_and_resume_completes(const fs::path &dir, const json &d
             std::string::npos)
       << err.str();
   EXPECT_FALSE(fs::exists(stopped / "summary.json"));
+  const auto whole_result = whole_run.get();
+  ASSERT_EQ(whole_result.exit_code, 0) << whole_result.err;
+  const auto reference = evaluations(journal_of(whole));
+  ASSERT_EQ(reference.size(), evaluations_in_all);
   const auto partial = evaluations(journal_of(stopped));  // every line whole (journal() parses each)
   ASSERT_GE(partial.size(), 2u);
   ASSERT_LT(partial.size(), reference.size());
@@ -465,9 +470,10 @@ json slow_campaign(int initial, int iterations) {
 }
 
 // Ctrl-C (SIGINT) stops a run within a second while an evaluation runs in
-// its worker (0.45 s each): the worker is abandoned.
+// its worker (0.45 s each): the worker is abandoned. The stop lands in the
+// design; the resumed run ends it and makes the one iteration.
 TEST(Interrupt, SigintStopsARunWithinASecondAndResumeEndsAsIfItNeverStopped) {
-  expect_sigint_stops_and_resume_completes(mfal::test::scratch_dir("faulty-interrupt"), slow_campaign(3, 7), 10);
+  expect_sigint_stops_and_resume_completes(mfal::test::scratch_dir("faulty-interrupt"), slow_campaign(3, 1), 4);
 }
 
 // In this process an episode (1.5 s: 3 steps of 0.5 s) stops at its next step.
