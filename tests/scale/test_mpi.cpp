@@ -14,6 +14,7 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
+#include <future>
 #include <map>
 #include <set>
 #include <thread>
@@ -97,18 +98,18 @@ TEST(Mpi, ADeadRankCostsItsEvaluationsInFlightNotTheCampaign) {
   json doc = config::load_json_file(test::campaign_file("test/forrester.json"));
   doc.erase("methods");
   doc["method"] = {{"name", "bo"}, {"acquisition", "ei"}, {"batch", 2}};
-  doc["budget"]["iterations"] = 10;
+  doc["budget"]["iterations"] = 6;
   doc["seeds"] = json::array({4});
   // 300 ms per evaluation: the kill lands while both ranks are busy.
   doc["system"]["levels"] = json::array({json{{"simulator", "forrester-low"}, {"config", {{"delay_ms", 300.0}}}},
                                          json{{"simulator", "forrester-high"}, {"config", {{"delay_ms", 300.0}}}}});
   const fs::path file = dir / "dead.json";
   test::write_text(file, doc.dump(2));
-  const auto single = test::run_mfal({"run", file.string(), "--out", (dir / "single").string(), "-q"});
-  ASSERT_EQ(single.exit_code, 0) << single.err;
+  // The single-process reference runs beside the MPI job (both mostly sleep).
+  auto single = std::async(std::launch::async,
+                           [&] { return test::run_mfal({"run", file.string(), "--out", (dir / "single").string(), "-q"}); });
   const fs::path journal = fs::path("runs") / "bo" / "seed-4" / "journal.jsonl";
-  const auto expected = evaluations_of(dir / "single" / journal);
-  ASSERT_EQ(expected.size(), 12u);
+  const size_t evaluations_in_all = 8;  // the design of 2 and 6 iterations
 
   // mpirun in the background (--enable-recovery: the job outlives a rank).
   const fs::path out = dir / "ranks", err = dir / "mpirun.err";
@@ -133,7 +134,7 @@ TEST(Mpi, ADeadRankCostsItsEvaluationsInFlightNotTheCampaign) {
   }
   const pid_t victim = rank_pid(launcher, 1);
   ASSERT_GT(victim, 0) << "no rank 1 among mpirun's children";
-  ASSERT_LT(results, expected.size()) << "the campaign ended before the kill";
+  ASSERT_LT(results, evaluations_in_all) << "the campaign ended before the kill";
   ::kill(victim, SIGKILL);
   int status = 0;
   ::waitpid(launcher, &status, 0);
@@ -142,6 +143,10 @@ TEST(Mpi, ADeadRankCostsItsEvaluationsInFlightNotTheCampaign) {
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "mpirun: wait status " << status << "\n" << messages;
   EXPECT_NE(messages.find("rank 1 has been silent for 2 s: taken for dead; its evaluation"), std::string::npos)
       << messages;
+  const auto reference = single.get();
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+  const auto expected = evaluations_of(dir / "single" / journal);
+  ASSERT_EQ(expected.size(), evaluations_in_all);
   EXPECT_EQ(evaluations_of(out / journal), expected);  // complete, each evaluation once
   std::set<size_t> asked;
   for (const auto &j : lines_of(out / journal))
