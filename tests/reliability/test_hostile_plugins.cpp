@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <future>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -272,14 +273,16 @@ TEST(HostilePlugins, AnAcquisitionThatHangsMeetsItsDeadlineWithAMessage) {
 
 TEST(HostilePlugins, AnAcquisitionThatCrashesExitsOrHangsInItsWorkerCostsThatProposal) {
   // With worker isolation (the default) the proposals run in a worker process.
+  // The hang waits out its deadline on each of its two proposals, so it has
+  // a shorter one; a crash or an exit must be met before its deadline.
   const std::map<std::string, std::string> expected{
       {"crash", "the worker process was killed by signal 11"},
       {"exit", "the worker process exited with status 7"},
-      {"hang", "no proposal within 1.5 s (evaluation.proposal_timeout); the worker process was killed"}};
+      {"hang", "no proposal within 0.75 s (evaluation.proposal_timeout); the worker process was killed"}};
   for (const auto &[fault, why] : expected) {
     const auto dir = scratch_dir("hostile-acquisition-" + fault);
     const auto out = dir / "out";
-    json doc = hostile_campaign("fx-hostile-calm", {{"proposal_timeout", 1.5}});
+    json doc = hostile_campaign("fx-hostile-calm", {{"proposal_timeout", fault == "hang" ? 0.75 : 1.5}});
     doc["method"] = {{"name", "bo"}, {"acquisition", "fx-hostile-acquisition-" + fault}};
     const auto started = std::chrono::steady_clock::now();
     // Not --quiet: the failed proposals are said on stderr.
@@ -321,11 +324,6 @@ TEST(HostilePlugins, SigintDuringAProposalInItsWorkerStopsPromptlyAndResumeRepea
       for (const char *k : {"wall_time", "fit_time", "acq_time", "crc"}) j.erase(k);
     return lines;
   };
-  const auto whole = hostile_cli({"run", file, "--out", (dir / "whole").string(), "--quiet"});
-  ASSERT_EQ(whole.exit_code, 0) << whole.err;
-  const auto reference = without_times(evaluation_lines(dir / "whole", "bo"));
-  ASSERT_EQ(reference.size(), 4u);
-
   const auto stopped = dir / "stopped";
   const auto journal = stopped / "runs" / "bo" / "seed-0" / "journal.jsonl";
   std::optional<std::chrono::steady_clock::time_point> sent;
@@ -345,9 +343,17 @@ TEST(HostilePlugins, SigintDuringAProposalInItsWorkerStopsPromptlyAndResumeRepea
   EXPECT_EQ(r.exit_code, 130) << r.err;
   EXPECT_LT(took, 1.0);  // the proposal had 1.7 s to go (run_with_limit looks every 50 ms)
   EXPECT_FALSE(fs::exists(stopped / "summary.json"));
-  EXPECT_EQ(without_times(evaluation_lines(stopped, "bo")),
-            std::vector<json>(reference.begin(), reference.begin() + 3));
+  const auto partial = without_times(evaluation_lines(stopped, "bo"));
+  // The run never stopped goes on beside the resumed one (each waits out a
+  // 2 s proposal); run_with_limit's setenv is over by now.
+  auto whole_run = std::async(std::launch::async,
+                              [&] { return hostile_cli({"run", file, "--out", (dir / "whole").string(), "--quiet"}); });
   const auto resumed = hostile_cli({"run", file, "--out", stopped.string(), "--resume", "--quiet"});
+  const auto whole = whole_run.get();
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const auto reference = without_times(evaluation_lines(dir / "whole", "bo"));
+  ASSERT_EQ(reference.size(), 4u);
+  EXPECT_EQ(partial, std::vector<json>(reference.begin(), reference.begin() + 3));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(without_times(evaluation_lines(stopped, "bo")), reference);
   for (const auto &j : reference) EXPECT_FALSE(j.contains("proposal_failure")) << j;
