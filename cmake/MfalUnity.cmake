@@ -14,7 +14,7 @@ set(MFAL_UNITY_TARGETS
   mfal_evaluation mfal_sim_common mfal_mlp_policy mfal_stl mfal_acquisition_common mfal_train mfal mfal_python
   test_campaign_core test_campaign_cli mfal_test_model foundation_plugin_test
   foundation_config_test acquisition_benchmarks_test test_evaluation test_fmu test_reliability
-  test_hardening)
+  test_hardening spec_stl_tests test_report)
 # Sources of those targets that define a name another source of theirs
 # defines too, so they compile on their own.
 set(MFAL_UNITY_SKIP tests/model/test_fit_edges.cpp)

@@ -60,15 +60,15 @@ CampaignRecord record() {
   return rec;
 }
 
-struct Element {
+struct PanelElement {
   std::string name;
   const ptree *node;
   std::string attr(const std::string &a) const { return node->get<std::string>("<xmlattr>." + a, ""); }
   double num(const std::string &a) const { return std::stod(attr(a)); }
 };
 
-std::vector<Element> children(const ptree &tree, const std::string &name) {
-  std::vector<Element> out;
+std::vector<PanelElement> children(const ptree &tree, const std::string &name) {
+  std::vector<PanelElement> out;
   for (const auto &[n, child] : tree)
     if (n == name) out.push_back({n, &child});
   return out;
@@ -82,18 +82,18 @@ TEST(PairPlot, OnePanelPerPairWithEveryPointInPlace) {
   std::istringstream in(html.substr(a, b + 6 - a));
   ptree tree;
   ASSERT_NO_THROW(boost::property_tree::read_xml(in, tree)) << html;
-  std::vector<Element> panels;
+  std::vector<PanelElement> panels;
   for (const auto &g : children(tree.get_child("svg"), "g"))
     if (g.attr("class") == "panel") panels.push_back(g);
   ASSERT_EQ(panels.size(), 3u);  // (a, c), (b, c), (b, a)
   const std::vector<std::pair<size_t, size_t>> pairs{{0, 1}, {0, 2}, {1, 2}};  // (x, y) parameter indices
   const std::vector<std::string> label{"a against c", "b against c", "b against a"};
   for (size_t k = 0; k < 3; ++k) {
-    const Element &panel = panels[k];
+    const PanelElement &panel = panels[k];
     EXPECT_EQ(panel.attr("aria-label"), label[k]);
-    const Element plot = children(*panel.node, "rect").at(0);
+    const PanelElement plot = children(*panel.node, "rect").at(0);
     const auto [i, j] = pairs[k];
-    std::vector<Element> dots, rings;
+    std::vector<PanelElement> dots, rings;
     for (const auto &c : children(*panel.node, "circle")) (c.attr("class") == "ring" ? rings : dots).push_back(c);
     ASSERT_EQ(dots.size(), 4u) << "the failed evaluation has no robustness to draw";
     // Drawn lower level first, failures last: 3 (low, safe), 1 (top, safe), 0 (low, fail), 2 (top, fail).
@@ -134,13 +134,13 @@ TEST(PairPlot, RefutedLowerLevelCounterexamplesAreCrossedNotCircled) {
   for (const auto &g : children(tree.get_child("svg"), "g")) {
     if (g.attr("class") != "panel") continue;
     ++panels;
-    std::vector<Element> crosses;
+    std::vector<PanelElement> crosses;
     for (const auto &p : children(*g.node, "path"))
       if (p.attr("class") == "refuted") crosses.push_back(p);
     ASSERT_EQ(crosses.size(), 1u);
     for (const auto &c : children(*g.node, "circle")) EXPECT_NE(c.attr("class"), "ring");
     // The cross is centred on the lower-level point (drawn third: low safe, top safe, then it).
-    std::vector<Element> dots = children(*g.node, "circle");
+    std::vector<PanelElement> dots = children(*g.node, "circle");
     const double cx = dots[2].num("cx"), cy = dots[2].num("cy");
     EXPECT_EQ(crosses[0].attr("d").substr(0, 1), "M");
     double x1, y1, x2, y2;

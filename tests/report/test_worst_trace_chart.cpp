@@ -45,14 +45,14 @@ json worst(bool truncated) {
             {"param_names", {"fixed", "a", "b"}}}}};
 }
 
-struct Element {
+struct ChartElement {
   std::string name;
   ptree node;
   std::string attr(const std::string &a) const { return node.get<std::string>("<xmlattr>." + a, ""); }
   double num(const std::string &a) const { return std::stod(attr(a)); }
 };
 
-void collect(const ptree &tree, std::vector<Element> &out) {
+void collect(const ptree &tree, std::vector<ChartElement> &out) {
   for (const auto &[name, child] : tree) {
     if (name == "<xmlattr>" || name == "<xmlcomment>") continue;
     out.push_back({name, child});
@@ -61,13 +61,13 @@ void collect(const ptree &tree, std::vector<Element> &out) {
 }
 
 // Every <svg> of the section, each as its elements in document order.
-std::vector<std::vector<Element>> charts(const std::string &html) {
+std::vector<std::vector<ChartElement>> charts(const std::string &html) {
   std::istringstream in("<root>" + html + "</root>");
   ptree tree;
   boost::property_tree::read_xml(in, tree);
-  std::vector<Element> all;
+  std::vector<ChartElement> all;
   collect(tree, all);
-  std::vector<std::vector<Element>> out;
+  std::vector<std::vector<ChartElement>> out;
   for (const auto &e : all)
     if (e.name == "svg") {
       out.emplace_back();
@@ -76,16 +76,16 @@ std::vector<std::vector<Element>> charts(const std::string &html) {
   return out;
 }
 
-std::vector<Element> of_class(const std::vector<Element> &chart, const std::string &cls) {
-  std::vector<Element> out;
+std::vector<ChartElement> of_class(const std::vector<ChartElement> &chart, const std::string &cls) {
+  std::vector<ChartElement> out;
   for (const auto &e : chart)
     if (e.attr("class") == cls) out.push_back(e);
   return out;
 }
 
 // Where the chart puts x: from its plot rectangle and the x range [x0, x1].
-double px(const std::vector<Element> &chart, double x, double x0, double x1) {
-  const Element plot = of_class(chart, "plot").at(0);
+double px(const std::vector<ChartElement> &chart, double x, double x0, double x1) {
+  const ChartElement plot = of_class(chart, "plot").at(0);
   return plot.num("x") + (x - x0) / (x1 - x0) * plot.num("width");
 }
 
@@ -93,10 +93,10 @@ TEST(WorstTraceChart, LabelsNeverOverlap) {
   const auto svgs = charts(worst_trace_section(worst(false), {"a", "b"}));
   ASSERT_EQ(svgs.size(), 2u);  // x and theta
   for (const auto &chart : svgs) {
-    std::vector<Element> labels;
+    std::vector<ChartElement> labels;
     for (const char *cls : {"rulelabel", "windowlabel", "markerlabel"})
       for (const auto &e : of_class(chart, cls)) labels.push_back(e);
-    auto extent = [](const Element &e) {
+    auto extent = [](const ChartElement &e) {
       const double w = label_width(e.node.data().size(), 10), x = e.num("x");
       return e.attr("text-anchor") == "end" ? std::make_pair(x - w, x) : std::make_pair(x, x + w);
     };
@@ -127,7 +127,7 @@ TEST(WorstTraceChart, BoundedWindowsAreShadedOverTheirRows) {
   const auto tw = of_class(svgs[1], "window");
   ASSERT_EQ(tw.size(), 1u);
   EXPECT_NEAR(tw[0].num("x"), px(svgs[1], 0.2, 0, 4.0), 0.06);
-  const Element plot = of_class(svgs[1], "plot").at(0);
+  const ChartElement plot = of_class(svgs[1], "plot").at(0);
   EXPECT_NEAR(tw[0].num("x") + tw[0].num("width"), plot.num("x") + plot.num("width"), 0.11);
 }
 

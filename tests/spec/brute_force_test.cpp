@@ -25,7 +25,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr size_t kNone = static_cast<size_t>(-1);
 constexpr double kTimeStep = 0.5;
 
-using Trace = std::vector<std::vector<double>>;  // [row][signal]: a, b, c
+using SignalRows = std::vector<std::vector<double>>;  // [row][signal]: a, b, c
 
 struct Node {
   enum Kind { Pred, Not, And, Or, Implies, Always, Eventually, Until } kind;
@@ -60,7 +60,7 @@ double pred_value(const Node &p, const std::vector<double> &row) {
 
 size_t clamped_windows = 0;  // windows that started past the end
 
-std::vector<double> rho(const Node &f, const Trace &tr) {
+std::vector<double> reference_rho(const Node &f, const SignalRows &tr) {
   const size_t n = tr.size();
   std::vector<double> out(n);
   // The window [t+lo, t+hi] on the trace extended by its last row for ever:
@@ -75,21 +75,21 @@ std::vector<double> rho(const Node &f, const Trace &tr) {
       for (size_t t = 0; t < n; ++t) out[t] = pred_value(f, tr[t]);
       return out;
     case Node::Not: {
-      auto x = rho(*f.kids[0], tr);
+      auto x = reference_rho(*f.kids[0], tr);
       for (size_t t = 0; t < n; ++t) out[t] = -x[t];
       return out;
     }
     case Node::And:
     case Node::Or:
     case Node::Implies: {
-      auto x = rho(*f.kids[0], tr), y = rho(*f.kids[1], tr);
+      auto x = reference_rho(*f.kids[0], tr), y = reference_rho(*f.kids[1], tr);
       for (size_t t = 0; t < n; ++t)
         out[t] = f.kind == Node::And ? std::min(x[t], y[t]) : f.kind == Node::Or ? std::max(x[t], y[t]) : std::max(-x[t], y[t]);
       return out;
     }
     case Node::Always:
     case Node::Eventually: {
-      auto x = rho(*f.kids[0], tr);
+      auto x = reference_rho(*f.kids[0], tr);
       const bool always = f.kind == Node::Always;
       for (size_t t = 0; t < n; ++t) {
         double acc = always ? kInf : -kInf;  // every window holds a row
@@ -99,7 +99,7 @@ std::vector<double> rho(const Node &f, const Trace &tr) {
       return out;
     }
     case Node::Until: {
-      auto x = rho(*f.kids[0], tr), y = rho(*f.kids[1], tr);
+      auto x = reference_rho(*f.kids[0], tr), y = reference_rho(*f.kids[1], tr);
       for (size_t t = 0; t < n; ++t) {
         double best = -kInf;
         for (size_t k = first(t); k <= last(t); ++k) {
@@ -189,21 +189,21 @@ struct Gen {
     return "";
   }
 
-  Trace trace(size_t rows) {
-    Trace tr(rows, std::vector<double>(3));
+  SignalRows trace(size_t rows) {
+    SignalRows tr(rows, std::vector<double>(3));
     for (auto &row : tr)
       for (auto &v : row) v = quarter_in(-8, 8);  // coarse values: many ties
     return tr;
   }
 };
 
-std::vector<double> row_major(const Trace &tr) {
+std::vector<double> row_major(const SignalRows &tr) {
   std::vector<double> flat;
   for (const auto &row : tr) flat.insert(flat.end(), row.begin(), row.end());
   return flat;
 }
 
-const std::vector<std::string> kSignals = {"a", "b", "c"};
+const std::vector<std::string> kAbcSignals = {"a", "b", "c"};
 
 TEST(StlBruteForce, RandomFormulasOnRandomTraces) {
   Gen gen(20261212);
@@ -212,22 +212,22 @@ TEST(StlBruteForce, RandomFormulasOnRandomTraces) {
   for (int i = 0; i < 4000; ++i) {
     const auto f = gen.formula(1 + gen.pick(4));
     const std::string text = gen.text(*f);
-    const Trace tr = gen.trace(1 + static_cast<size_t>(gen.pick(24)));
+    const SignalRows tr = gen.trace(1 + static_cast<size_t>(gen.pick(24)));
     const auto flat = row_major(tr);
     SCOPED_TRACE("formula: " + text + "  rows: " + std::to_string(tr.size()));
 
-    const mfal::plugins::stl::Spec spec(text, kSignals, kTimeStep);
+    const mfal::plugins::stl::Spec spec(text, kAbcSignals, kTimeStep);
     std::vector<double> preds(spec.decomposition().predicates.size());
     const double got = spec.robustness(flat.data(), tr.size(), preds.data());
-    const std::vector<double> want_signal = rho(*f, tr);
+    const std::vector<double> want_signal = reference_rho(*f, tr);
     const double want = want_signal[0];
     ASSERT_EQ(got, want);
     // The whole robustness signal, not only its value at time 0.
-    mfal::plugins::stl::Evaluator eval(flat.data(), tr.size(), kSignals.size());
+    mfal::plugins::stl::Evaluator eval(flat.data(), tr.size(), kAbcSignals.size());
     ASSERT_EQ(eval.signal(*spec.formula()), want_signal);
     ASSERT_EQ(mfal::plugins::stl::combine_tree(spec.decomposition().nodes, preds.data()), want);
 
-    const mfal::plugins::stl::Spec again(spec.text(), kSignals, kTimeStep);
+    const mfal::plugins::stl::Spec again(spec.text(), kAbcSignals, kTimeStep);
     ASSERT_EQ(again.text(), spec.text());
     ASSERT_EQ(again.robustness(flat.data(), tr.size(), nullptr), want);
     ASSERT_TRUE(std::isfinite(want));
@@ -250,11 +250,11 @@ TEST(StlBruteForce, WindowsOnLongerTraces) {
     f->kids.push_back(gen.formula(0));
     if (f->kind == Node::Until) f->kids.push_back(gen.formula(0));
     const std::string text = gen.text(*f);
-    const Trace tr = gen.trace(1 + static_cast<size_t>(gen.pick(400)));
+    const SignalRows tr = gen.trace(1 + static_cast<size_t>(gen.pick(400)));
     const auto flat = row_major(tr);
     SCOPED_TRACE("formula: " + text + "  rows: " + std::to_string(tr.size()));
-    const mfal::plugins::stl::Spec spec(text, kSignals, kTimeStep);
-    ASSERT_EQ(spec.robustness(flat.data(), tr.size(), nullptr), rho(*f, tr)[0]);
+    const mfal::plugins::stl::Spec spec(text, kAbcSignals, kTimeStep);
+    ASSERT_EQ(spec.robustness(flat.data(), tr.size(), nullptr), reference_rho(*f, tr)[0]);
   }
 }
 

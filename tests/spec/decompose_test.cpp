@@ -14,7 +14,7 @@ namespace {
 
 using mfal::plugins::stl::Spec;
 
-const std::vector<std::string> kSignals = {"x", "momentum", "theta", "a", "b", "c"};
+const std::vector<std::string> kDecomposeSignals = {"x", "momentum", "theta", "a", "b", "c"};
 
 // The tree as text, e.g. "min(0,1,neg(2))", with predicate indices at leaves.
 std::string shape(const std::vector<mfal::sdk::SpecNode> &nodes, uint32_t k = 0) {
@@ -31,7 +31,7 @@ struct Split {
 };
 
 Split split(const std::string &formula) {
-  const Spec spec(formula, kSignals, 0);
+  const Spec spec(formula, kDecomposeSignals, 0);
   Split s;
   for (const auto &p : spec.decomposition().predicates) s.predicates.push_back(mfal::plugins::stl::to_text(*p));
   s.tree = shape(spec.decomposition().nodes);
@@ -91,7 +91,7 @@ TEST(StlDecompose, MountainCarShape) {
 }
 
 TEST(StlDecompose, ChildrenComeAfterParents) {
-  const Spec spec("not (always (a > 0 and b > 0) or eventually (c > 0 or a < 0)) implies b < 1", kSignals, 0);
+  const Spec spec("not (always (a > 0 and b > 0) or eventually (c > 0 or a < 0)) implies b < 1", kDecomposeSignals, 0);
   const auto &nodes = spec.decomposition().nodes;
   for (size_t k = 0; k < nodes.size(); ++k) {
     for (uint32_t c : nodes[k].children) EXPECT_GT(c, k);
@@ -105,18 +105,18 @@ TEST(StlDecompose, ChildrenComeAfterParents) {
 // the tree gives the whole robustness (on random traces).
 TEST(StlDecompose, TreeReproducesWholeRobustness) {
   const Spec spec("always[0,9] (a > 0 and not eventually[1,3] (b > 1 or c < -1)) or (a > 0.5 implies always b < 2)",
-                  kSignals, 0);
+                  kDecomposeSignals, 0);
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-2, 2);
   for (int i = 0; i < 200; ++i) {
     const size_t rows = 1 + rng() % 30;
-    std::vector<double> trace(rows * kSignals.size());
+    std::vector<double> trace(rows * kDecomposeSignals.size());
     for (double &v : trace) v = u(rng);
     std::vector<double> preds(spec.decomposition().predicates.size());
     const double whole = spec.robustness(trace.data(), rows, preds.data());
     EXPECT_EQ(mfal::plugins::stl::combine_tree(spec.decomposition().nodes, preds.data()), whole);
     for (size_t k = 0; k < preds.size(); ++k) {
-      const Spec alone(mfal::plugins::stl::to_text(*spec.decomposition().predicates[k]), kSignals, 0);
+      const Spec alone(mfal::plugins::stl::to_text(*spec.decomposition().predicates[k]), kDecomposeSignals, 0);
       EXPECT_EQ(alone.robustness(trace.data(), rows, nullptr), preds[k]);
     }
   }

@@ -13,16 +13,16 @@ namespace {
 using mfal::plugins::stl::FormulaError;
 using mfal::plugins::stl::Spec;
 
-const std::vector<std::string> kSignals = {"x", "y", "momentum"};
+const std::vector<std::string> kParserSignals = {"x", "y", "momentum"};
 
 std::string normalised(const std::string &formula, double time_step = 0.5,
-                       const std::vector<std::string> &signals = kSignals) {
+                       const std::vector<std::string> &signals = kParserSignals) {
   return Spec(formula, signals, time_step).text();
 }
 
 std::string error_of(const std::string &formula, double time_step = 0.0) {
   try {
-    Spec(formula, kSignals, time_step);
+    Spec(formula, kParserSignals, time_step);
   } catch (const FormulaError &e) {
     return e.what();
   }
@@ -124,7 +124,7 @@ TEST(StlParser, ColumnsCountCharactersNotBytes) {
 
 TEST(StlParser, ErrorCarriesLineAndColumn) {
   try {
-    Spec("x > 0 and\n  y > 0 or )", kSignals, 0);
+    Spec("x > 0 and\n  y > 0 or )", kParserSignals, 0);
     FAIL();
   } catch (const FormulaError &e) {
     EXPECT_EQ(e.line, 2u);
