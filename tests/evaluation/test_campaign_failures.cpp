@@ -317,8 +317,11 @@ TEST(ExecedWorkers, CrashAbortExitAndHangOfAnUnforkablePluginAreFailedEvaluation
   const auto dir = mfal::test::scratch_dir("faulty-exec");
   const auto out = dir / "out";
   // Modes 3-6 only: segfault, abort, exit(7), hang; fx-faulty-unforkable is "fork_safe": false.
-  const auto r = mfal_cli({"run", campaign_file(dir, 7.0, {{"timeout", 0.5}}, "fx-faulty-unforkable", 3.0, 1), "--out",
-                           out.string(), "--quiet"});
+  // 4 design points and 4 iterations: each hang waits out the timeout, and
+  // seed 0's 8 points meet all four faults.
+  json doc = json::parse(std::ifstream(campaign_file(dir, 7.0, {{"timeout", 0.5}}, "fx-faulty-unforkable", 3.0, 1)));
+  doc["budget"]["iterations"] = 4;
+  const auto r = mfal_cli({"run", mfal::test::write_file(dir, "exec.json", doc.dump()), "--out", out.string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 3) << r.err;  // the run went to the end, and not one evaluation succeeded
   const auto lines = journal(out / "runs" / "random" / "seed-0" / "journal.jsonl");
   std::map<int, int> per_mode;
@@ -339,7 +342,7 @@ TEST(ExecedWorkers, CrashAbortExitAndHangOfAnUnforkablePluginAreFailedEvaluation
   }
   int evaluations = 0;
   for (const auto &[mode, n] : per_mode) evaluations += n;
-  EXPECT_EQ(evaluations, 16);  // the run went on to the end
+  EXPECT_EQ(evaluations, 8);  // the run went on to the end
   EXPECT_GT(per_mode[segfault] * per_mode[exits] * per_mode[hangs], 0);
 }
 
