@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -316,8 +317,11 @@ TEST(ExecedWorkers, CrashAbortExitAndHangOfAnUnforkablePluginAreFailedEvaluation
   const auto dir = mfal::test::scratch_dir("faulty-exec");
   const auto out = dir / "out";
   // Modes 3-6 only: segfault, abort, exit(7), hang; fx-faulty-unforkable is "fork_safe": false.
-  const auto r = mfal_cli({"run", campaign_file(dir, 7.0, {{"timeout", 0.5}}, "fx-faulty-unforkable", 3.0, 1), "--out",
-                           out.string(), "--quiet"});
+  // 4 design points and 4 iterations: each hang waits out the timeout, and
+  // seed 0's 8 points meet all four faults.
+  json doc = json::parse(std::ifstream(campaign_file(dir, 7.0, {{"timeout", 0.5}}, "fx-faulty-unforkable", 3.0, 1)));
+  doc["budget"]["iterations"] = 4;
+  const auto r = mfal_cli({"run", mfal::test::write_file(dir, "exec.json", doc.dump()), "--out", out.string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 3) << r.err;  // the run went to the end, and not one evaluation succeeded
   const auto lines = journal(out / "runs" / "random" / "seed-0" / "journal.jsonl");
   std::map<int, int> per_mode;
@@ -338,7 +342,7 @@ TEST(ExecedWorkers, CrashAbortExitAndHangOfAnUnforkablePluginAreFailedEvaluation
   }
   int evaluations = 0;
   for (const auto &[mode, n] : per_mode) evaluations += n;
-  EXPECT_EQ(evaluations, 16);  // the run went on to the end
+  EXPECT_EQ(evaluations, 8);  // the run went on to the end
   EXPECT_GT(per_mode[segfault] * per_mode[exits] * per_mode[hangs], 0);
 }
 
@@ -396,20 +400,20 @@ TEST(ExecedWorkers, HealthyRunGivesTheInProcessJournalAndResumes) {
 // then resumes the stopped one. Checks that mfal exits within a second with
 // 130 and its message, leaves a journal of whole lines that the whole run's
 // begins with, and that --resume ends with the whole run's journal and
-// summary.
+// summary. The whole run goes on beside the stopped one (both sleep through
+// their evaluations; neither sees the other's folder).
 void expect_sigint_stops_and_resume_completes(const fs::path &dir, const json &doc, size_t evaluations_in_all) {
   const std::string file = mfal::test::write_file(dir, "slow.json", doc.dump());
   const auto journal_of = [](const fs::path &out) { return out / "runs" / "random" / "seed-2" / "journal.jsonl"; };
   const auto whole = dir / "whole", stopped = dir / "stopped";
-  ASSERT_EQ(mfal_cli({"run", file, "--out", whole.string(), "--quiet"}).exit_code, 0);
-  const auto reference = evaluations(journal_of(whole));
-  ASSERT_EQ(reference.size(), evaluations_in_all);
 
   ::setenv("MFAL_PLUGIN_PATH", MFAL_EVALUATION_FIXTURE_DIR, 1);
   const pid_t pid = mfal::test::start_process({MFAL_BINARY, "run", file, "--out", stopped.string(), "--quiet"}, "/dev/null",
                                               (dir / "stopped.err").string());
   ::unsetenv("MFAL_PLUGIN_PATH");
   ASSERT_GT(pid, 0);
+  // Started once the environment is ours again: no setenv while it spawns.
+  auto whole_run = std::async(std::launch::async, [&] { return mfal_cli({"run", file, "--out", whole.string(), "--quiet"}); });
   const auto count_lines = [&] {
     std::ifstream in(journal_of(stopped));
     size_t n = 0;
@@ -436,6 +440,10 @@ void expect_sigint_stops_and_resume_completes(const fs::path &dir, const json &d
             std::string::npos)
       << err.str();
   EXPECT_FALSE(fs::exists(stopped / "summary.json"));
+  const auto whole_result = whole_run.get();
+  ASSERT_EQ(whole_result.exit_code, 0) << whole_result.err;
+  const auto reference = evaluations(journal_of(whole));
+  ASSERT_EQ(reference.size(), evaluations_in_all);
   const auto partial = evaluations(journal_of(stopped));  // every line whole (journal() parses each)
   ASSERT_GE(partial.size(), 2u);
   ASSERT_LT(partial.size(), reference.size());
@@ -465,9 +473,10 @@ json slow_campaign(int initial, int iterations) {
 }
 
 // Ctrl-C (SIGINT) stops a run within a second while an evaluation runs in
-// its worker (0.45 s each): the worker is abandoned.
+// its worker (0.45 s each): the worker is abandoned. The stop lands in the
+// design; the resumed run ends it and makes the one iteration.
 TEST(Interrupt, SigintStopsARunWithinASecondAndResumeEndsAsIfItNeverStopped) {
-  expect_sigint_stops_and_resume_completes(mfal::test::scratch_dir("faulty-interrupt"), slow_campaign(3, 7), 10);
+  expect_sigint_stops_and_resume_completes(mfal::test::scratch_dir("faulty-interrupt"), slow_campaign(3, 1), 4);
 }
 
 // In this process an episode (1.5 s: 3 steps of 0.5 s) stops at its next step.
