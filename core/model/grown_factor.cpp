@@ -24,17 +24,19 @@ Eigen::VectorXd GrownFactor::transpose_times(const Eigen::VectorXd &v) const {
   return out;
 }
 
+// A row or column of a matrix with no columns or rows is not taken: its
+// data pointer is null, and Eigen's block would offset it (undefined).
 void GrownFactor::add_row(const Eigen::VectorXd &g) {
   const Eigen::Index m0 = base_cols();
   extra_rows_.conservativeResize(extra_rows_.rows() + 1, m0);
-  extra_rows_.row(extra_rows_.rows() - 1) = g.head(m0).transpose();
+  if (m0 > 0) extra_rows_.row(extra_rows_.rows() - 1) = g.head(m0).transpose();
   extra_cols_.conservativeResize(extra_cols_.rows() + 1, Eigen::NoChange);
-  extra_cols_.row(extra_cols_.rows() - 1) = g.tail(extra_cols_.cols()).transpose();
+  if (extra_cols_.cols() > 0) extra_cols_.row(extra_cols_.rows() - 1) = g.tail(extra_cols_.cols()).transpose();
 }
 
 void GrownFactor::add_column(const Eigen::VectorXd &c) {
   extra_cols_.conservativeResize(Eigen::NoChange, extra_cols_.cols() + 1);
-  extra_cols_.col(extra_cols_.cols() - 1) = c;
+  if (extra_cols_.rows() > 0) extra_cols_.col(extra_cols_.cols() - 1) = c;
 }
 
 }  // namespace mfal::model
