@@ -6,6 +6,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,6 +25,7 @@ namespace mfal::test {
 struct ProcessResult {
   int exit_code = -1;  // -1: killed by a signal
   std::string out, err;
+  long peak_rss = 0;  // bytes: the largest resident set of the child or of a process it waited for
 };
 
 // Starts argv[0] (a path; no shell) in the background with stdout and
@@ -72,7 +74,9 @@ inline ProcessResult run_process(const std::vector<std::string> &argv,
   pid_t pid = 0;
   if (posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), envp.data()) == 0) {
     int status = 0;
-    waitpid(pid, &status, 0);
+    rusage usage{};
+    wait4(pid, &status, 0, &usage);  // this child's usage alone, not every earlier child's
+    r.peak_rss = usage.ru_maxrss * 1024L;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   } else {
     r.err = "cannot start " + argv[0];

@@ -14,7 +14,6 @@
 #include <fstream>
 #include <string>
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 namespace mfal::test {
@@ -42,13 +41,6 @@ std::string slurp(const fs::path &file) {
   std::stringstream s;
   s << std::ifstream(file).rdbuf();
   return s.str();
-}
-
-// Largest resident set (bytes) of any child this test process has waited for.
-long children_peak_rss() {
-  rusage u{};
-  ::getrusage(RUSAGE_CHILDREN, &u);
-  return u.ru_maxrss * 1024L;
 }
 
 TEST(HostileFiles, AManifestIdOfThirtyThousandCharactersIsAProblemNotACrash) {
@@ -80,7 +72,7 @@ TEST(HostileFiles, DeclaredAndGivenSizesAreCheckedBeforeMemoryIsTaken) {
                        json{{"policy", policy_file}}.dump(), "--episodes", "1"});
   EXPECT_EQ(p.exit_code, 2) << p.err;
   EXPECT_NE(p.err.find("/observation/dim"), std::string::npos) << p.err;
-  EXPECT_LT(children_peak_rss(), 200L << 20) << "100 million doubles were allocated";
+  EXPECT_LT(p.peak_rss, 200L << 20) << "100 million doubles were allocated";
 
   // A trace over the input limit: refused before it is read.
   const fs::path trace = dir / "big.json";
@@ -95,7 +87,7 @@ TEST(HostileFiles, DeclaredAndGivenSizesAreCheckedBeforeMemoryIsTaken) {
   EXPECT_EQ(t.exit_code, 2) << t.err;
   EXPECT_NE(t.err.find(trace.string() + ": "), std::string::npos) << t.err;
   EXPECT_NE(t.err.find("more than the 64 MiB an input file may have"), std::string::npos) << t.err;
-  EXPECT_LT(children_peak_rss(), 200L << 20) << "the oversized trace was read";
+  EXPECT_LT(t.peak_rss, 200L << 20) << "the oversized trace was read";
 
   // A formula of 1.1 MB (a valid one, repeated) in a campaign.
   std::string formula = "always (y >= 0)";
@@ -103,7 +95,7 @@ TEST(HostileFiles, DeclaredAndGivenSizesAreCheckedBeforeMemoryIsTaken) {
   const auto f = mfal({"validate", forrester_campaign(dir, {{"system", {{"specification", {{"formula", formula}}}}}})});
   EXPECT_EQ(f.exit_code, 2) << f.err.substr(0, 400);
   EXPECT_NE(f.err.find("more than the 1048576 a formula may have"), std::string::npos) << f.err.substr(0, 400);
-  EXPECT_LT(children_peak_rss(), 200L << 20) << "the formula was parsed";
+  EXPECT_LT(f.peak_rss, 200L << 20) << "the formula was parsed";
 }
 
 TEST(HostileFiles, ACampaignNameIsALabelNotAPath) {
