@@ -17,6 +17,8 @@
 
 #include <mfal/cpp/model_view.hpp>
 
+#include "within_tolerance.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -74,9 +76,7 @@ class LevelTrust {
     bool agree;
   };
   bool close(const std::vector<double> &a, const std::vector<double> &b, double tolerance) const {
-    for (size_t k = 0; k < a.size(); ++k)
-      if (std::abs(a[k] - b[k]) > tolerance * width_[k]) return false;
-    return true;
+    return within_tolerance(a.data(), b.data(), width_, tolerance);
   }
 
   double radius_, prior_;

@@ -13,6 +13,8 @@
 
 #include <mfal/cpp/model_view.hpp>
 
+#include "within_tolerance.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -41,11 +43,8 @@ class RefutedPoints {
 
   // Whether x lies within the distinct tolerance of a refuted point.
   bool near(const double *x) const {
-    for (const auto &p : points_) {
-      bool inside = true;
-      for (size_t k = 0; k < p.size() && inside; ++k) inside = std::abs(x[k] - p[k]) <= tolerance_ * width_[k];
-      if (inside) return true;
-    }
+    for (const auto &p : points_)
+      if (within_tolerance(x, p.data(), width_, tolerance_)) return true;
     return false;
   }
 
