@@ -2,7 +2,8 @@
 # models and requirements against the independent references of
 # reference.py (python3 from the test install line; a build without it
 # leaves the model test out and says so) and, for F16, against stored
-# reference trajectories (data/f16_reference.json).
+# reference trajectories (data/f16_reference.json, and for AFC
+# data/afc_reference.json).
 set(arch_test_plugins mfal_plugin_arch mfal_plugin_stl)
 mfal_add_test(test_arch_inputs
   SOURCES test_input_signal.cpp
@@ -27,6 +28,12 @@ mfal_add_test(test_arch_f16
   DEPENDS ${arch_test_plugins}
   LABELS arch)
 target_include_directories(test_arch_f16 PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+mfal_add_test(test_arch_afc
+  SOURCES test_arch_afc.cpp ../campaign/helpers.cpp
+  LINK mfal_campaign
+  DEPENDS ${arch_test_plugins}
+  LABELS arch)
+target_include_directories(test_arch_afc PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 mfal_add_test(test_arch_table
   SOURCES test_falsification_table.cpp
   LINK mfal_campaign

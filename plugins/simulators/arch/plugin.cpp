@@ -5,12 +5,13 @@
 // requirement may refer to them (NN's reference), and for F16 its initial
 // attitude as parameters.
 //
-// Config: "problem": "at" | "cc" | "nn" | "f16"; "time_step": seconds between outputs
+// Config: "problem": "at" | "cc" | "nn" | "f16" | "afc"; "time_step": seconds between outputs
 // (the trace the requirements are evaluated on); "substeps": integration
 // steps per output step (time_step / substeps is the integrator's step);
 // "locate_switches" (cc only, default true): locate each mode switch inside
 // a step instead of taking it at the step's end; "initial_altitude" (f16
 // only, default 2338 ft).
+#include "afc.hpp"
 #include "chasing_cars.hpp"
 #include "common/config.hpp"
 #include "f16.hpp"
@@ -31,13 +32,14 @@ std::unique_ptr<Model> make_model(const std::string &problem, const cfg::Json &c
   if (problem == "cc") return std::make_unique<ChasingCars>(cfg::bool_or(c, "", "locate_switches", true));
   if (problem == "nn") return std::make_unique<Maglev>(NarmaL2::load(ctx.resource_path("narmamaglev.json")));
   if (problem == "at") return std::make_unique<Transmission>();
+  if (problem == "afc") return std::make_unique<FuelControl>();
   if (problem == "f16") {
     const double altitude = cfg::number_or(c, "", "initial_altitude", 2338.0);
     if (!(altitude > 0.0 && altitude < 40000.0))
       throw sdk::InvalidArgument("/initial_altitude: must be in (0, 40000) ft");
     return std::make_unique<F16>(altitude);
   }
-  throw sdk::InvalidArgument("/problem: unknown problem '" + problem + "' (known: at, cc, nn, f16)");
+  throw sdk::InvalidArgument("/problem: unknown problem '" + problem + "' (known: at, cc, nn, f16, afc)");
 }
 
 }  // namespace
@@ -115,4 +117,4 @@ class ArchSimulator : public sdk::Simulator {
 
 MFAL_PLUGIN(mfal::plugins::arch::ArchSimulator, "arch", "1.0.0",
             "ARCH-COMP falsification models (automatic transmission, chasing cars, magnetic levitation with its NARMA-L2 "
-            "controller, F-16 ground-collision avoidance)")
+            "controller, F-16 ground-collision avoidance, abstract fuel control)")

@@ -44,4 +44,7 @@ mfal_add_plugin(stl
     spec-arch-nn-004.plugin.json
     spec-arch-nnx.plugin.json
     spec-arch-f16.plugin.json
+    spec-arch-afc27.plugin.json
+    spec-arch-afc29.plugin.json
+    spec-arch-afc33.plugin.json
   LINK mfal_stl nlohmann_json::nlohmann_json)
