@@ -128,5 +128,19 @@ TEST(ArchAfc, CheapLevelFollowsTheReference) {
   std::printf("arch-afc-low: worst mu %.3g, A/F %.3g, A/F before 1 s %.3g\n", w.mu, w.af, w.af_start);
 }
 
+TEST(ArchAfc, RejectsAStepThatDoesNotDivideTheControllerSample) {
+  // Steps of 0.011 s (which divide the 55 s horizon): the controller's samples would fall between them.
+  const json doc = {{"system",
+                     {{"levels", {{{"simulator", "arch-afc-high"}, {"config", {{"time_step", 0.011}, {"substeps", 1}}}}}},
+                      {"specification", kSpecs.front()}}},
+                    {"space", {{"inputs", {{"throttle", {{"control_points", 1}}}, {"engine", {{"control_points", 1}}}}}}}};
+  try {
+    System sys(parse_campaign(doc, "afc.json"), test::registry());
+    ADD_FAILURE() << "accepted";
+  } catch (const std::exception &e) {
+    EXPECT_NE(std::string(e.what()).find("must divide the controller's 0.01 s sample"), std::string::npos) << "message: " << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace mfal::campaign
