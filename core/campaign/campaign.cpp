@@ -96,6 +96,7 @@ InputSpec parse_input(const std::filesystem::path &file, const std::string &name
   if (u.contains("segment")) in.segment = u.at("segment").get<double>();
   if (u.contains("min_dwell")) in.min_dwell = u.at("min_dwell").get<double>();
   if (u.contains("horizon")) in.horizon = u.at("horizon").get<double>();
+  if (u.value("switch_times", std::string("grid")) == "searched") in.switch_times = SwitchTimes::searched;
   return in;
 }
 
@@ -359,6 +360,9 @@ json inputs_json(const std::vector<InputSpec> &inputs) {
     if (u.segment) j["segment"] = *u.segment;
     if (u.min_dwell) j["min_dwell"] = *u.min_dwell;
     if (u.horizon) j["horizon"] = *u.horizon;
+    // Written only when searched, so a grid campaign's record (and hash)
+    // is what it was before the key existed.
+    if (u.switch_times == SwitchTimes::searched) j["switch_times"] = to_string(u.switch_times);
     out[u.name] = j;
   }
   return out;

@@ -23,7 +23,8 @@ std::string seconds(double s) {
 }  // namespace
 
 InputSignal::InputSignal(const InputSpec &spec, double lower, double upper, double horizon)
-    : name_(spec.name), shape_(spec.shape), lower_(lower), upper_(upper) {
+    : name_(spec.name), shape_(spec.shape), switch_times_(spec.switch_times), lower_(lower), upper_(upper),
+      horizon_(horizon) {
   if (!(lower < upper)) throw InputError("input '" + name_ + "': empty range");
   if (!(horizon > 0) || !std::isfinite(horizon)) throw InputError("input '" + name_ + "': the horizon must be positive");
   const bool linear = shape_ == SignalShape::piecewise_linear;
@@ -42,19 +43,71 @@ InputSignal::InputSignal(const InputSpec &spec, double lower, double upper, doub
   }
   if (spec.min_dwell) {
     if (linear) throw InputError("input '" + name_ + "': min_dwell applies to piecewise-constant inputs");
+    dwell_ = *spec.min_dwell;
+  }
+  if (switch_times_ == SwitchTimes::searched) {
+    if (linear) throw InputError("input '" + name_ + "': searched switch_times apply to piecewise-constant inputs");
+    if (spec.segment)
+      throw InputError("input '" + name_ + "': searched switch_times take control_points (the number of values), not segment");
+    const size_t m = points_ - 1;
+    if (m >= 2 && !(free_time() > 0))
+      throw InputError("input '" + name_ + "': " + std::to_string(m) + " switches at least min_dwell " + seconds(dwell_) +
+                       " apart do not fit in the horizon " + seconds(horizon) + " (use fewer control points)");
+  } else if (spec.min_dwell) {
     if (spacing_ + kTimeSlack < *spec.min_dwell)
       throw InputError("input '" + name_ + "': segments of " + seconds(spacing_) + " are shorter than min_dwell " +
                        seconds(*spec.min_dwell) + " (use fewer control points)");
   }
 }
 
-std::vector<std::string> InputSignal::point_names() const {
+double InputSignal::free_time() const {
+  const size_t m = points_ - 1;
+  return horizon_ - (m > 1 ? static_cast<double>(m - 1) * dwell_ : 0.0);
+}
+
+size_t InputSignal::parameters() const {
+  return switch_times_ == SwitchTimes::searched ? 2 * points_ - 1 : points_;
+}
+
+std::vector<std::string> InputSignal::parameter_names() const {
   std::vector<std::string> out;
   for (size_t j = 0; j < points_; ++j) out.push_back(name_ + "[" + std::to_string(j) + "]");
+  if (switch_times_ == SwitchTimes::searched)
+    for (size_t k = 1; k < points_; ++k) out.push_back(name_ + ".switch[" + std::to_string(k) + "]");
   return out;
 }
 
+double InputSignal::parameter_lower(size_t i) const { return i < points_ ? lower_ : 0.0; }
+double InputSignal::parameter_upper(size_t i) const { return i < points_ ? upper_ : 1.0; }
+
+double InputSignal::next_switch(const double *p, size_t k, double &s) const {
+  // Normalised increments (header): s_k takes the share of what is left
+  // that the least of the m - k + 1 remaining uniform points would.
+  const size_t m = points_ - 1;
+  const double w = std::min(std::max(p[points_ + k - 1], 0.0), 1.0);
+  s += (1.0 - s) * (1.0 - std::pow(1.0 - w, 1.0 / static_cast<double>(m - k + 1)));
+  return static_cast<double>(k - 1) * dwell_ + free_time() * std::min(s, 1.0);
+}
+
+std::vector<double> InputSignal::switching_times(const double *p) const {
+  const size_t m = points_ - 1;
+  std::vector<double> t(m);
+  double s = 0.0;
+  for (size_t k = 1; k <= m; ++k)
+    t[k - 1] = switch_times_ == SwitchTimes::grid ? static_cast<double>(k) * spacing_ : next_switch(p, k, s);
+  return t;
+}
+
+double InputSignal::searched_value(const double *p, double t) const {
+  // The switches up to t only: a step's value needs no later one.
+  double s = 0.0;
+  size_t j = 0;
+  while (j + 1 < points_ && t + kTimeSlack >= next_switch(p, j + 1, s)) ++j;
+  return p[j];
+}
+
 double InputSignal::value(const double *c, double t) const {
+  if (switch_times_ == SwitchTimes::searched) return searched_value(c, std::max(t, 0.0));
   const double s = std::max(t, 0.0) / spacing_ + kTimeSlack;
   const size_t last = points_ - 1;
   const auto j = static_cast<size_t>(std::min(std::floor(s), static_cast<double>(last)));

@@ -221,10 +221,12 @@ void System::add_inputs(const Campaign &c) {
       throw InputError(where(c, ptr) + "give a horizon: the simulator declares no time step to derive it from");
     space_.inputs.push_back(at(c, ptr, [&] { return InputSignal(*spec, lo, hi, horizon); }));
     space_.input_offset.push_back(space_.names.size());
-    for (const auto &name : space_.inputs.back().point_names()) {
-      space_.names.push_back(name);
-      space_.lower.push_back(lo);
-      space_.upper.push_back(hi);
+    const InputSignal &signal = space_.inputs.back();
+    const auto names = signal.parameter_names();
+    for (size_t i = 0; i < names.size(); ++i) {
+      space_.names.push_back(names[i]);
+      space_.lower.push_back(signal.parameter_lower(i));
+      space_.upper.push_back(signal.parameter_upper(i));
     }
   }
 }

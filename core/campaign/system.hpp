@@ -27,16 +27,17 @@ namespace mfal::campaign {
 
 // The searched box and how a searched point becomes the simulator's full
 // parameter vector and its input signals. A point is the searched
-// parameters (index.size() of them) followed by each input's control
-// points, inputs in the simulator's declared order.
+// parameters (index.size() of them) followed by each input's parameters
+// (its control points, then any searched switches), inputs in the
+// simulator's declared order.
 struct Space {
-  std::vector<std::string> names;     // searched parameters, then control points "u[j]"
+  std::vector<std::string> names;     // searched parameters, then "u[j]" (and "u.switch[k]")
   std::vector<double> lower, upper;   // their bounds
   std::vector<std::string> all_names; // every simulator parameter
   std::vector<double> base;           // full vector: fixed values / defaults
   std::vector<size_t> index;          // searched parameter i → position in the full vector
   std::vector<InputSignal> inputs;    // the simulator's inputs, declared order
-  std::vector<size_t> input_offset;   // where input k's control points start in x
+  std::vector<size_t> input_offset;   // where input k's parameters start in x
 
   size_t dim() const { return names.size(); }
   std::vector<double> full(const std::vector<double> &x) const;

@@ -5,7 +5,7 @@
 # reference trajectories (data/f16_reference.json).
 set(arch_test_plugins mfal_plugin_arch mfal_plugin_stl)
 mfal_add_test(test_arch_inputs
-  SOURCES test_input_signal.cpp
+  SOURCES test_input_signal.cpp test_input_switch_times.cpp
   LINK mfal_campaign_test_helpers
   DEPENDS ${arch_test_plugins}
   LABELS arch)

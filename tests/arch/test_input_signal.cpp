@@ -35,7 +35,7 @@ TEST(InputSignal, PiecewiseConstantHoldsEachPointOverItsSegment) {
   EXPECT_EQ(u.value(c, 20.0), 0.9);   // the horizon itself
   EXPECT_EQ(u.value(c, 35.0), 0.9);   // past it: the last value holds
   EXPECT_EQ(u.value(c, -1.0), 0.1);
-  EXPECT_EQ(u.point_names(), (std::vector<std::string>{"u[0]", "u[1]", "u[2]", "u[3]"}));
+  EXPECT_EQ(u.parameter_names(), (std::vector<std::string>{"u[0]", "u[1]", "u[2]", "u[3]"}));
 }
 
 TEST(InputSignal, PiecewiseLinearInterpolatesBetweenPointsAtBothEnds) {
