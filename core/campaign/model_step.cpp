@@ -18,12 +18,17 @@
 #include <chrono>
 #include <map>
 #include <numeric>
+#include <optional>
 
 namespace mfal::campaign {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Every this many scheduled refits of the sparse model, one from the full
+// start set instead of the previous optimum (docs/sparse-model.md).
+constexpr int kFullFitEvery = 10;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // The distinct confirmed counterexamples the acquisition sees (ABI 1.1):
@@ -155,8 +160,18 @@ class BoProposer final : public Proposer {
       while (count < rows.size() && data.index[rows[count]] < cut) ++count;
       return count;
     };
-    // The fit of iteration `at`: the data it saw, seeded by it.
-    auto fit_at = [&](int at, size_t comp) {
+    // The fit of iteration `at`: the data it saw, seeded by it; from the
+    // previous optimum alone when `previous` is given (model/fit.hpp:
+    // from_previous_optimum), with the full start set should that fail.
+    auto fit_at = [&](int at, size_t comp, const model::Ar1Hyperparameters *previous) {
+      if (previous) {
+        try {
+          model::MultiFidelityGp fit_gp = model_of(comp, rows_seen_at(at), previous);
+          model::fit_hyperparameters(fit_gp, width_, model::from_previous_optimum(fit_options(at, comp)));
+          return fit_gp;
+        } catch (const sdk::NumericalError &) {
+        }
+      }
       model::MultiFidelityGp fit_gp = model_of(comp, rows_seen_at(at), nullptr);
       if (choose_scale_) {
         model::LevelScaleForm linear = level_scale_;
@@ -166,21 +181,25 @@ class BoProposer final : public Proposer {
       model::fit_hyperparameters(fit_gp, width_, fit_options(at, comp));
       return fit_gp;
     };
+    // Whether the scheduled refit of iteration `at` starts from the
+    // hyperparameters in use before it: the sparse model's refits (its fit
+    // subset changes by a row or two between them), but every
+    // kFullFitEvery-th one from the full start set, which also bounds what
+    // a resumed run replays to reach them.
+    auto warm_refit = [&](int at) {
+      return !choose_scale_ && at > refit_every_ && ((at - 1) / refit_every_) % kFullFitEvery != 0 &&
+             sparse_at(rows_seen_at(at - refit_every_));
+    };
     for (size_t comp = 0; comp < num_components; ++comp) {
       const model::Ar1Hyperparameters *h = nullptr;
       int fitted_at = refit_at;  // the iteration whose refit h is
       if (refit_ == RefitPolicy::when_moved) {
-        const MovedState &s = moved_hyperparameters(iteration, refit_at, comp, fit_at, model_of, rows_seen_at);
+        const MovedState &s =
+            moved_hyperparameters(iteration, refit_at, comp, fit_at, warm_refit, model_of, rows_seen_at);
         h = &s.h;
         fitted_at = s.fitted_at;
       } else {
-        const auto key = std::make_pair(refit_at, comp);
-        if (!hypers_.count(key)) {
-          const model::MultiFidelityGp fitted = fit_at(refit_at, comp);
-          hypers_.erase(hypers_.begin(), hypers_.lower_bound(std::make_pair(refit_at, size_t{0})));
-          hypers_.emplace(key, fitted.hyperparameters());
-        }
-        h = &hypers_.at(key);
+        h = &scheduled_hyperparameters(refit_at, comp, fit_at, warm_refit);
       }
       if (choose_scale_) level_scales.push_back(h->form.kind);
       Eigen::VectorXd y(static_cast<long>(rows.size()));
@@ -410,6 +429,23 @@ class BoProposer final : public Proposer {
     return fo;
   }
 
+  // Refit "always": the hyperparameters of the scheduled refit of iteration
+  // `at`, from the one before it when warm_refit(at) (replayed, when not
+  // cached, back to the last refit from the full start set), so they are a
+  // function of the data and the iteration alone, resumed or not.
+  template <class FitAt, class WarmRefit>
+  const model::Ar1Hyperparameters &scheduled_hyperparameters(int at, size_t comp, FitAt &fit_at,
+                                                             WarmRefit &warm_refit) {
+    const auto key = std::make_pair(at, comp);
+    if (const auto found = hypers_.find(key); found != hypers_.end()) return found->second;
+    std::optional<model::Ar1Hyperparameters> previous;
+    if (warm_refit(at)) previous = scheduled_hyperparameters(at - refit_every_, comp, fit_at, warm_refit);
+    const model::MultiFidelityGp fitted = fit_at(at, comp, previous ? &*previous : nullptr);
+    for (auto it = hypers_.begin(); it != hypers_.end();)  // this component's older refits
+      it = it->first.second == comp && it->first.first < at ? hypers_.erase(it) : std::next(it);
+    return hypers_.emplace(key, fitted.hyperparameters()).first->second;
+  }
+
   // Refit "when-moved": the hyperparameters of the last refit and the
   // objective's curvature there (model/refit_gain.hpp), as of `iteration`.
   struct MovedState {
@@ -422,11 +458,15 @@ class BoProposer final : public Proposer {
   // it is cached (the usual case: one gain evaluation), else replayed from
   // the last scheduled refit (`scheduled`), so the result is a function of
   // the data and the iteration alone, resumed or not.
-  template <class FitAt, class ModelOf, class RowsSeenAt>
+  // A scheduled refit with warm_refit starts from the state of the
+  // iteration before it (replayed back to the last full refit when not
+  // cached); a refit because the data moved the optimum is the full start
+  // set.
+  template <class FitAt, class WarmRefit, class ModelOf, class RowsSeenAt>
   const MovedState &moved_hyperparameters(int iteration, int scheduled, size_t comp, FitAt &fit_at,
-                                          ModelOf &model_of, RowsSeenAt &rows_seen_at) {
-    auto refit = [&](int at) {
-      const model::MultiFidelityGp fitted = fit_at(at, comp);
+                                          WarmRefit &warm_refit, ModelOf &model_of, RowsSeenAt &rows_seen_at) {
+    auto refit = [&](int at, const model::Ar1Hyperparameters *previous) {
+      const model::MultiFidelityGp fitted = fit_at(at, comp, previous);
       MovedState s{at, fitted.hyperparameters(), {}, at};
       try {
         s.curvature = model::objective_curvature(fitted, width_, fit_options(at, comp));
@@ -438,13 +478,21 @@ class BoProposer final : public Proposer {
       return s;
     };
     auto found = moved_.find(comp);
-    if (found == moved_.end() || found->second.iteration < scheduled || found->second.iteration > iteration)
-      found = moved_.insert_or_assign(comp, refit(scheduled)).first;
+    if (found == moved_.end() || found->second.iteration < scheduled || found->second.iteration > iteration) {
+      std::optional<model::Ar1Hyperparameters> previous;
+      if (warm_refit(scheduled))
+        previous = found != moved_.end() && found->second.iteration == scheduled - 1
+                       ? found->second.h
+                       : moved_hyperparameters(scheduled - 1, scheduled - refit_every_, comp, fit_at, warm_refit,
+                                               model_of, rows_seen_at)
+                             .h;
+      found = moved_.insert_or_assign(comp, refit(scheduled, previous ? &*previous : nullptr)).first;
+    }
     MovedState &s = found->second;
     for (int it = s.iteration + 1; it <= iteration; ++it) {
       const model::MultiFidelityGp now = model_of(comp, rows_seen_at(it), &s.h);
       if (model::expected_refit_gain(now, width_, fit_options(it, comp), s.curvature) > refit_gain_)
-        s = refit(it);
+        s = refit(it, nullptr);
       else
         s.iteration = it;
     }

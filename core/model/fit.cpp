@@ -41,6 +41,15 @@ Eigen::VectorXd random_start(const Eigen::VectorXd &width, uint32_t q, LevelScal
 
 }  // namespace
 
+FitOptions from_previous_optimum(FitOptions options) {
+  options.random_starts = 0;
+  options.optimised_starts = 0;
+  if (options.polish_evaluations > 0) options.relative_tolerance = options.polish_tolerance;
+  options.probe_evaluations = options.max_evaluations = options.max_evaluations + options.polish_evaluations;
+  options.polish_evaluations = 0;
+  return options;
+}
+
 void throw_if_stopped(const FitOptions &options) {
   if (options.stop && options.stop->load(std::memory_order_relaxed)) throw FitStopped();
 }

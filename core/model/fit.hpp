@@ -88,6 +88,16 @@ struct FitStopped : std::runtime_error {
   FitStopped() : std::runtime_error("the model fit was stopped") {}
 };
 
+// A refit that starts from the previous refit's optimum (the model's
+// current hyperparameters) on nearly the same data: that start alone, no
+// random candidates, run straight to the polish tolerance (when options
+// polish) in one L-BFGS run: a separate polish would start its curvature
+// memory afresh. On a
+// sparse model's fit subset (fit_subset.hpp), which changes by a row or two
+// between refits, 12-160 evaluations against 350-430 for the full start set
+// (2,000 points, d = 14; docs/sparse-model.md).
+FitOptions from_previous_optimum(FitOptions options);
+
 // Throws FitStopped when options.stop is set and true.
 void throw_if_stopped(const FitOptions &options);
 

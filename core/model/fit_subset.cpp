@@ -5,6 +5,19 @@
 
 namespace mfal::model {
 
+namespace {
+
+// A row's priority: SplitMix64's finaliser of its index (Steele, Lea &
+// Flood 2014), so the order is fixed for every data set and platform.
+uint64_t row_priority(uint64_t row) {
+  uint64_t z = row + 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
 std::vector<size_t> fit_subset(const std::vector<uint32_t> &levels, uint32_t num_levels, size_t budget) {
   std::vector<size_t> all(levels.size());
   std::iota(all.begin(), all.end(), size_t{0});
@@ -19,9 +32,12 @@ std::vector<size_t> fit_subset(const std::vector<uint32_t> &levels, uint32_t num
   std::vector<size_t> rows;
   size_t left = budget;
   for (size_t k = 0; k < order.size(); ++k) {
-    const std::vector<size_t> &r = by_level[order[k]];
+    std::vector<size_t> &r = by_level[order[k]];
     const size_t share = std::min(r.size(), left / (order.size() - k));
-    for (size_t j = 0; j < share; ++j) rows.push_back(r[j * r.size() / share]);
+    // Distinct indices have distinct priorities (the finaliser is a bijection).
+    std::nth_element(r.begin(), r.begin() + static_cast<long>(share), r.end(),
+                     [](size_t a, size_t b) { return row_priority(a) < row_priority(b); });
+    rows.insert(rows.end(), r.begin(), r.begin() + static_cast<long>(share));
     left -= share;
   }
   std::sort(rows.begin(), rows.end());

@@ -16,9 +16,14 @@ namespace mfal::model {
 
 // Rows (ascending) of a data set with the given levels: at most `budget`,
 // split over the levels as evenly as their counts allow (a level with fewer
-// rows than its share gives the rest to the others), evenly spaced in row
-// order within a level (early space-filling rows and later focused ones
-// alike). All rows when there are at most `budget`.
+// rows than its share gives the rest to the others). Within a level, the
+// rows of lowest priority, a fixed hash of the row's index (bottom-k
+// sampling): a uniform sample of the run, early space-filling rows and
+// later focused ones alike, that is stable as the data grow. A new row
+// enters only when its priority is among the lowest, and then pushes out
+// one row, so successive refits fit nearly the same data and a refit
+// started from the previous optimum (fit.hpp: from_previous_optimum)
+// converges in a few evaluations. All rows when there are at most `budget`.
 std::vector<size_t> fit_subset(const std::vector<uint32_t> &levels, uint32_t num_levels, size_t budget);
 
 }  // namespace mfal::model

@@ -64,6 +64,31 @@ TEST(SparseCampaign, RepeatsResumesExactlyAndDiffersFromTheExactGp) {
   EXPECT_EQ(search_evaluations(dir / "fresh" / kJournal), 12u);
 }
 
+// The sparse model's refits start from the previous refit's optimum, and
+// every tenth scheduled one from the full start set: a run cut after warm
+// refits, or just past a full one, resumes to the uninterrupted run's
+// decisions bit for bit, under both refit policies.
+TEST(SparseCampaign, ResumesExactlyAcrossRefitsFromThePreviousOptimum) {
+  const auto dir = test::scratch_dir("sparse-campaign-warm-refits");
+  for (const std::string policy : {"always", "when-moved"}) {
+    json doc = sparse_forrester("ei", 14);
+    doc["model"]["refit"] = policy;
+    doc["model"]["refit_every"] = 1;  // refits at every iteration: the full ones at 1 and 11
+    auto r = run(dir, doc, policy + "-fresh");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (int cut : {7, 12}) {
+      const std::string out = policy + "-cut-" + std::to_string(cut);
+      doc["budget"]["iterations"] = cut;
+      r = run(dir, doc, out);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      doc["budget"]["iterations"] = 14;
+      r = run(dir, doc, out, true);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      test::expect_same_runs(dir / out, dir / (policy + "-fresh"));
+    }
+  }
+}
+
 TEST(SparseCampaign, EveryAcquisitionProposesOnTheSparseModel) {
   for (const std::string acquisition : {"failure-search", "ei", "lcb", "mes", "entropy-search"}) {
     const auto dir = test::scratch_dir("sparse-campaign-" + acquisition);

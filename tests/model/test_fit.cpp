@@ -193,5 +193,60 @@ TEST(Fit, IsDeterministicAndImprovesTheObjective) {
   EXPECT_EQ(after_stop, before_fit);
 }
 
+// A refit from the previous optimum (from_previous_optimum): on the same
+// data it stays at the optimum; on data grown by a few rows it follows the
+// optimum to the full start set's there, in a fraction of its evaluations.
+TEST(Fit, FromThePreviousOptimumFollowsTheOptimumInFewerEvaluations) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = 44;
+  RowMatrix x(n, 3);
+  Eigen::VectorXd y(n);
+  std::vector<uint32_t> levels;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < 3; ++j) x(i, j) = u(rng);
+    levels.push_back(i % 3 == 0 ? 1 : 0);
+    y[i] = std::sin(5 * x(i, 0)) + x(i, 1) * x(i, 2) + (levels.back() ? 0.4 * x(i, 1) : 0.0);
+  }
+  const Eigen::VectorXd width = Eigen::VectorXd::Ones(3);
+  FitOptions full;
+  full.seed = 3;
+  full.polish_evaluations = FitOptions::kCampaignPolishEvaluations;
+  const FitOptions warm = from_previous_optimum(full);
+  EXPECT_EQ(warm.optimised_starts, 0u);
+  EXPECT_EQ(warm.random_starts, 0u);
+  EXPECT_EQ(warm.relative_tolerance, full.polish_tolerance);
+  auto packed = [](const MultiFidelityGp &gp) {
+    std::vector<double> p(gp.hyperparameters().packed_size());
+    gp.hyperparameters().pack(p.data());
+    return p;
+  };
+  auto grown_by = [&](int rows, const Ar1Hyperparameters *start) {
+    MultiFidelityGp gp(3, 2);
+    if (start) gp.set_hyperparameters(*start);
+    gp.set_data(x.topRows(n - 4 + rows), std::vector<uint32_t>(levels.begin(), levels.begin() + n - 4 + rows),
+                y.head(n - 4 + rows));
+    return gp;
+  };
+  MultiFidelityGp previous = grown_by(0, nullptr);
+  fit_hyperparameters(previous, width, full);
+  // The same data: it stays where it was.
+  MultiFidelityGp same = grown_by(0, &previous.hyperparameters());
+  const FitResult rs = fit_hyperparameters(same, width, warm);
+  const std::vector<double> p0 = packed(previous), ps = packed(same);
+  for (size_t k = 0; k < p0.size(); ++k) EXPECT_NEAR(ps[k], p0[k], 1e-4) << k;
+  EXPECT_LE(rs.evaluations, 30u);
+  // Four rows more: the full fit's optimum there, for fewer evaluations.
+  MultiFidelityGp cold = grown_by(4, nullptr), hot = grown_by(4, &previous.hyperparameters());
+  const FitResult rc = fit_hyperparameters(cold, width, full), rh = fit_hyperparameters(hot, width, warm);
+  // The optimum here is flat: the chain's stops 0.0024 nats below the
+  // full set's, in a mode 0.03 away in the log hyperparameters (a random
+  // start lands O(1) away).
+  EXPECT_NEAR(rh.log_posterior, rc.log_posterior, 0.01);
+  EXPECT_LT(rh.evaluations, rc.evaluations / 2);
+  const std::vector<double> pc = packed(cold), ph = packed(hot);
+  for (size_t k = 0; k < pc.size(); ++k) EXPECT_NEAR(ph[k], pc[k], 0.1) << k;
+}
+
 }  // namespace
 }  // namespace mfal::model::test

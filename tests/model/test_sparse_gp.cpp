@@ -16,6 +16,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <iterator>
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -310,6 +313,39 @@ TEST(FitSubset, SplitsTheBudgetOverTheLevelsAndSpreadsItOverTheRun) {
   size_t even_top = 0;
   for (size_t r : fit_subset(even, 2, 300)) even_top += even[r];
   EXPECT_EQ(even_top, 150u);
+}
+
+// The subset is a uniform sample of the run that barely moves as the data
+// grow: one row more changes at most one row in and one out per level, so
+// successive refits fit nearly the same data.
+TEST(FitSubset, IsAUniformSampleThatGrowsByAtMostOneRowPerRowAdded) {
+  std::vector<uint32_t> levels;
+  for (int i = 0; i < 3000; ++i) levels.push_back(i % 3 == 0 ? 1u : 0u);
+  std::vector<size_t> before = fit_subset(std::vector<uint32_t>(levels.begin(), levels.begin() + 1000), 2, 256);
+  size_t changed = 0;
+  for (size_t n = 1001; n <= 3000; ++n) {
+    const std::vector<size_t> now = fit_subset(std::vector<uint32_t>(levels.begin(), levels.begin() + n), 2, 256);
+    ASSERT_EQ(now.size(), 256u);
+    std::vector<size_t> gone;
+    std::set_difference(before.begin(), before.end(), now.begin(), now.end(), std::back_inserter(gone));
+    ASSERT_LE(gone.size(), 1u) << n;
+    if (!gone.empty()) {
+      EXPECT_EQ(now.back(), n - 1) << n;  // only the new row can push one out
+      ++changed;
+    }
+    before = now;
+  }
+  // A new row enters with probability 128 / (its level's rows), so about
+  // 128 ln(1000 / 334) + 128 ln(2000 / 666) ≈ 281 of the 2,000 rows added do.
+  EXPECT_GT(changed, 220u);
+  EXPECT_LT(changed, 340u);
+  // Uniform over the run: each quarter of the 3,000 rows holds 64 ± 20.
+  std::array<int, 4> quarters{};
+  for (size_t r : before) ++quarters[r / 750];
+  for (int q : quarters) {
+    EXPECT_GT(q, 44);
+    EXPECT_LT(q, 84);
+  }
 }
 
 }  // namespace
