@@ -180,9 +180,13 @@ Proposal next_point(const mfal_model_api &model_api, plugin::AcquisitionInstance
   std::stable_sort(by_y.begin(), by_y.end(), [&](size_t a, size_t b) { return data[a].y < data[b].y; });
   by_y.resize(std::min(by_y.size(), options.num_observed_starts));
 
+  const auto throw_if_stopped = [&] {
+    if (options.stop && options.stop->load(std::memory_order_relaxed)) throw SearchStopped();
+  };
   acquisition.prepare(model_api, derive_seed(options.seed, 0));
   auto acquisition_at = [&](uint32_t level) -> UnitObjective {
     return [&, level](const std::vector<double> &u, double *grad) {
+      throw_if_stopped();
       const std::vector<double> x = box.to_x(u);
       const double v = acquisition.evaluate(x.data(), d, level, grad);
       if (grad)
@@ -193,6 +197,7 @@ Proposal next_point(const mfal_model_api &model_api, plugin::AcquisitionInstance
   auto acquisition_batch_at = [&](uint32_t level) -> UnitBatch {
     if (!acquisition.has_batch() || !options.batched_candidates) return {};
     return [&, level](const std::vector<double> &us, size_t count, double *values) {
+      throw_if_stopped();
       std::vector<double> xs(count * d);
       for (size_t i = 0; i < count; ++i) box.to_x(us.data() + i * d, xs.data() + i * d);
       const std::vector<uint32_t> at(count, level);
@@ -225,6 +230,7 @@ Proposal next_point(const mfal_model_api &model_api, plugin::AcquisitionInstance
   if (options.flat_tolerance >= 0.0 && highest - lowest <= options.flat_tolerance * magnitude) {
     const uint32_t level = levels.back();
     const UnitObjective lcb = [&, level](const std::vector<double> &u, double *) {
+      throw_if_stopped();
       const std::vector<double> x = box.to_x(u);
       double mean, var;
       model.predict(x.data(), level, mean, var);

@@ -48,7 +48,9 @@
 
 #include <mfal/model.h>
 
+#include <atomic>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace mfal::acquisition {
@@ -65,6 +67,18 @@ struct NextPointOptions {
   double level_tie_tolerance = 1e-9;   // relative: levels this close to the best tie, the highest wins
   double fallback_kappa = 2.0;         // LCB width of the flat-acquisition fallback
   bool batched_candidates = true;      // step 2 in one evaluate_batch call when the plugin has it (ABI 1.2)
+  // Looked at before every call of the acquisition after its prepare (each
+  // candidate, each local search's evaluation, the batched candidate
+  // call): once true, next_point throws SearchStopped within one call, so a Ctrl-C in mfal's
+  // own process stops a long acquisition search as it stops a model fit
+  // (model/fit.hpp: FitOptions::stop). The batched call is not split: its
+  // values could differ by rounding from those of smaller batches.
+  const std::atomic<bool> *stop = nullptr;
+};
+
+// A search broken off by NextPointOptions::stop: a request, not a failure.
+struct SearchStopped : std::runtime_error {
+  SearchStopped() : std::runtime_error("the acquisition search was stopped") {}
 };
 
 struct Proposal {

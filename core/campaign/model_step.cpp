@@ -98,6 +98,8 @@ class BoProposer final : public Proposer {
       return decide(data, iteration, seed);
     } catch (const model::FitStopped &) {
       throw Interrupted("interrupted");  // Ctrl-C during a fit: nothing of it is cached or recorded
+    } catch (const acquisition::SearchStopped &) {
+      throw Interrupted("interrupted");  // or during the acquisition search
     }
   }
 
@@ -237,8 +239,16 @@ class BoProposer final : public Proposer {
     o.num_starts = static_cast<size_t>(optimizer_.starts);
     o.max_evaluations = static_cast<size_t>(optimizer_.max_evals);
     o.fallback_kappa = fallback_kappa_;
+    o.stop = stop_;
     // A failure here costs the iteration (the engine names it and falls back).
-    const auto next = acquisition::next_point(*host->api(), acquisition_, o);
+    const auto next = [&] {
+      try {
+        return acquisition::next_point(*host->api(), acquisition_, o);
+      } catch (const acquisition::SearchStopped &) {
+        host_ = std::move(host);  // thrown after the prepare on it
+        throw;
+      }
+    }();
     host_ = std::move(host);
     p.acq_time = seconds_since(t_acq);
     p.x = next.x;

@@ -33,7 +33,8 @@ ProposerSpace proposer_space(const System &system);
 
 // seed: the run seed (hyperparameter fits derive theirs from it and the
 // refit iteration). stop: when set, the model fits look at it before every
-// evaluation of their objective; once true, propose throws Interrupted
+// evaluation of their objective, and the acquisition search before every
+// call of the acquisition; once true, propose throws Interrupted
 // (system.hpp) and caches nothing of the fit it broke off.
 std::unique_ptr<Proposer> make_proposer(const Campaign &campaign, const MethodSpec &method, const System &system,
                                         const plugin::Registry &registry, uint64_t seed,

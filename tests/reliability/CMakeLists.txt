@@ -20,6 +20,6 @@ mfal_add_test(test_hardening CLI
   SOURCES test_hostile_plugins.cpp test_hostile_files.cpp
   LINK mfal_campaign
   DEPENDS mfal_plugin_fx_hostile mfal_plugin_fx_hostile_acquisition mfal_plugin_stl mfal_plugin_benchmarks mfal_plugin_mlp
-          mfal_plugin_cartpole)
+          mfal_plugin_cartpole mfal_plugin_lcb mfal_plugin_entropy-search)
 target_include_directories(test_hardening PRIVATE ${PROJECT_SOURCE_DIR}/tests/foundation)
 target_compile_definitions(test_hardening PRIVATE MFAL_HOSTILE_FIXTURE_DIR="${MFAL_HOSTILE_FIXTURE_DIR}")

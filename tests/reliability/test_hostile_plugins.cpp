@@ -378,5 +378,20 @@ TEST(HostilePlugins, SigintDuringAnInProcessModelFitStopsPromptlyAndResumeRepeat
   expect_sigint_during_the_proposal_stops_promptly("hostile-long-fit", doc, kPoints);
 }
 
+// The acquisition search in mfal's own process: 150 observations (a fit of
+// 0.06 s of CPU) and entropy search's local searches from 10,000
+// candidates make a search of 1.6-2 s of CPU (8 s on a loaded machine),
+// which the stop request breaks off between two calls of the acquisition
+// (without it, a Ctrl-C waited for the search's end).
+TEST(HostilePlugins, SigintDuringAnInProcessAcquisitionSearchStopsPromptlyAndResumeRepeatsTheRun) {
+  constexpr int kPoints = 150;
+  json doc = hostile_campaign("fx-hostile-calm", {{"isolation", "in-process"}}, kPoints, 1);
+  doc["method"] = {{"name", "bo"},
+                   {"acquisition", "entropy-search"},
+                   {"optimizer", {{"candidates", 10000}, {"starts", 10000}}}};
+  doc["model"] = {{"approximation", "exact"}};
+  expect_sigint_during_the_proposal_stops_promptly("hostile-long-search", doc, kPoints);
+}
+
 }  // namespace
 }  // namespace mfal::test
