@@ -184,13 +184,16 @@ class BoProposer final : public Proposer {
       return fit_gp;
     };
     // Whether the scheduled refit of iteration `at` starts from the
-    // hyperparameters in use before it: the sparse model's refits (its fit
-    // subset changes by a row or two between them), but every
-    // kFullFitEvery-th one from the full start set, which also bounds what
-    // a resumed run replays to reach them.
+    // hyperparameters in use before it: the sparse model's refits once its
+    // fit subset is a sample of the data (which then changes by a row or
+    // two between refits; while every row is fitted, a new one moves the
+    // likelihood's modes, and following one lost falsifications), but
+    // every kFullFitEvery-th one from the full start set, which also
+    // bounds what a resumed run replays to reach them.
     auto warm_refit = [&](int at) {
-      return !choose_scale_ && at > refit_every_ && ((at - 1) / refit_every_) % kFullFitEvery != 0 &&
-             sparse_at(rows_seen_at(at - refit_every_));
+      if (choose_scale_ || at <= refit_every_ || ((at - 1) / refit_every_) % kFullFitEvery == 0) return false;
+      const size_t before = rows_seen_at(at - refit_every_);
+      return sparse_at(before) && before > fit_points_;
     };
     for (size_t comp = 0; comp < num_components; ++comp) {
       const model::Ar1Hyperparameters *h = nullptr;
