@@ -18,12 +18,17 @@
 #include <chrono>
 #include <map>
 #include <numeric>
+#include <optional>
 
 namespace mfal::campaign {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Every this many scheduled refits of the sparse model, one from the full
+// start set instead of the previous optimum (docs/sparse-model.md).
+constexpr int kFullFitEvery = 10;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // The distinct confirmed counterexamples the acquisition sees (ABI 1.1):
@@ -93,6 +98,8 @@ class BoProposer final : public Proposer {
       return decide(data, iteration, seed);
     } catch (const model::FitStopped &) {
       throw Interrupted("interrupted");  // Ctrl-C during a fit: nothing of it is cached or recorded
+    } catch (const acquisition::SearchStopped &) {
+      throw Interrupted("interrupted");  // or during the acquisition search
     }
   }
 
@@ -155,8 +162,18 @@ class BoProposer final : public Proposer {
       while (count < rows.size() && data.index[rows[count]] < cut) ++count;
       return count;
     };
-    // The fit of iteration `at`: the data it saw, seeded by it.
-    auto fit_at = [&](int at, size_t comp) {
+    // The fit of iteration `at`: the data it saw, seeded by it; from the
+    // previous optimum alone when `previous` is given (model/fit.hpp:
+    // from_previous_optimum), with the full start set should that fail.
+    auto fit_at = [&](int at, size_t comp, const model::Ar1Hyperparameters *previous) {
+      if (previous) {
+        try {
+          model::MultiFidelityGp fit_gp = model_of(comp, rows_seen_at(at), previous);
+          model::fit_hyperparameters(fit_gp, width_, model::from_previous_optimum(fit_options(at, comp)));
+          return fit_gp;
+        } catch (const sdk::NumericalError &) {
+        }
+      }
       model::MultiFidelityGp fit_gp = model_of(comp, rows_seen_at(at), nullptr);
       if (choose_scale_) {
         model::LevelScaleForm linear = level_scale_;
@@ -166,21 +183,28 @@ class BoProposer final : public Proposer {
       model::fit_hyperparameters(fit_gp, width_, fit_options(at, comp));
       return fit_gp;
     };
+    // Whether the scheduled refit of iteration `at` starts from the
+    // hyperparameters in use before it: the sparse model's refits once its
+    // fit subset is a sample of the data (which then changes by a row or
+    // two between refits; while every row is fitted, a new one moves the
+    // likelihood's modes, and following one lost falsifications), but
+    // every kFullFitEvery-th one from the full start set, which also
+    // bounds what a resumed run replays to reach them.
+    auto warm_refit = [&](int at) {
+      if (choose_scale_ || at <= refit_every_ || ((at - 1) / refit_every_) % kFullFitEvery == 0) return false;
+      const size_t before = rows_seen_at(at - refit_every_);
+      return sparse_at(before) && before > fit_points_;
+    };
     for (size_t comp = 0; comp < num_components; ++comp) {
       const model::Ar1Hyperparameters *h = nullptr;
       int fitted_at = refit_at;  // the iteration whose refit h is
       if (refit_ == RefitPolicy::when_moved) {
-        const MovedState &s = moved_hyperparameters(iteration, refit_at, comp, fit_at, model_of, rows_seen_at);
+        const MovedState &s =
+            moved_hyperparameters(iteration, refit_at, comp, fit_at, warm_refit, model_of, rows_seen_at);
         h = &s.h;
         fitted_at = s.fitted_at;
       } else {
-        const auto key = std::make_pair(refit_at, comp);
-        if (!hypers_.count(key)) {
-          const model::MultiFidelityGp fitted = fit_at(refit_at, comp);
-          hypers_.erase(hypers_.begin(), hypers_.lower_bound(std::make_pair(refit_at, size_t{0})));
-          hypers_.emplace(key, fitted.hyperparameters());
-        }
-        h = &hypers_.at(key);
+        h = &scheduled_hyperparameters(refit_at, comp, fit_at, warm_refit);
       }
       if (choose_scale_) level_scales.push_back(h->form.kind);
       Eigen::VectorXd y(static_cast<long>(rows.size()));
@@ -218,8 +242,16 @@ class BoProposer final : public Proposer {
     o.num_starts = static_cast<size_t>(optimizer_.starts);
     o.max_evaluations = static_cast<size_t>(optimizer_.max_evals);
     o.fallback_kappa = fallback_kappa_;
+    o.stop = stop_;
     // A failure here costs the iteration (the engine names it and falls back).
-    const auto next = acquisition::next_point(*host->api(), acquisition_, o);
+    const auto next = [&] {
+      try {
+        return acquisition::next_point(*host->api(), acquisition_, o);
+      } catch (const acquisition::SearchStopped &) {
+        host_ = std::move(host);  // thrown after the prepare on it
+        throw;
+      }
+    }();
     host_ = std::move(host);
     p.acq_time = seconds_since(t_acq);
     p.x = next.x;
@@ -410,6 +442,23 @@ class BoProposer final : public Proposer {
     return fo;
   }
 
+  // Refit "always": the hyperparameters of the scheduled refit of iteration
+  // `at`, from the one before it when warm_refit(at) (replayed, when not
+  // cached, back to the last refit from the full start set), so they are a
+  // function of the data and the iteration alone, resumed or not.
+  template <class FitAt, class WarmRefit>
+  const model::Ar1Hyperparameters &scheduled_hyperparameters(int at, size_t comp, FitAt &fit_at,
+                                                             WarmRefit &warm_refit) {
+    const auto key = std::make_pair(at, comp);
+    if (const auto found = hypers_.find(key); found != hypers_.end()) return found->second;
+    std::optional<model::Ar1Hyperparameters> previous;
+    if (warm_refit(at)) previous = scheduled_hyperparameters(at - refit_every_, comp, fit_at, warm_refit);
+    const model::MultiFidelityGp fitted = fit_at(at, comp, previous ? &*previous : nullptr);
+    for (auto it = hypers_.begin(); it != hypers_.end();)  // this component's older refits
+      it = it->first.second == comp && it->first.first < at ? hypers_.erase(it) : std::next(it);
+    return hypers_.emplace(key, fitted.hyperparameters()).first->second;
+  }
+
   // Refit "when-moved": the hyperparameters of the last refit and the
   // objective's curvature there (model/refit_gain.hpp), as of `iteration`.
   struct MovedState {
@@ -422,11 +471,15 @@ class BoProposer final : public Proposer {
   // it is cached (the usual case: one gain evaluation), else replayed from
   // the last scheduled refit (`scheduled`), so the result is a function of
   // the data and the iteration alone, resumed or not.
-  template <class FitAt, class ModelOf, class RowsSeenAt>
+  // A scheduled refit with warm_refit starts from the state of the
+  // iteration before it (replayed back to the last full refit when not
+  // cached); a refit because the data moved the optimum is the full start
+  // set.
+  template <class FitAt, class WarmRefit, class ModelOf, class RowsSeenAt>
   const MovedState &moved_hyperparameters(int iteration, int scheduled, size_t comp, FitAt &fit_at,
-                                          ModelOf &model_of, RowsSeenAt &rows_seen_at) {
-    auto refit = [&](int at) {
-      const model::MultiFidelityGp fitted = fit_at(at, comp);
+                                          WarmRefit &warm_refit, ModelOf &model_of, RowsSeenAt &rows_seen_at) {
+    auto refit = [&](int at, const model::Ar1Hyperparameters *previous) {
+      const model::MultiFidelityGp fitted = fit_at(at, comp, previous);
       MovedState s{at, fitted.hyperparameters(), {}, at};
       try {
         s.curvature = model::objective_curvature(fitted, width_, fit_options(at, comp));
@@ -438,13 +491,21 @@ class BoProposer final : public Proposer {
       return s;
     };
     auto found = moved_.find(comp);
-    if (found == moved_.end() || found->second.iteration < scheduled || found->second.iteration > iteration)
-      found = moved_.insert_or_assign(comp, refit(scheduled)).first;
+    if (found == moved_.end() || found->second.iteration < scheduled || found->second.iteration > iteration) {
+      std::optional<model::Ar1Hyperparameters> previous;
+      if (warm_refit(scheduled))
+        previous = found != moved_.end() && found->second.iteration == scheduled - 1
+                       ? found->second.h
+                       : moved_hyperparameters(scheduled - 1, scheduled - refit_every_, comp, fit_at, warm_refit,
+                                               model_of, rows_seen_at)
+                             .h;
+      found = moved_.insert_or_assign(comp, refit(scheduled, previous ? &*previous : nullptr)).first;
+    }
     MovedState &s = found->second;
     for (int it = s.iteration + 1; it <= iteration; ++it) {
       const model::MultiFidelityGp now = model_of(comp, rows_seen_at(it), &s.h);
       if (model::expected_refit_gain(now, width_, fit_options(it, comp), s.curvature) > refit_gain_)
-        s = refit(it);
+        s = refit(it, nullptr);
       else
         s.iteration = it;
     }
