@@ -1,7 +1,10 @@
 // The recommended configuration, `"method": "falsify"`: the failure-search
-// acquisition with its coverage value and no top-level run where one
+// acquisition with its phase rule (phase "auto": a search for any failure
+// until one is seen, then its coverage value) and no top-level run where one
 // already did not fail (skip_refuted), a design of a few cheap points and no
-// top-level point, its own confirmations only (confirm "never"), when the
+// top-level point, every failing probe confirmed on the top level at once
+// (confirm "immediately": the first real counterexample is sought exactly
+// where the cheap level failed, not next to it), when the
 // campaign sets none a total cost of kFalsifyTopRuns top-level runs, and,
 // when neither the method nor the campaign caps the iterations, as many as
 // the total cost pays for on the cheapest level, up to

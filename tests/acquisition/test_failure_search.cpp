@@ -570,6 +570,51 @@ TEST(FailureSearchPhase, NoFailureSeenCheapProbesLeadInTheLogDomain) {
   }
 }
 
+// The `falsify` preset's first phase on a needle: no failure seen, rare
+// failures on both levels (cheap mean 30 + 400 (x - 0.3)^2, top mean 35 +
+// 400 (x - 0.7)^2, sd 1, covariance 0.9), a cheap level at 1:100. The
+// search value seeks the cheap level's minimum: over a grid of 101 points
+// and both levels its largest value is the probe at x = 0.3, the cheap
+// values fall away from it on both sides (to 0.5), and no top-level run (gated:
+// nothing failed yet) comes near it, not even at the top level's own
+// minimum. The coverage value underflows to 0 on the cheap level there.
+TEST(FailureSearchPhase, NoFailureSeenTheSearchSeeksTheCheapLevelsMinimum) {
+  HandMadeModel m = two_levels(0.0, 0.9);
+  m.belief[0] = [](double x) { return Belief{30.0 + 400.0 * (x - 0.3) * (x - 0.3), 1.0}; };
+  m.belief[1] = [](double x) { return Belief{35.0 + 400.0 * (x - 0.7) * (x - 0.7), 1.0}; };
+  m.costs = {1.0, 100.0};
+  m.observations = {{0.05, 0, 55.0}, {0.95, 0, 190.0}};  // the design: safe
+  const nlohmann::json preset = {{"phase", "auto"}, {"skip_refuted", true}};
+  double best = -1.0, best_x = -1.0, best_top = -1.0;
+  uint32_t best_level = 2;
+  std::vector<double> cheap;
+  for (int i = 0; i <= 100; ++i) {
+    const double x = 0.01 * i;
+    cheap.push_back(value(m, x, 0, preset));
+    const double top = value(m, x, 1, preset);
+    best_top = std::max(best_top, top);
+    for (uint32_t level : {0u, 1u}) {
+      const double v = level == 0 ? cheap.back() : top;
+      if (v > best) {
+        best = v;
+        best_x = x;
+        best_level = level;
+      }
+    }
+  }
+  EXPECT_EQ(best_level, 0u);
+  EXPECT_NEAR(best_x, 0.3, 1e-12);
+  for (int i = 1; i <= 50; ++i) {  // past 0.55 the lookahead to the top level's minimum leads the probe's value
+    if (i <= 30) EXPECT_GT(cheap[i], cheap[i - 1]) << i;
+    else EXPECT_LT(cheap[i], cheap[i - 1]) << i;
+  }
+  // In L = 16 log value: the probe at 0.3 leads the best top-level run by
+  // more than the gate's log(1 / 0.05) (its own failure chance alone:
+  // log Phi(-30) - log Phi(-35) + log 100 is about 170).
+  EXPECT_GT(16.0 * std::log(best / best_top), 100.0);
+  EXPECT_EQ(value(m, 0.3, 0, {{"skip_refuted", true}}), 0.0);  // coverage: underflow, a flat box
+}
+
 // Once a failure is seen on any level, or a counterexample is confirmed,
 // coverage takes over: "auto" gives the coverage value (the default
 // "coverage") bit for bit, on both levels, gate and penalty included.

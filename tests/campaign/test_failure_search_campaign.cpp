@@ -120,7 +120,12 @@ TEST(FailureSearchCampaign, CheapOnlyDesignConfirmsEarlyInSeveralRegions) {
 // per stratum type (a rare failure set, a high dimension, each cheap-level
 // quality), cost ratio 1:10, 30 exact runs' worth of total cost, one seed:
 // every run confirms a real counterexample (the exact level's robustness
-// below 0, with a region label of the instance) inside its budget.
+// below 0, with a region label of the instance) inside its budget. Beside
+// it, the same search without its first phase and its confirmations (phase
+// "coverage", confirm "never"): the preset's search for any failure, each
+// failing probe confirmed where it failed, reaches the first real
+// counterexample for less cost over the six (measured: 24.8 exact runs
+// against 37.3; less on each of them).
 TEST(FailureSearchCampaign, FalsifyFindsAFailureOnEveryStratumTypeOfTheFamily) {
   const std::vector<nlohmann::json> instances = {
       {{"instance", 101}, {"dimension", 3}, {"regions", 2}, {"volume", 0.002}, {"cheap", "faithful"}},
@@ -129,6 +134,7 @@ TEST(FailureSearchCampaign, FalsifyFindsAFailureOnEveryStratumTypeOfTheFamily) {
       {{"instance", 104}, {"dimension", 4}, {"regions", 2}, {"volume", 0.01}, {"cheap", "shifted"}},
       {{"instance", 105}, {"dimension", 4}, {"regions", 2}, {"volume", 0.01}, {"cheap", "missing"}},
       {{"instance", 106}, {"dimension", 4}, {"regions", 2}, {"volume", 0.01}, {"cheap", "spurious"}}};
+  double to_first = 0.0, to_first_without = 0.0;  // exact runs' worth of cost to the first real counterexample
   for (const auto &config : instances) {
     nlohmann::json cheap = config, exact = config;
     cheap["level"] = "cheap";
@@ -138,19 +144,33 @@ TEST(FailureSearchCampaign, FalsifyFindsAFailureOnEveryStratumTypeOfTheFamily) {
          {{"levels", {{{"simulator", "family-cheap"}, {"config", cheap}, {"cost", 1}},
                       {{"simulator", "family-exact"}, {"config", exact}, {"cost", 10}}}},
           {"specification", {{"formula", "always (y >= 0)"}}}}},
-        {"method", "falsify"},
+        {"methods", {"falsify", {{"name", "falsify"},
+                                 {"label", "coverage only"},
+                                 {"confirm", "never"},
+                                 {"acquisition_config", {{"phase", "coverage"}}}}}},
         {"seeds", {0}},
         {"evaluation", {{"isolation", "in-process"}}}};
     const Campaign c = parse_campaign(doc, "family.json");
     const auto dir = test::scratch_dir("falsify-family-" + std::to_string(config["instance"].get<int>()));
     const CampaignRecord record = run_campaign(c, test::registry(), dir, RunOptions{false, 1, true});
-    ASSERT_EQ(record.runs.size(), 1u);
-    const RunEfficacy eff = run_efficacy(record.runs[0], record);
-    EXPECT_LE(eff.total_cost, 300.0 + 1e-9) << config.dump();
-    EXPECT_GE(eff.confirmed, 1) << config.dump();
-    EXPECT_TRUE(eff.confirmed == 0 || eff.regions_exact) << config.dump();
-    EXPECT_LE(eff.regions_found, config["regions"].get<int>()) << config.dump();
+    ASSERT_EQ(record.runs.size(), 2u);
+    for (const RunRecord &run : record.runs) {
+      const RunEfficacy eff = run_efficacy(run, record);
+      EXPECT_LE(eff.total_cost, 300.0 + 1e-9) << config.dump();
+      EXPECT_TRUE(eff.confirmed == 0 || eff.regions_exact) << config.dump();
+      EXPECT_LE(eff.regions_found, config["regions"].get<int>()) << config.dump();
+      if (run.label != "falsify") {
+        to_first_without += eff.first_confirmed_cost.value_or(eff.total_cost) / 10.0;
+        continue;
+      }
+      EXPECT_GE(eff.confirmed, 1) << config.dump();
+      to_first += eff.first_confirmed_cost.value_or(eff.total_cost) / 10.0;
+      int confirmations = 0;
+      for (const Evaluation &e : run.evaluations) confirmations += e.request.phase == Phase::confirm;
+      EXPECT_GE(confirmations, 1) << config.dump();  // confirm "immediately"
+    }
   }
+  EXPECT_LT(to_first, 0.8 * to_first_without) << to_first << " " << to_first_without;
 }
 
 // Methods with their own iteration caps at one total cost, on a family

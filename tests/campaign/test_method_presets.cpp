@@ -64,6 +64,7 @@ TEST(MethodPresets, AMethodsOwnIterationCap) {
 TEST(MethodPresets, FalsifyInOneLine) {
   json doc = two_level_campaign();
   doc["method"] = "falsify";
+  doc["confirm"] = "end";  // the preset's own rule wins over the campaign's
   const Campaign c = parse_campaign(doc, "f.json");
   const MethodSpec &m = c.methods.at(0);
   EXPECT_EQ(m.preset, MethodPreset::falsify);
@@ -72,7 +73,7 @@ TEST(MethodPresets, FalsifyInOneLine) {
   EXPECT_EQ(m.acquisition, "failure-search");
   const EngineConfig e = config_of(c, 0, 7.0);
   EXPECT_EQ(e.initial.points, (std::vector<int>{kFalsifyCheapPoints, 0}));
-  EXPECT_EQ(e.confirm, ConfirmWhen::never);
+  EXPECT_EQ(e.confirm, ConfirmWhen::immediately);
   ASSERT_TRUE(e.budget.total_cost);
   EXPECT_EQ(*e.budget.total_cost, kFalsifyTopRuns * 7.0);  // the campaign gives no total cost
   // The cap is what the total cost pays for on the cheapest level (cost 1):
@@ -98,7 +99,8 @@ TEST(MethodPresets, FalsifyInOneLine) {
   EXPECT_EQ(o.methods[0].acquisition_config.at("skip_refuted"), true);  // the preset's key stays
   json other = doc;
   other["method"] = "falsify";
-  EXPECT_EQ(parse_campaign(other, "f.json").methods[0].acquisition_config, (json{{"skip_refuted", true}}));
+  EXPECT_EQ(parse_campaign(other, "f.json").methods[0].acquisition_config,
+            (json{{"skip_refuted", true}, {"phase", "auto"}}));
   other["method"] = {{"name", "falsify"}, {"acquisition", "ei"}};  // another acquisition: none of the preset's keys
   EXPECT_TRUE(parse_campaign(other, "f.json").methods[0].acquisition_config.empty());
   other["method"] = {{"name", "falsify"}, {"acquisition_config", {{"skip_refuted", false}}}};

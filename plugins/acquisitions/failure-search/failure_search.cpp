@@ -37,8 +37,8 @@
 // evidence_floor (0.05, in [0, 1]), trust_radius (0.2; 0: trust the model
 // alone) and trust_prior (2): level_trust.hpp, phase ("coverage", the
 // default: this value throughout; "auto": phase.hpp's rule, a search for any
-// failure before the first one is seen, measured worse on the benchmark
-// family; "search": the search value throughout), region_discount (0, off;
+// failure before the first one is seen, the falsify preset's; "search": the
+// search value throughout), region_discount (0, off;
 // in [0, 1]: region_discount.hpp), probe_cost_floor (1/30: a lower level's
 // cost counts as at least this share of the top level's, probe_cost),
 // skip_refuted (false; the falsify preset's true: refuted.hpp).

@@ -1,6 +1,10 @@
-// Failure search's phase rule (config `phase`: "auto"; the default is
-// "coverage", the value of failure_search.cpp throughout, because on the
-// benchmark family the rule did worse: docs/benchmarks-family.md).
+// Failure search's phase rule (config `phase`: "auto", the `falsify`
+// preset's, with every failing probe confirmed at once; the plugin's default
+// is "coverage", the value of failure_search.cpp throughout). With
+// `confirm: never` the rule did worse on the benchmark family: it finds a
+// cheap failure sooner, but the coverage value's next top-level run goes
+// beside the failing probe, not on it. Confirmed where it failed, the first
+// real counterexample comes sooner (docs/benchmarks-family.md).
 //
 // search    no observation of any level below 0 and no confirmed
 //           counterexample. With rare failures P(f_T(x) < 0) is then tiny
