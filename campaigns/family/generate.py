@@ -14,10 +14,11 @@ Instance i takes cheap quality i mod 5 and dimension stratum (i div 5) mod 3,
 so those two strata cross evenly over 30 instances; volume stratum i mod 3
 and cost ratio i mod 4 cycle on their own.
 
-The tuning sample is instances 0-29 (this folder); the held-out sample,
-instances 30-59 (holdout/), was drawn by the same rule and run only to
-report the final figures (docs/benchmarks-family.md). --methods picks
-methods by label (the baselines, falsify, a variant: --variant).
+The tuning sample is instances 0-29 (this folder); the held-out samples,
+instances 30-59 (holdout/) and 60-89 (holdout2/, drawn after the first had
+been looked at), were drawn by the same rule and run only to report final
+figures (docs/benchmarks-family.md). --methods picks methods by label (the
+baselines, falsify, a variant).
 
 usage: generate.py [--first I] [--instances N] [--seeds S] [--out DIR]
                    [--methods LABEL,...]
