@@ -204,6 +204,7 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     if (m.contains("kernel")) c.model.kernel = model::parse_kernel_type(m.at("kernel").get<std::string>());  // schema: one of two
     if (m.contains("level_scale"))
       c.model.level_scale = model::parse_level_scale_setting(m.at("level_scale").get<std::string>());  // schema: one of three
+    if (m.contains("level_cut")) c.model.level_cut = model::parse_level_cut(m.at("level_cut").get<std::string>());  // schema: one of two
     if (m.contains("refit")) c.model.refit = *parse_refit_policy(m.at("refit").get<std::string>());  // schema: one of two
     if (c.model.refit == RefitPolicy::when_moved) c.model.refit_every = 10;
     c.model.refit_every = m.value("refit_every", c.model.refit_every);
@@ -403,6 +404,7 @@ json system_json(const Campaign &c) {
   if (c.budget.total_cost) out["budget"]["total_cost"] = *c.budget.total_cost;
   if (c.model.level_scale != model::LevelScaleSetting::constant)
     out["model"]["level_scale"] = model::level_scale_setting_name(c.model.level_scale);
+  if (c.model.level_cut != model::LevelCut::none) out["model"]["level_cut"] = model::level_cut_name(c.model.level_cut);
   if (c.model.refit == RefitPolicy::when_moved) {
     out["model"]["refit"] = to_string(c.model.refit);
     out["model"]["refit_gain"] = c.model.refit_gain;

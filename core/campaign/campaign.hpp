@@ -86,6 +86,7 @@ struct ModelSpec {
   ModelType type = ModelType::whole;
   model::KernelType kernel = model::KernelType::Rbf;
   model::LevelScaleSetting level_scale = model::LevelScaleSetting::constant;
+  model::LevelCut level_cut = model::LevelCut::none;
   RefitPolicy refit = RefitPolicy::always;
   int refit_every = 1;  // when_moved: 10 unless given
   double refit_gain = 0.5;  // when_moved: refit above this expected gain, in nats

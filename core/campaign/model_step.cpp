@@ -6,6 +6,7 @@
 #include "common/errors.hpp"
 #include "model/fit.hpp"
 #include "model/fit_subset.hpp"
+#include "model/level_cut.hpp"
 #include "model/level_scale_choice.hpp"
 #include "model/refit_gain.hpp"
 #include "model/sparse_gp.hpp"
@@ -84,6 +85,7 @@ class BoProposer final : public Proposer {
       level_scale_.width.push_back(upper_[k] - lower_[k]);
     }
     choose_scale_ = multi_ && c.model.level_scale == model::LevelScaleSetting::automatic;
+    level_cut_ = multi_ ? c.model.level_cut : model::LevelCut::none;
     if (per_predicate_ && num_predicates_ == 0)
       throw InputError(c.file.string() + ": /model/type: the specification has no predicates to model one by one");
   }
@@ -163,7 +165,10 @@ class BoProposer final : public Proposer {
         linear.kind = model::LevelScale::linear;
         return model::fit_either_level_scale(fit_gp, linear, width_, fit_options(at, comp));
       }
-      model::fit_hyperparameters(fit_gp, width_, fit_options(at, comp));
+      if (level_cut_ == model::LevelCut::sign)
+        model::fit_cutting_levels(fit_gp, width_, fit_options(at, comp), distinct_rule_.prefix_levels);
+      else
+        model::fit_hyperparameters(fit_gp, width_, fit_options(at, comp));
       return fit_gp;
     };
     for (size_t comp = 0; comp < num_components; ++comp) {
@@ -236,6 +241,7 @@ class BoProposer final : public Proposer {
   model::KernelType kernel_;
   model::LevelScaleForm level_scale_;  // the form fits start from
   bool choose_scale_ = false;          // "auto": each refit keeps the form BIC prefers
+  model::LevelCut level_cut_ = model::LevelCut::none;  // "sign": level_cut.hpp, at every refit
   RefitPolicy refit_;
   int refit_every_, restarts_;
   double refit_gain_;

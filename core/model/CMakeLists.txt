@@ -17,5 +17,6 @@ add_library(mfal_model STATIC
   sparse_gp.cpp
   grown_factor.cpp
   fit_subset.cpp
-  level_scale_choice.cpp)
+  level_scale_choice.cpp
+  level_cut.cpp)
 target_link_libraries(mfal_model PUBLIC mfal_common mfal::sdk Eigen3::Eigen NLopt::nlopt)

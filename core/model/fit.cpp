@@ -71,6 +71,16 @@ void hyperparameter_bounds(const Eigen::VectorXd &width, uint32_t q, const FitOp
     lower[i] = -kSlopeBound;  // rho may change by up to 2·kSlopeBound along a dimension of the box
     upper[i] = kSlopeBound;
   }
+  for (uint32_t l = 1; l < q && l < options.cut_scale.size(); ++l) {
+    if (!options.cut_scale[l]) continue;
+    const Eigen::Index eta = static_cast<Eigen::Index>(q * (d + 2) + l - 1);
+    lower[eta] = upper[eta] = 0.0;
+    if (scale == LevelScale::linear)
+      for (size_t k = 0; k < d; ++k) {
+        const Eigen::Index slope = static_cast<Eigen::Index>(q * (d + 3) - 1 + (l - 1) * d + k);
+        lower[slope] = upper[slope] = 0.0;
+      }
+  }
 }
 
 FitResult fit_hyperparameters(MultiFidelityGp &gp, const Eigen::VectorXd &box_width, const FitOptions &options) {

@@ -26,6 +26,7 @@
 #include <atomic>
 #include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 namespace mfal::model {
 
@@ -81,6 +82,10 @@ struct FitOptions {
   // hyperparameters. A Ctrl-C in mfal's own process thus stops a long fit
   // as promptly as a proposal in its worker process.
   const std::atomic<bool> *stop = nullptr;
+  // Entry l set: the scale from level l-1 into level l (eta_l, and the
+  // linear form's slopes of level l) is fixed at 0, cutting the levels
+  // below from it and from every level above (level_cut.hpp).
+  std::vector<bool> cut_scale;
 };
 
 // A fit broken off by FitOptions::stop: a request, not a failure.

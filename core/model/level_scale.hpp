@@ -44,6 +44,19 @@ inline LevelScaleSetting parse_level_scale_setting(const std::string &name) {
   }
 }
 
+// Whether a lower level the top level's data contradict is cut from the
+// levels above it (level_cut.hpp): never, or by held-out sign agreement.
+enum class LevelCut { none, sign };
+
+inline const char *level_cut_name(LevelCut c) { return c == LevelCut::none ? "none" : "sign"; }
+
+// "none" / "sign"; throws sdk::InvalidArgument on anything else.
+inline LevelCut parse_level_cut(const std::string &name) {
+  if (name == "none") return LevelCut::none;
+  if (name == "sign") return LevelCut::sign;
+  throw sdk::InvalidArgument("unknown level cut \"" + name + "\" (expected \"none\" or \"sign\")");
+}
+
 // The form and, for "linear", the box that u(x) is measured in (empty
 // centre: u = x).
 struct LevelScaleForm {

@@ -50,6 +50,11 @@ mfal_add_test(acquisition_failure_search_test
   LABELS acquisition)
 target_include_directories(acquisition_failure_search_test PRIVATE
   ${PROJECT_SOURCE_DIR}/plugins/acquisitions/failure-search)
+mfal_add_test(acquisition_failure_search_level_cut_test
+  SOURCES test_failure_search_level_cut.cpp
+  LINK mfal_model mfal_plugin_host
+  DEPENDS mfal_plugin_failure-search
+  LABELS acquisition)
 mfal_add_test(acquisition_gaussian_test
   SOURCES test_gaussian.cpp
   LINK mfal_acquisition_common

@@ -4,6 +4,10 @@ mfal_add_test(mfal_test_model
           test_batch_predictions.cpp test_level_scale.cpp
   LINK mfal_model
   LABELS model)
+mfal_add_test(mfal_test_level_cut
+  SOURCES test_level_cut.cpp
+  LINK mfal_model
+  LABELS model)
 mfal_add_test(mfal_test_model_cli
   SOURCES test_cli.cpp
   LINK nlohmann_json::nlohmann_json

@@ -94,7 +94,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     prefix_.prepare(model);
     confirmed_.clear();
     failures_.clear();
-    gated_ = model.num_levels() > 1 && evidence_radius_ > 0.0;
+    gated_ = model.num_levels() > 1 && evidence_radius_ > 0.0 && trust_.any_uncut();
     std::vector<double> x;
     double y;
     probed_.clear();
@@ -102,6 +102,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
       uint32_t level;
       for (size_t i = 0; i < model.num_observations(); ++i) {
         model.observation(i, x, level, y);
+        if (level != top_ && trust_.cut(level)) continue;  // level_trust.hpp: a level cut by the model is absent
         if (y < 0.0) failures_.push_back(x);
         else if (level != top_) probed_.push_back(x);
       }
@@ -180,6 +181,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
 
   // phi R_l / (c_l + c_T G_l), f_l(x) and f_T(x) from one joint posterior.
   double lower_level_value(const double *x, uint32_t level, double penalty) {
+    if (trust_.cut(level)) return 0.0;  // level_trust.hpp
     joint_.compute(model_, x, level);
     const double sd = std::sqrt(std::max(joint_.var_top, 0.0));
     const double observed_var = std::max(joint_.var_level, 0.0) + std::max(model_.noise_variance(level), 0.0);

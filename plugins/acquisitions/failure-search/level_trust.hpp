@@ -13,9 +13,19 @@
 // level's mean by): the AR1 model has one scale and one gap per level, so
 // where a level agrees in one region and misleads in another it believes
 // both alike, and the pairs correct it where they were observed.
+//
+// A level the model has cut from the top (model.level_cut "sign": its
+// held-out sign agreement with the top level's observations failed, and
+// the fit fixed its scale into the next level at 0) has no covariance with
+// the top level anywhere, so the view shows it as cov(f_l, f_T) = 0 at the
+// box's centre. Failure search then treats it as absent: no probe of it,
+// and none of its observations is evidence for the gate (failure_search.cpp),
+// so with every lower level cut the search is the top level's alone.
 #pragma once
 
 #include <mfal/cpp/model_view.hpp>
+
+#include "predictive.hpp"
 
 #include "within_tolerance.hpp"
 
@@ -34,6 +44,7 @@ class LevelTrust {
   void prepare(const mfal::sdk::ModelView &model, const std::vector<double> &width) {
     width_ = width;
     pairs_.assign(model.num_levels(), {});
+    find_cut_levels(model);
     if (!(radius_ > 0.0) || model.num_levels() < 2) return;
     const uint32_t top = model.top_level();
     const double tolerance = model.distinct_tolerance();
@@ -70,7 +81,25 @@ class LevelTrust {
     return total > 0.0 ? std::max(0.0, 2.0 * agree / total - 1.0) : 1.0;
   }
 
+  // Whether the model has cut `level` from the top level (above).
+  bool cut(uint32_t level) const { return level < cut_.size() && cut_[level]; }
+  // Whether some lower level is not cut.
+  bool any_uncut() const { return std::find(cut_.begin(), cut_.end(), false) != cut_.end(); }
+
  private:
+  void find_cut_levels(const mfal::sdk::ModelView &model) {
+    cut_.clear();
+    if (model.num_levels() < 2) return;
+    std::vector<double> lo, hi;
+    model.bounds(lo, hi);
+    for (size_t k = 0; k < lo.size(); ++k) lo[k] = 0.5 * (lo[k] + hi[k]);
+    acquisition::LevelAndTop joint;
+    for (uint32_t l = 0; l < model.top_level(); ++l) {
+      joint.compute(model, lo.data(), l);
+      cut_.push_back(joint.cov == 0.0);
+    }
+  }
+
   struct Pair {
     std::vector<double> x;
     bool agree;
@@ -82,6 +111,7 @@ class LevelTrust {
   double radius_, prior_;
   std::vector<double> width_;
   std::vector<std::vector<Pair>> pairs_;  // per lower level
+  std::vector<bool> cut_;                 // per lower level
 };
 
 }  // namespace mfal::plugins::failure_search

@@ -1,0 +1,99 @@
+// Failure search with a level the model cuts (model/level_cut.hpp,
+// level_trust.hpp), through the real plugin on the AR1 GP. A cheap level
+// failing on (1/6, 1/3), (1/2, 2/3) and (5/6, 1) whose counterexamples the
+// top level refutes: after one refuted counterexample the rule keeps it and
+// it is still probed; after two (kCutMargin) the rule cuts it, the model's
+// scale from it is 0, and it is worth nothing anywhere while the top
+// level's value is the ungated one (with every lower level cut the search
+// is the top level's alone). The hyperparameters are set by hand (a fit to
+// two or three top-level points is too sure of itself to leave anything to
+// probe); the rule's own fits decide the cut.
+#include "fixture.hpp"
+
+#include "model/level_cut.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mfal::acquisition::test {
+namespace {
+
+using mfal::plugin::AcquisitionInstance;
+
+// Twelve cheap points (i + 0.5) / 12 with robustness sin(6 pi x) / 2 and the
+// top-level runs (x, y), with hand-set hyperparameters and eta = `eta`.
+struct Model {
+  std::shared_ptr<mfal::model::MultiFidelityGp> gp = std::make_shared<mfal::model::MultiFidelityGp>(1, 2);
+  std::unique_ptr<mfal::model::HostModel> host;
+  Model(const std::vector<std::pair<double, double>> &top, double eta) {
+    mfal::model::RowMatrix x(static_cast<long>(12 + top.size()), 1);
+    std::vector<uint32_t> lv;
+    Eigen::VectorXd y(x.rows());
+    for (long i = 0; i < x.rows(); ++i) {
+      const bool at_top = i >= 12;
+      x(i, 0) = at_top ? top[static_cast<size_t>(i - 12)].first : (i + 0.5) / 12.0;
+      lv.push_back(at_top ? 1 : 0);
+      y[i] = at_top ? top[static_cast<size_t>(i - 12)].second : 0.5 * std::sin(6.0 * M_PI * x(i, 0));
+    }
+    gp->set_data(x, lv, y);
+    mfal::model::Ar1Hyperparameters h(mfal::model::KernelType::Rbf, 1, 2);
+    h.kernels[0].set_variance(1.0);
+    h.kernels[1].set_variance(0.1);
+    for (auto &k : h.kernels) k.set_lengthscales(Eigen::VectorXd::Constant(1, 0.1));
+    h.noise = {1e-8, 1e-8};
+    h.eta[1] = eta;
+    gp->set_hyperparameters(h);
+    host = std::make_unique<mfal::model::HostModel>(gp, std::vector<double>{1.0, 5.0}, std::vector<double>{0.0},
+                                                    std::vector<double>{1.0});
+  }
+  std::vector<bool> cut() const {
+    mfal::model::FitOptions o;
+    o.seed = 3;
+    return mfal::model::levels_to_cut(*gp, {}, Eigen::VectorXd::Ones(1), o);
+  }
+  double value(double x, uint32_t level, const nlohmann::json &config = {}) const {
+    AcquisitionInstance acq = bundled().create_acquisition("failure-search", config);
+    acq.prepare(*host->api(), 1);
+    return acq.evaluate(&x, 1, level, nullptr);
+  }
+};
+
+const nlohmann::json kUngated = {{"evidence_radius", 0.0}};
+
+TEST(FailureSearchLevelCut, LevelThatKeepsDisagreeingStopsBeingProbed) {
+  const std::vector<std::pair<double, double>> one = {{0.0417, 0.2}, {0.25, 0.3}};  // one refuted
+  const Model kept(one, 1.0);
+  EXPECT_TRUE(kept.cut().empty());
+  double best_probe = 0.0;
+  for (double x = 0.0; x <= 1.0; x += 0.05) best_probe = std::max(best_probe, kept.value(x, 0));
+  EXPECT_GT(best_probe, 0.0);
+  EXPECT_NE(kept.value(0.95, 1), kept.value(0.95, 1, kUngated));  // gated by the cheap failures
+
+  std::vector<std::pair<double, double>> two = one;
+  two.push_back({0.5417, 0.4});  // a second refuted one
+  EXPECT_EQ(Model(two, 1.0).cut(), (std::vector<bool>{false, true}));
+  // A third refuted and one confirmed (0.875: both fail): 3 - 1, cut too.
+  std::vector<std::pair<double, double>> more = two;
+  more.push_back({0.2917, 0.3});
+  more.push_back({0.875, -0.2});
+  EXPECT_EQ(Model(more, 1.0).cut(), (std::vector<bool>{false, true}));
+  for (const auto &data : {two, more}) {
+    const Model cut(data, 0.0);  // what the cut fit fixes
+    for (double x = 0.0; x <= 1.0; x += 0.05) {
+      EXPECT_EQ(cut.value(x, 0), 0.0) << x;
+      EXPECT_EQ(cut.value(x, 1), cut.value(x, 1, kUngated)) << x;  // no gate: the cheap failures are no evidence
+    }
+  }
+  // Near the confirmed failure the top level is likely to fail (P >= 1/2),
+  // where even an uninformative probe would be worth P / (c_l + c_T) > 0.
+  const Model cut(more, 0.0);
+  EXPECT_GT(cut.value(0.95, 1), 0.0);
+  double m, v;
+  const double x = 0.95;
+  cut.gp->predict(&x, 1, m, v, nullptr, nullptr);
+  EXPECT_LT(m, 0.0);
+  // The same data with the level kept (eta 1): probed, so it is the cut that stops it.
+  EXPECT_GT(Model(two, 1.0).value(0.9, 0), 0.0);
+}
+
+}  // namespace
+}  // namespace mfal::acquisition::test
