@@ -31,3 +31,37 @@ function(mfal_sanitize_o1)
     mfal_sanitize_o1_dir(${PROJECT_SOURCE_DIR}/${dir})
   endforeach()
 endfunction()
+
+# In this tree the test executables share one precompiled header (GoogleTest,
+# nlohmann::json, Eigen, the standard library), built once with CMake's
+# -fpch-instantiate-templates, so their common templates are parsed and
+# instantiated once: a single-source test compiles in about half the CPU time
+# (docs/performance.md#building). Only the tests with this tree's plain flags
+# use it: clang refuses a PCH built with other options (-O1 folders), and a
+# test with a macro of its own that changes those headers
+# (EIGEN_RUNTIME_NO_MALLOC) must parse them itself.
+function(mfal_sanitize_test_pch)
+  set(source ${PROJECT_BINARY_DIR}/mfal_test_pch.cpp)
+  file(WRITE ${source} "int main() { return 0; }\n")
+  find_package(GTest REQUIRED)  # its targets are the tests folder's; this runs at the top
+  add_executable(mfal_test_pch EXCLUDE_FROM_ALL ${source})
+  target_link_libraries(mfal_test_pch PRIVATE GTest::gtest Eigen3::Eigen nlohmann_json::nlohmann_json)
+  mfal_test_definitions(mfal_test_pch)
+  target_precompile_headers(mfal_test_pch PRIVATE
+    <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
+    <algorithm> <chrono> <cmath> <filesystem> <fstream> <map> <optional> <random> <set> <sstream> <string>
+    <thread> <vector>)
+  get_target_property(plain mfal_test_pch COMPILE_OPTIONS)  # this tree's, from add_compile_options
+  get_property(tests GLOBAL PROPERTY MFAL_UNIT_TESTS)
+  foreach(test IN LISTS tests)
+    get_target_property(options ${test} COMPILE_OPTIONS)
+    get_target_property(definitions ${test} COMPILE_DEFINITIONS)
+    if(NOT definitions)
+      set(definitions "")
+    endif()
+    list(FILTER definitions EXCLUDE REGEX "^MFAL_")
+    if(options STREQUAL plain AND NOT definitions)
+      target_precompile_headers(${test} REUSE_FROM mfal_test_pch)
+    endif()
+  endforeach()
+endfunction()
