@@ -32,26 +32,33 @@ function(mfal_sanitize_o1)
   endforeach()
 endfunction()
 
-# In this tree the test executables share one precompiled header (GoogleTest,
-# nlohmann::json, Eigen, the standard library), built once with CMake's
-# -fpch-instantiate-templates, so their common templates are parsed and
-# instantiated once: a single-source test compiles in about half the CPU time
-# (docs/performance.md#building). Only the tests with this tree's plain flags
-# use it: clang refuses a PCH built with other options (-O1 folders), and a
-# test with a macro of its own that changes those headers
-# (EIGEN_RUNTIME_NO_MALLOC) must parse them itself.
-function(mfal_sanitize_test_pch)
-  set(source ${PROJECT_BINARY_DIR}/mfal_test_pch.cpp)
+# In this tree the test executables share a precompiled header (GoogleTest,
+# nlohmann::json, Eigen, the standard library), built once per optimisation
+# level with CMake's -fpch-instantiate-templates, so their common templates
+# are parsed and instantiated once: a single-source test compiles in about
+# half the CPU time (docs/performance.md#building). Clang refuses a PCH built
+# with other options, so a test uses the one built with its own (-O0, or -O1
+# in MFAL_SANITIZE_O1_DIRS); a test with other options or a macro of its own
+# that may change those headers (EIGEN_RUNTIME_NO_MALLOC) parses them itself.
+function(mfal_sanitize_test_pch_origin name)
+  set(source ${PROJECT_BINARY_DIR}/${name}.cpp)
   file(WRITE ${source} "int main() { return 0; }\n")
-  find_package(GTest REQUIRED)  # its targets are the tests folder's; this runs at the top
-  add_executable(mfal_test_pch EXCLUDE_FROM_ALL ${source})
-  target_link_libraries(mfal_test_pch PRIVATE GTest::gtest Eigen3::Eigen nlohmann_json::nlohmann_json)
-  mfal_test_definitions(mfal_test_pch)
-  target_precompile_headers(mfal_test_pch PRIVATE
+  add_executable(${name} EXCLUDE_FROM_ALL ${source})
+  target_link_libraries(${name} PRIVATE GTest::gtest Eigen3::Eigen nlohmann_json::nlohmann_json)
+  mfal_test_definitions(${name})
+  target_compile_options(${name} PRIVATE ${ARGN})
+  target_precompile_headers(${name} PRIVATE
     <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
     <algorithm> <chrono> <cmath> <filesystem> <fstream> <map> <optional> <random> <set> <sstream> <string>
     <thread> <vector>)
-  get_target_property(plain mfal_test_pch COMPILE_OPTIONS)  # this tree's, from add_compile_options
+endfunction()
+
+function(mfal_sanitize_test_pch)
+  find_package(GTest REQUIRED)  # its targets are the tests folder's; this runs at the top
+  mfal_sanitize_test_pch_origin(mfal_test_pch_o0)
+  mfal_sanitize_test_pch_origin(mfal_test_pch_o1 -O1)
+  get_target_property(o0 mfal_test_pch_o0 COMPILE_OPTIONS)  # this tree's, from add_compile_options
+  get_target_property(o1 mfal_test_pch_o1 COMPILE_OPTIONS)
   get_property(tests GLOBAL PROPERTY MFAL_UNIT_TESTS)
   foreach(test IN LISTS tests)
     get_target_property(options ${test} COMPILE_OPTIONS)
@@ -60,8 +67,12 @@ function(mfal_sanitize_test_pch)
       set(definitions "")
     endif()
     list(FILTER definitions EXCLUDE REGEX "^MFAL_")
-    if(options STREQUAL plain AND NOT definitions)
-      target_precompile_headers(${test} REUSE_FROM mfal_test_pch)
+    if(definitions)
+      continue()
+    elseif(options STREQUAL o0)
+      target_precompile_headers(${test} REUSE_FROM mfal_test_pch_o0)
+    elseif(options STREQUAL o1)
+      target_precompile_headers(${test} REUSE_FROM mfal_test_pch_o1)
     endif()
   endforeach()
 endfunction()
