@@ -248,7 +248,8 @@ TEST(HostilePlugins, AFrameOverTheLimitIsNamedNotCalledASignal) {
     EXPECT_EQ(j.at("failure").at("reason"), "crash");
     const std::string message = j.at("failure").at("message");
     EXPECT_NE(message.find("sent a frame longer than the protocol allows"), std::string::npos) << message;
-    EXPECT_EQ(message.find("signal"), std::string::npos) << message;
+    // Not reported as a death by signal (the call's name, "signals", may appear).
+    EXPECT_EQ(message.find("killed by signal"), std::string::npos) << message;
   }
 }
 
