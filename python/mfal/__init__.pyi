@@ -72,7 +72,8 @@ class Engine:
     def box(lower: Sequence[float], upper: Sequence[float], costs: Sequence[float],
             options: Optional[Dict[str, Any]] = None, method: Optional[str] = None, seed: Optional[int] = None,
             out: Optional[Union[str, PathLike]] = None, resume: bool = False) -> "Engine": ...
-    def ask(self) -> Optional[Request]: ...
+    def ask(self) -> Optional[Request]:
+        """Ctrl-C breaks a proposal off with KeyboardInterrupt; asking again makes it anew."""
     def tell(self, request: Request, robustness: float, predicates: Optional[Sequence[float]] = None) -> None:
         """Raises InputError for a request this engine did not ask for."""
     def tell_failure(self, request: Request, message: str, reason: FailureReason = "plugin-error") -> None: ...
@@ -103,7 +104,8 @@ class Model:
     def __init__(self, levels: int = 1, kernel: str = "rbf") -> None: ...
     def fit(self, x: npt.ArrayLike, y: npt.ArrayLike, level: Union[None, int, Sequence[int]] = None,
             lower: Optional[npt.ArrayLike] = None, upper: Optional[npt.ArrayLike] = None, seed: int = 0,
-            restarts: int = ..., optimise: bool = True) -> Dict[str, Any]: ...
+            restarts: int = ..., optimise: bool = True) -> Dict[str, Any]:
+        """Ctrl-C breaks the fit off with KeyboardInterrupt, the model as it was."""
     def predict(self, x: npt.ArrayLike, level: Union[None, int, Sequence[int]] = None,
                 full_cov: bool = False) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
     def sample(self, x: npt.ArrayLike, n: int, level: Union[None, int, Sequence[int]] = None,

@@ -1,5 +1,6 @@
 // The command line's main verbs as functions: load_campaign, plugins, run.
 #include "campaign_arg.hpp"
+#include "until_signalled.hpp"
 
 #include "report/report.hpp"
 #include "campaign/results.hpp"
@@ -10,9 +11,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <atomic>
-#include <future>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 namespace mfal::python {
@@ -83,42 +82,6 @@ class PendingWarnings {
   std::vector<std::string> texts_;
 };
 
-// Runs `body` on a thread of its own while the calling (Python) thread
-// waits without the GIL, taking it for a moment every kStopPoll so that
-// Python runs its signal handlers and sees the pending warnings: when a
-// handler raises (Ctrl-C's KeyboardInterrupt), or a warning is raised as an
-// error, `stop` is set and the runs end at their next evaluation boundary.
-// Returns whether that happened; the exception is then Python's current
-// error. Rethrows what `body` threw otherwise.
-template <class Body>
-bool run_until_signalled(std::atomic<bool> &stop, PendingWarnings &warnings, Body &&body) {
-  std::promise<void> finished;
-  auto done = finished.get_future();
-  bool signalled = false;
-  {
-    // Plugins that host Python (environments, policies) take the GIL on
-    // their own threads; holding it here would deadlock them.
-    py::gil_scoped_release release;
-    std::thread runner([&] {
-      try {
-        body();
-        finished.set_value();
-      } catch (...) {
-        finished.set_exception(std::current_exception());
-      }
-    });
-    while (done.wait_for(campaign::kStopPoll) != std::future_status::ready) {
-      if (signalled) continue;
-      py::gil_scoped_acquire gil;
-      if (!warnings.issue() || PyErr_CheckSignals() != 0) signalled = true, stop = true;
-    }
-    runner.join();
-  }
-  if (signalled || !warnings.issue()) return true;
-  done.get();
-  return false;
-}
-
 // run(campaign, out=None, resume=False, jobs=1, quiet=True) → summary dict.
 py::object run(py::handle campaign_value, std::optional<fs::path> out, bool resume, int jobs, bool quiet) {
   if (jobs < 1) throw InputError("jobs: must be at least 1");
@@ -130,7 +93,7 @@ py::object run(py::handle campaign_value, std::optional<fs::path> out, bool resu
   options.stop = &stop;
   options.warn = [&warnings](const std::string &text) { warnings.add(text); };
   nlohmann::json summary;
-  const bool signalled = run_until_signalled(stop, warnings, [&] {
+  const bool signalled = run_until_signalled(stop, [&] {
     const plugin::Registry registry = make_registry(c);
     const auto record = campaign::run_campaign(c, registry, folder, options);
     campaign::write_report(folder, folder / "report.html");
@@ -139,17 +102,12 @@ py::object run(py::handle campaign_value, std::optional<fs::path> out, bool resu
     summary["failures"] = failures_json(failures);
     if (const auto why = campaign::never_succeeded_message(failures); !why.empty())
       throw RuntimeError(why + " (results in " + folder.string() + ")");
-  });
-  if (signalled) {
-    // Ctrl-C: a KeyboardInterrupt that says what is left and how to go on.
-    if (PyErr_ExceptionMatches(PyExc_KeyboardInterrupt)) {
-      PyErr_Clear();
-      const std::string text = "mfal.run stopped: the journals in " + folder.string() +
-                               " hold every evaluation that finished; mfal.run(..., resume=True) continues the runs";
-      PyErr_SetString(PyExc_KeyboardInterrupt, text.c_str());
-    }
-    throw py::error_already_set();
-  }
+  }, [&warnings] { return warnings.issue(); });
+  // A warning raised as an error, or Ctrl-C: then a KeyboardInterrupt that
+  // says what is left and how to go on.
+  if (signalled)
+    raise_stopped("mfal.run stopped: the journals in " + folder.string() +
+                  " hold every evaluation that finished; mfal.run(..., resume=True) continues the runs");
   return json_to_python(summary);
 }
 

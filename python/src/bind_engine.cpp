@@ -7,6 +7,7 @@
 #include "campaign_arg.hpp"
 #include "campaign_evaluator.hpp"
 #include "system_arg.hpp"
+#include "until_signalled.hpp"
 
 #include "campaign/engine.hpp"
 #include "campaign/measured_cost.hpp"
@@ -88,8 +89,10 @@ class PyEngine {
     start({lower, upper, costs, {}, 0}, out, resume);
   }
 
+  // Ctrl-C breaks off a proposal (its fit or its acquisition search) with
+  // KeyboardInterrupt; nothing of it is kept, so asking again repeats it.
   std::optional<Request> ask() {
-    auto request = engine_->ask();
+    auto request = call_until_signalled(stop_, stopped_text(), [this] { return engine_->ask(); });
     if (request) asked_[request->index] = *request;
     return request;
   }
@@ -173,7 +176,7 @@ class PyEngine {
     costs_ = space.costs;
     num_predicates_ = campaign_.model.type == campaign::ModelType::per_predicate ? space.num_predicates : 0;
     std::unique_ptr<campaign::Proposer> proposer;
-    if (method_->kind != campaign::MethodKind::random) proposer = campaign::make_proposer(campaign_, *method_, space, registry_, seed_);
+    if (method_->kind != campaign::MethodKind::random) proposer = campaign::make_proposer(campaign_, *method_, space, registry_, seed_, &stop_);
     campaign::EngineConfig config = campaign::engine_config(campaign_, *method_, seed_, space.lower, space.upper, space.costs);
     config.prefix_levels = space.prefix_levels;
     engine_ = std::make_unique<campaign::Engine>(std::move(config), std::move(proposer));
@@ -182,10 +185,18 @@ class PyEngine {
     journal_ = campaign::open_run_journal(*journal_file_, campaign_, *method_, seed_, resume, *engine_);
   }
 
+  std::string stopped_text() const {
+    return "mfal.Engine.ask stopped: nothing of the broken-off proposal is kept, ask() again makes it anew" +
+           (journal_file_ ? "; the journal " + journal_file_->string() +
+                                " holds every evaluation told, and mfal.Engine(..., resume=True) continues it"
+                          : std::string());
+  }
+
   plugin::Registry registry_;
   campaign::Campaign campaign_;
   const campaign::MethodSpec *method_ = nullptr;
   uint64_t seed_ = 0;
+  std::atomic<bool> stop_{false};  // set by Ctrl-C during ask; the proposer looks at it
   std::unique_ptr<campaign::System> system_;
   std::unique_ptr<CampaignEvaluator> evaluator_;  // after system_: destroyed before it
   std::map<size_t, Request> asked_;  // what ask() handed out, by index
@@ -242,8 +253,9 @@ void bind_engine(py::module_ &m) {
           py::arg("resume") = false,
           "An engine over a plain box with one cost per level (lowest fidelity first) and no plugins but the "
           "acquisition: options are a campaign document without 'system' (method, model, initial, budget, ...).")
-      .def("ask", &PyEngine::ask, py::call_guard<py::gil_scoped_release>(),
-           "The next request, or None when the run is complete; asking again before tell returns the same one.")
+      .def("ask", &PyEngine::ask,
+           "The next request, or None when the run is complete; asking again before tell returns the same one. "
+           "Ctrl-C stops a proposal within about a second with KeyboardInterrupt; asking again makes it anew.")
       .def("tell", &PyEngine::tell, py::arg("request"), py::arg("robustness"), py::arg("predicates") = py::none(),
            "Records a request's robustness (and per-predicate values); journals it when the engine has out.")
       .def("tell_failure", &PyEngine::tell_failure, py::arg("request"), py::arg("message"),

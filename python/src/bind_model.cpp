@@ -4,6 +4,7 @@
 // Values are in observation units; hyperparameters are reported as
 // `mfal model fit` prints them.
 #include "bindings.hpp"
+#include "until_signalled.hpp"
 
 #include "common/errors.hpp"
 #include "model/fit.hpp"
@@ -81,19 +82,22 @@ class Model {
     }
     for (Eigen::Index k = 0; k < width.size(); ++k)
       if (!(width[k] > 0.0)) width[k] = 1.0;
-    py::gil_scoped_release release;
-    auto gp = std::make_unique<model::MultiFidelityGp>(static_cast<size_t>(rows.cols()), levels_, kernel_);
-    if (gp_ && gp_->dim() == gp->dim()) gp->set_hyperparameters(gp_->hyperparameters());
-    gp->set_data(rows, lv, targets);
-    model::FitResult result;
-    if (optimise) {
-      model::FitOptions o;
-      o.seed = seed;
-      o.random_starts = restarts;
-      result = model::fit_hyperparameters(*gp, width, o);
-    }
+    // Ctrl-C breaks the fit off with KeyboardInterrupt, the model as it was.
+    auto [gp, result] = call_until_signalled(stop_, "mfal.Model.fit stopped: the model keeps its earlier data", [&] {
+      auto gp = std::make_unique<model::MultiFidelityGp>(static_cast<size_t>(rows.cols()), levels_, kernel_);
+      if (gp_ && gp_->dim() == gp->dim()) gp->set_hyperparameters(gp_->hyperparameters());
+      gp->set_data(rows, lv, targets);
+      model::FitResult result;
+      if (optimise) {
+        model::FitOptions o;
+        o.seed = seed;
+        o.random_starts = restarts;
+        o.stop = &stop_;
+        result = model::fit_hyperparameters(*gp, width, o);
+      }
+      return std::make_pair(std::move(gp), result);
+    });
     gp_ = std::move(gp);
-    py::gil_scoped_acquire acquire;
     py::dict d;
     d["log_posterior"] = result.log_posterior;
     d["log_marginal_likelihood"] = gp_->log_marginal_likelihood();
@@ -157,6 +161,7 @@ class Model {
   uint32_t levels_;
   model::KernelType kernel_ = model::KernelType::Rbf;
   std::unique_ptr<model::MultiFidelityGp> gp_;
+  std::atomic<bool> stop_{false};  // set by Ctrl-C during fit
 };
 
 }  // namespace

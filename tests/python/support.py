@@ -4,8 +4,11 @@ environment), scratch folders, the mfal binary, journals."""
 import json
 import os
 import shutil
+import signal
 import subprocess
 import tempfile
+import threading
+import time
 import unittest
 
 SOURCE_DIR = os.environ["MFAL_SOURCE_DIR"]
@@ -50,3 +53,31 @@ def env_with_plugins(*folders):
     env = dict(os.environ)
     env["MFAL_PLUGIN_PATH"] = ":".join(folders)
     return env
+
+
+def interrupted(call, after):
+    """Calls call() with a SIGINT to this process `after` seconds in, as Ctrl-C
+    sends it, under Python's own handler (installed here: a process started
+    with SIGINT ignored has none). Returns (the KeyboardInterrupt, seconds
+    from the signal to it, seconds the call ran); fails if call() returns."""
+    sent = []
+
+    def send():
+        time.sleep(after)
+        sent.append(time.monotonic())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    sender = threading.Thread(target=send)
+    start = time.monotonic()
+    try:
+        sender.start()
+        try:
+            call()
+        except KeyboardInterrupt as e:
+            end = time.monotonic()
+            return e, end - sent[0], end - start
+        raise AssertionError("the call returned before the SIGINT")
+    finally:
+        sender.join()
+        signal.signal(signal.SIGINT, previous)

@@ -5,12 +5,13 @@ simulator plugins."""
 import json
 import math
 import os
+import time
 import unittest
 
 import numpy as np
 
 import mfal
-from support import SOURCE_DIR, ScratchTest, mfal as mfal_cli, read_journal
+from support import SOURCE_DIR, ScratchTest, interrupted, mfal as mfal_cli, read_journal
 
 
 def forrester(x, level):
@@ -208,6 +209,52 @@ class BoxEngineTest(ScratchTest):
             engine.tell(engine.ask(), float("nan"))
         with self.assertRaisesRegex(mfal.InputError, "has no system"):
             engine.evaluate(engine.ask())
+
+
+class InterruptTest(ScratchTest):
+    """Ctrl-C during ask's proposal: 300 observations in 3-D and 8 restarts
+    make a model fit of about a second (more on a loaded machine), which the
+    KeyboardInterrupt breaks off; the journal resumes to the very request an
+    uninterrupted engine makes."""
+
+    OPTIONS = {"method": {"name": "bo", "acquisition": "lcb"}, "initial": {"points": [300]},
+               "budget": {"iterations": 2}, "seeds": [1], "model": {"restarts": 8, "approximation": "exact"}}
+
+    def engine(self, **kwargs):
+        return mfal.Engine.box([0.0] * 3, [1.0] * 3, [1.0], self.OPTIONS, **kwargs)
+
+    @staticmethod
+    def tell_design(engine):
+        for _ in range(300):
+            request = engine.ask()
+            engine.tell(request, float(np.sum(np.sin(5.0 * request.x) + request.x ** 2) - 0.3))
+
+    def test_ctrl_c_breaks_off_the_proposal_and_the_journal_resumes_to_the_same_request(self):
+        reference = self.engine()
+        self.tell_design(reference)
+        started = time.monotonic()
+        expected = reference.ask()
+        whole = time.monotonic() - started
+        self.assertEqual(expected.phase, "search")
+
+        stopped = self.engine(out=self.path("out"))
+        self.tell_design(stopped)
+        error, latency, ran = interrupted(stopped.ask, after=0.25 * whole)
+        self.assertLess(latency, 1.0)
+        self.assertLess(ran, 0.75 * whole)  # broken off, not waited for
+        self.assertIn("mfal.Engine.ask stopped", str(error))
+        self.assertIn("mfal.Engine(..., resume=True) continues it", str(error))
+        self.assertEqual(len(stopped.evaluations), 300)
+        stopped.close()
+        _, lines = read_journal(stopped.journal)
+        self.assertEqual(len(lines), 300)
+
+        def same(request):  # bit for bit: the proposal is a pure function of the data and the seed
+            return (request.phase, request.level, request.seed, list(request.x))
+
+        self.assertEqual(same(stopped.ask()), same(expected))  # asked again, made anew
+        resumed = self.engine(out=self.path("out"), resume=True)
+        self.assertEqual(same(resumed.ask()), same(expected))
 
 
 if __name__ == "__main__":

@@ -3,11 +3,13 @@ AR1 formulas (Kennedy & O'Hagan 2000) with the model's own hyperparameters,
 at output scales 1e-6 … 1e6; posterior samples against the joint posterior
 by Monte Carlo."""
 
+import time
 import unittest
 
 import numpy as np
 
 import mfal
+from support import interrupted
 
 
 def rbf(a, b, variance, lengthscales):
@@ -142,6 +144,34 @@ class TwoLevelTest(unittest.TestCase):
                 np.testing.assert_allclose(var, np.diag(cov), rtol=1e-8, atol=1e-12 * prior)
         # The top level is the default.
         np.testing.assert_array_equal(model.predict(xs)[0], model.predict(xs, level=1)[0])
+
+
+class InterruptTest(unittest.TestCase):
+    """Ctrl-C during a fit of 500 points in 3-D with 8 restarts (about a
+    second): KeyboardInterrupt breaks it off and the model is as before."""
+
+    def test_ctrl_c_breaks_off_the_fit_and_the_model_keeps_its_earlier_data(self):
+        rng = np.random.default_rng(3)
+        x = rng.uniform(size=(500, 3))
+        y = np.sum(np.sin(5.0 * x) + x ** 2, axis=1)
+        reference, model = mfal.Model(), mfal.Model()
+        for m in (reference, model):
+            m.fit(x[:20], y[:20])
+        before = model.predict(x)
+        started = time.monotonic()
+        reference.fit(x, y, restarts=8)
+        whole = time.monotonic() - started
+
+        error, latency, ran = interrupted(lambda: model.fit(x, y, restarts=8), after=0.25 * whole)
+        self.assertLess(latency, 1.0)
+        self.assertLess(ran, 0.75 * whole)  # broken off, not waited for
+        self.assertIn("mfal.Model.fit stopped", str(error))
+        for got, expected in zip(model.predict(x), before):
+            np.testing.assert_array_equal(got, expected)
+        model.fit(x, y, restarts=8)  # bit for bit the fit never stopped
+        for got, expected in zip(model.hyperparameters, reference.hyperparameters):
+            np.testing.assert_array_equal(got["lengthscales"], expected["lengthscales"])
+            self.assertEqual((got["variance"], got["noise"]), (expected["variance"], expected["noise"]))
 
 
 if __name__ == "__main__":
