@@ -77,7 +77,8 @@ class Engine:
     def tell(self, request: Request, robustness: float, predicates: Optional[Sequence[float]] = None) -> None:
         """Raises InputError for a request this engine did not ask for."""
     def tell_failure(self, request: Request, message: str, reason: FailureReason = "plugin-error") -> None: ...
-    def evaluate(self, request: Request, tell: bool = True) -> Dict[str, Any]: ...
+    def evaluate(self, request: Request, tell: bool = True) -> Dict[str, Any]:
+        """Ctrl-C stops it with KeyboardInterrupt, the request not told."""
     @property
     def evaluations(self) -> List[Dict[str, Any]]: ...
     @property

@@ -55,6 +55,7 @@ class PyEngine {
     // recorded other figures is refused, naming them).
     if (campaign::has_measured_costs(campaign_)) campaign::calibrate_costs(campaign_, registry_);
     system_ = std::make_unique<campaign::System>(campaign_, registry_);
+    system_->stop_when(&stop_);
     evaluator_ = std::make_unique<CampaignEvaluator>(campaign_, registry_, *system_);
     start(campaign::proposer_space(*system_), out, resume);
   }
@@ -124,11 +125,14 @@ class PyEngine {
   }
 
   // Runs the campaign's own system on a request (campaign engines only), as
-  // `mfal run` does: a plugin fault is a failed result.
+  // `mfal run` does: a plugin fault is a failed result. Ctrl-C stops it with
+  // KeyboardInterrupt, the request not told.
   campaign::EvalResult evaluate(const Request &request) {
     if (!system_) throw InputError("evaluate: a box engine has no system; evaluate the request yourself and tell it");
     check_own(request, "evaluate");
-    return (*evaluator_)({engine_->evaluations().size(), request.x, request.level, request.seed});
+    return call_until_signalled(stop_, "mfal.Engine.evaluate stopped: the request is not told; evaluate it again", [&] {
+      return (*evaluator_)({engine_->evaluations().size(), request.x, request.level, request.seed}, &stop_);
+    });
   }
 
   // A request that could not be evaluated: recorded as failed (its cost
@@ -196,7 +200,7 @@ class PyEngine {
   campaign::Campaign campaign_;
   const campaign::MethodSpec *method_ = nullptr;
   uint64_t seed_ = 0;
-  std::atomic<bool> stop_{false};  // set by Ctrl-C during ask; the proposer looks at it
+  std::atomic<bool> stop_{false};  // set by Ctrl-C during ask or evaluate; the proposer and the system look at it
   std::unique_ptr<campaign::System> system_;
   std::unique_ptr<CampaignEvaluator> evaluator_;  // after system_: destroyed before it
   std::map<size_t, Request> asked_;  // what ask() handed out, by index
@@ -265,18 +269,14 @@ void bind_engine(py::module_ &m) {
       .def(
           "evaluate",
           [](PyEngine &e, const Request &r, bool tell) {
-            campaign::EvalResult result;
-            {
-              py::gil_scoped_release release;
-              result = e.evaluate(r);
-            }
+            const campaign::EvalResult result = e.evaluate(r);
             if (tell) e.tell_result(r, result);
             return result_dict(result);
           },
           py::arg("request"), py::arg("tell") = true,
           "Campaign engines: runs the campaign's system on the request as `mfal run` does (the campaign's "
           "evaluation.isolation and timeout: a plugin fault, crash or hang is a failed result) and tells the "
-          "result unless tell=False.")
+          "result unless tell=False. Ctrl-C stops it within about a second with KeyboardInterrupt, the request not told.")
       .def_property_readonly("evaluations",
                              [](const PyEngine &e) {
                                py::list out;

@@ -4,6 +4,7 @@
 // a failed result, as in `mfal run`.
 #include "campaign_arg.hpp"
 #include "system_arg.hpp"
+#include "until_signalled.hpp"
 
 #include "campaign_evaluator.hpp"
 
@@ -60,20 +61,23 @@ class PySystem {
  public:
   explicit PySystem(const campaign::Campaign &c)
       : campaign_(c), registry_(make_registry(campaign_)), system_(campaign_, registry_),
-        evaluator_(campaign_, registry_, system_) {}
+        evaluator_(campaign_, registry_, system_) {
+    system_.stop_when(&stop_);
+  }
 
   py::dict evaluate(const std::vector<double> &x, std::optional<uint32_t> level, uint64_t seed, bool with_trace) {
     campaign::Trace trace;
-    campaign::EvalResult r;
-    {
-      py::gil_scoped_release release;  // a Python plugin takes the GIL itself
+    // Without the GIL (a Python plugin takes it itself); Ctrl-C stops it
+    // with KeyboardInterrupt.
+    const campaign::EvalResult r = call_until_signalled(stop_, "mfal.System.evaluate stopped", [&] {
       const uint32_t l = level ? *level : system_.top_level();
       // As `mfal run` runs it (isolation, timeout: a plugin fault is a
       // failed result); the trace is then recorded here, once the point is
       // known to be safe (the same result: evaluations are deterministic).
-      r = evaluator_({0, x, l, seed});
-      if (with_trace && r.ok()) r = system_.evaluate(x, l, seed, &trace);
-    }
+      campaign::EvalResult result = evaluator_({0, x, l, seed}, &stop_);
+      if (with_trace && result.ok()) result = system_.evaluate(x, l, seed, &trace);
+      return result;
+    });
     return result_dict(r, with_trace && r.ok() ? &trace : nullptr);
   }
 
@@ -82,6 +86,7 @@ class PySystem {
  private:
   campaign::Campaign campaign_;
   plugin::Registry registry_;
+  std::atomic<bool> stop_{false};  // set by Ctrl-C during evaluate; the system looks at it
   campaign::System system_;
   CampaignEvaluator evaluator_;
 };

@@ -4,10 +4,12 @@
 #pragma once
 
 #include "campaign/campaign.hpp"
+#include "campaign/runner.hpp"
 #include "campaign/system.hpp"
 #include "evaluation/evaluator.hpp"
 #include "evaluation/make_evaluator.hpp"
 
+#include <atomic>
 #include <memory>
 
 namespace mfal::python {
@@ -18,10 +20,22 @@ class CampaignEvaluator {
   CampaignEvaluator(const campaign::Campaign &campaign, const plugin::Registry &registry, campaign::System &system)
       : campaign_(campaign), registry_(registry), system_(system) {}
 
-  // One evaluation (the worker processes start at the first).
-  campaign::EvalResult operator()(const evaluation::Task &task) {
+  // One evaluation (the worker processes start at the first). Once `stop`
+  // is true, Interrupted within kStopPoll: an evaluation in a worker process
+  // is abandoned and its worker ended, one in this process stops at its next
+  // step (System::stop_when: the caller points the system at `stop`).
+  campaign::EvalResult operator()(const evaluation::Task &task, const std::atomic<bool> *stop = nullptr) {
     if (!evaluator_) evaluator_ = evaluation::make_evaluator(campaign_, registry_, system_);
-    return evaluation::evaluate(*evaluator_, task);
+    evaluator_->submit(task);
+    try {
+      std::optional<evaluation::Outcome> outcome;
+      while (!(outcome = evaluator_->wait_for(campaign::kStopPoll)))
+        if (stop && stop->load()) throw campaign::Interrupted("interrupted");
+      return std::move(outcome->result);
+    } catch (const campaign::Interrupted &) {
+      evaluator_.reset();  // ends a worker still busy; the next evaluation starts one anew
+      throw;
+    }
   }
 
  private:

@@ -16,7 +16,7 @@ import time
 
 import mfal
 import numpy as np
-from support import PLUGIN_DIR, SOURCE_DIR, ScratchTest, env_with_plugins, mfal as mfal_cli, read_journal
+from support import PLUGIN_DIR, SOURCE_DIR, ScratchTest, env_with_plugins, interrupted, mfal as mfal_cli, read_journal
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PARAMS = [
@@ -414,7 +414,7 @@ class InterruptTest(ScratchTest):
     SCRIPT = ("import json, sys\nimport mfal\ntry:\n    mfal.run(json.loads(sys.argv[1]), out=sys.argv[2])\n"
               "except KeyboardInterrupt as e:\n    print(e)\n    sys.exit(130)\n")
 
-    def campaign(self):
+    def campaign(self, max_steps=3):
         folder = self.path("plugins")
         os.makedirs(folder, exist_ok=True)
         manifest = {"id": "slow", "kind": "simulator", "plugin": "python-env",
@@ -425,7 +425,7 @@ class InterruptTest(ScratchTest):
                     "config": {"env": "slow_env:SlowEnv", "python_path": [os.path.join(HERE, "envs")],
                                "params": [{"name": "start", "lower": 0.0, "upper": 1.0, "set": "option"}],
                                "observations": ["position"], "action": {"discrete": 2},
-                               "signals": ["position"], "max_steps": 3}}
+                               "signals": ["position"], "max_steps": max_steps}}
         self.write_json(os.path.join("plugins", "slow.plugin.json"), manifest)
         policy = {"policy": "flaky_env:push_right", "python_path": [os.path.join(HERE, "envs")]}
         return {"name": "slow", "plugins": [folder],
@@ -484,3 +484,22 @@ class InterruptTest(ScratchTest):
         resumed = mfal.run(doc, out=out, resume=True)
         self.assertEqual(self.evaluations(out), reference)
         self.assertEqual(self.runs_without_times(resumed), self.runs_without_times(whole))
+
+    def test_ctrl_c_stops_an_evaluation_from_python_and_it_runs_again(self):
+        doc = self.campaign(max_steps=30)  # 3 s an episode
+        engine = mfal.Engine(doc)
+        request = engine.ask()
+        error, latency, _ = interrupted(lambda: engine.evaluate(request), after=1.0)  # in a worker process
+        self.assertLess(latency, 1.0)
+        self.assertIn("mfal.Engine.evaluate stopped: the request is not told", str(error))
+        self.assertEqual(engine.evaluations, [])
+        result = engine.evaluate(request)  # in a new worker: the whole episode
+        self.assertIsNone(result["failure"])
+        self.assertEqual(result["steps"], 30)
+        self.assertEqual(len(engine.evaluations), 1)
+
+        doc["evaluation"] = {"isolation": "in-process"}
+        system = mfal.System(doc)
+        error, latency, _ = interrupted(lambda: system.evaluate(request.x, seed=request.seed), after=1.0)
+        self.assertLess(latency, 1.0)
+        self.assertIn("mfal.System.evaluate stopped", str(error))
