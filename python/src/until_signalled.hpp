@@ -1,11 +1,12 @@
 // Long C++ calls from Python that Ctrl-C breaks off: a proposal, a model
-// fit, a whole campaign. Python runs its signal handlers only on its main
-// thread, and only between bytecodes, so the call runs on a thread of its
-// own while the calling thread waits without the GIL, taking it every
-// kStopPoll to run them. When a handler raises (Ctrl-C's KeyboardInterrupt)
-// the call's stop flag is set, which the fits and the acquisition search
-// look at before every evaluation of their objective: they throw, and
-// Python's exception is what the caller sees.
+// fit, an evaluation, a whole campaign. Python runs its signal handlers
+// only on its main thread, and only between bytecodes, so the call runs on
+// a thread of its own while the calling thread waits without the GIL,
+// taking it every kStopPoll to run them. When a handler raises (Ctrl-C's
+// KeyboardInterrupt) the call's stop flag is set, which the fits and the
+// acquisition search look at before every evaluation of their objective
+// and an evaluation at its next step: they throw, and Python's exception
+// is what the caller sees.
 #pragma once
 
 #include "campaign/runner.hpp"
