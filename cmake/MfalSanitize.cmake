@@ -73,6 +73,22 @@ set(no_leak_check test_scale_mpi)
 # -j2 on a loaded 2-core machine, the mean of two runs): test_evaluation_cli
 # 37 s, test_hardening 35 s; every other one under 25 s.
 set(MFAL_SANITIZE_TEST_TIMEOUT 300 CACHE STRING "Seconds one sanitize.<test> may run")
+# Tests left out of an executable's pass (a gtest negative filter), each
+# for its reason; they still run, uninstrumented, in the main tree:
+# - test_hardening's Ctrl-C during an in-process model fit runs a whole
+#   campaign's exact fit of 500 observations (62 s under ASan, about 8 s
+#   uninstrumented) to reach the fit's stop flag, which test_fit's
+#   FitStopped case runs through in the pass; the default-timeout test
+#   waits out its 10 s floor twice (22 s) whatever the build.
+set(MFAL_SANITIZE_EXCLUDE_test_hardening
+  "HostilePlugins.SigintDuringAnInProcessModelFit*:HostilePlugins.AHangWithTheDefaultSettingsTimesOutAndIsReported")
+# The pass's longest executables (seconds under ASan, ctest -j2 at low
+# load): ctest starts a test of a higher COST first once the tree is built,
+# so that they do not run alone at the end.
+set(MFAL_SANITIZE_COST_test_hardening 45)
+set(MFAL_SANITIZE_COST_test_evaluation_cli 40)
+set(MFAL_SANITIZE_COST_test_scale_workers 23)
+set(MFAL_SANITIZE_COST_foundation_cli_test 19)
 foreach(test IN LISTS unit_tests)
   get_target_property(dir ${test} BINARY_DIR)
   file(RELATIVE_PATH rel "${PROJECT_BINARY_DIR}" "${dir}")
@@ -80,7 +96,14 @@ foreach(test IN LISTS unit_tests)
   if(test IN_LIST no_leak_check)
     set(leaks 0)
   endif()
-  add_test(NAME sanitize.${test} COMMAND ${sanitize_bin}/${rel}/${test} WORKING_DIRECTORY ${sanitize_bin}/${rel})
+  set(filter)
+  if(DEFINED MFAL_SANITIZE_EXCLUDE_${test})
+    set(filter "--gtest_filter=-${MFAL_SANITIZE_EXCLUDE_${test}}")
+  endif()
+  add_test(NAME sanitize.${test} COMMAND ${sanitize_bin}/${rel}/${test} ${filter} WORKING_DIRECTORY ${sanitize_bin}/${rel})
+  if(DEFINED MFAL_SANITIZE_COST_${test})
+    set_tests_properties(sanitize.${test} PROPERTIES COST ${MFAL_SANITIZE_COST_${test}})
+  endif()
   # MFAL_WORKER unset: the sanitize tree's own (instrumented) mfal-worker is found in that build tree.
   set_tests_properties(sanitize.${test} PROPERTIES FIXTURES_REQUIRED mfal_sanitize_build TIMEOUT ${MFAL_SANITIZE_TEST_TIMEOUT}
     LABELS sanitize
