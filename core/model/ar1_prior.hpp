@@ -49,9 +49,13 @@ struct Ar1Hyperparameters {
   void pack(double *out) const;
   void unpack(const double *params);
   size_t noise_index(uint32_t level) const { return level * (dim() + 2) + dim() + 1; }
-  size_t eta_index(uint32_t level) const { return num_levels() * (dim() + 2) + level - 1; }
-  size_t slope_index(uint32_t level, size_t k) const {
-    return num_levels() * (dim() + 3) - 1 + (level - 1) * dim() + k;
+  size_t eta_index(uint32_t level) const { return eta_index(dim(), num_levels(), level); }
+  size_t slope_index(uint32_t level, size_t k) const { return slope_index(dim(), num_levels(), level, k); }
+  static size_t eta_index(size_t dim, uint32_t num_levels, uint32_t level) {
+    return num_levels * (dim + 2) + level - 1;
+  }
+  static size_t slope_index(size_t dim, uint32_t num_levels, uint32_t level, size_t k) {
+    return num_levels * (dim + 3) - 1 + (level - 1) * dim + k;
   }
 };
 

@@ -73,8 +73,9 @@ void hyperparameter_bounds(const Eigen::VectorXd &width, uint32_t q, const FitOp
     upper[base + static_cast<Eigen::Index>(d) + 1] = std::log(1.0);
   }
   for (uint32_t l = 1; l < q; ++l) {
-    lower[static_cast<Eigen::Index>(q * (d + 2) + l - 1)] = -10.0;
-    upper[static_cast<Eigen::Index>(q * (d + 2) + l - 1)] = 10.0;
+    const auto eta = static_cast<Eigen::Index>(Ar1Hyperparameters::eta_index(d, q, l));
+    lower[eta] = -10.0;
+    upper[eta] = 10.0;
   }
   for (Eigen::Index i = static_cast<Eigen::Index>(Ar1Hyperparameters::packed_size(d, q)); i < n; ++i) {
     lower[i] = -kSlopeBound;  // rho may change by up to 2·kSlopeBound along a dimension of the box
@@ -82,11 +83,11 @@ void hyperparameter_bounds(const Eigen::VectorXd &width, uint32_t q, const FitOp
   }
   for (uint32_t l = 1; l < q && l < options.cut_scale.size(); ++l) {
     if (!options.cut_scale[l]) continue;
-    const Eigen::Index eta = static_cast<Eigen::Index>(q * (d + 2) + l - 1);
+    const auto eta = static_cast<Eigen::Index>(Ar1Hyperparameters::eta_index(d, q, l));
     lower[eta] = upper[eta] = 0.0;
     if (scale == LevelScale::linear)
       for (size_t k = 0; k < d; ++k) {
-        const Eigen::Index slope = static_cast<Eigen::Index>(q * (d + 3) - 1 + (l - 1) * d + k);
+        const auto slope = static_cast<Eigen::Index>(Ar1Hyperparameters::slope_index(d, q, l, k));
         lower[slope] = upper[slope] = 0.0;
       }
   }
