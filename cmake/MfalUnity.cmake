@@ -14,7 +14,11 @@ set(MFAL_UNITY_TARGETS
   mfal_evaluation mfal_sim_common mfal_mlp_policy mfal_stl mfal_acquisition_common mfal_train mfal mfal_python
   test_campaign_core test_campaign_cli mfal_test_model foundation_plugin_test
   foundation_config_test acquisition_benchmarks_test test_evaluation test_fmu test_reliability
-  test_hardening spec_stl_tests test_report)
+  test_hardening spec_stl_tests test_report
+  mfal_report mfal_analysis mfal_fmu_import mfal_plugin_arch mfal_plugin_benchmarks mfal_plugin_family
+  mfal_test_sparse_model family_test acquisition_failure_search_test test_controller_no_alloc
+  test_arch_inputs test_arch_f16 test_arch_afc test_scale_workers test_scale_sleep test_scale_batch test_scale_mpi
+  test_report_page test_sparse_campaign)
 # Sources of those targets that define a name another source of theirs
 # defines too, so they compile on their own.
 set(MFAL_UNITY_SKIP tests/model/test_fit_edges.cpp)
