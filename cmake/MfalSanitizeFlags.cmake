@@ -32,47 +32,106 @@ function(mfal_sanitize_o1)
   endforeach()
 endfunction()
 
-# In this tree the test executables share a precompiled header (GoogleTest,
-# nlohmann::json, Eigen, the standard library), built once per optimisation
-# level with CMake's -fpch-instantiate-templates, so their common templates
-# are parsed and instantiated once: a single-source test compiles in about
-# half the CPU time (docs/performance.md#building). Clang refuses a PCH built
-# with other options, so a test uses the one built with its own (-O0, or -O1
-# in MFAL_SANITIZE_O1_DIRS); a test with other options or a macro of its own
-# that may change those headers (EIGEN_RUNTIME_NO_MALLOC) parses them itself.
-function(mfal_sanitize_test_pch_origin name)
+# In this tree every C++ target shares a precompiled header (nlohmann::json,
+# Eigen, the standard library; GoogleTest for the tests), built once per
+# kind of object with CMake's -fpch-instantiate-templates, so their common
+# templates are parsed and instantiated once: a single-source test compiles
+# in about half the CPU time (docs/performance.md#building). Clang refuses a
+# PCH built with other options, so there is one per optimisation level (-O0,
+# or -O1 in MFAL_SANITIZE_O1_DIRS) and per kind: the tests (-fPIE, with
+# GoogleTest), the static libraries and executables (-fPIC or -fPIE), the
+# plugins (-fPIC with hidden visibility). A target with other options, C
+# sources, or a macro of its own that may change those headers
+# (EIGEN_RUNTIME_NO_MALLOC, BOOST_*) parses them itself.
+set(MFAL_SANITIZE_PCH_HEADERS <nlohmann/json.hpp> <Eigen/Core>
+  <algorithm> <chrono> <cmath> <filesystem> <fstream> <map> <memory> <optional> <random> <set> <sstream> <string>
+  <thread> <vector>)
+
+function(mfal_sanitize_pch_origin name type)
   set(source ${PROJECT_BINARY_DIR}/${name}.cpp)
-  file(WRITE ${source} "int main() { return 0; }\n")
-  add_executable(${name} EXCLUDE_FROM_ALL ${source})
-  target_link_libraries(${name} PRIVATE GTest::gtest Eigen3::Eigen nlohmann_json::nlohmann_json)
-  mfal_test_definitions(${name})
+  file(WRITE ${source} "int mfal_pch_origin_${name}() { return 0; }\n")
+  set(headers ${MFAL_SANITIZE_PCH_HEADERS})
+  if(type STREQUAL "TEST")
+    file(WRITE ${source} "int main() { return 0; }\n")
+    add_executable(${name} EXCLUDE_FROM_ALL ${source})
+    target_link_libraries(${name} PRIVATE GTest::gtest)
+    mfal_test_definitions(${name})
+    list(PREPEND headers <gtest/gtest.h> <Eigen/Dense>)
+  elseif(type STREQUAL "EXECUTABLE")
+    file(WRITE ${source} "int main() { return 0; }\n")
+    add_executable(${name} EXCLUDE_FROM_ALL ${source})
+  elseif(type STREQUAL "MODULE_LIBRARY")
+    add_library(${name} MODULE EXCLUDE_FROM_ALL ${source})
+    set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  else()
+    add_library(${name} STATIC EXCLUDE_FROM_ALL ${source})
+  endif()
+  target_link_libraries(${name} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
   target_compile_options(${name} PRIVATE ${ARGN})
-  target_precompile_headers(${name} PRIVATE
-    <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
-    <algorithm> <chrono> <cmath> <filesystem> <fstream> <map> <optional> <random> <set> <sstream> <string>
-    <thread> <vector>)
+  target_precompile_headers(${name} PRIVATE ${headers})
 endfunction()
 
-function(mfal_sanitize_test_pch)
-  find_package(GTest REQUIRED)  # its targets are the tests folder's; this runs at the top
-  mfal_sanitize_test_pch_origin(mfal_test_pch_o0)
-  mfal_sanitize_test_pch_origin(mfal_test_pch_o1 -O1)
-  get_target_property(o0 mfal_test_pch_o0 COMPILE_OPTIONS)  # this tree's, from add_compile_options
-  get_target_property(o1 mfal_test_pch_o1 COMPILE_OPTIONS)
+# The kind of PCH a target can use (empty when none): its type, and for
+# the tests, which are executables of their own kind.
+function(mfal_sanitize_pch_kind target out)
+  set(kind "")
+  get_target_property(type ${target} TYPE)
   get_property(tests GLOBAL PROPERTY MFAL_UNIT_TESTS)
-  foreach(test IN LISTS tests)
-    get_target_property(options ${test} COMPILE_OPTIONS)
-    get_target_property(definitions ${test} COMPILE_DEFINITIONS)
-    if(NOT definitions)
-      set(definitions "")
+  get_target_property(definitions ${target} COMPILE_DEFINITIONS)
+  if(NOT definitions)
+    set(definitions "")
+  endif()
+  list(FILTER definitions EXCLUDE REGEX "^MFAL_")
+  get_target_property(sources ${target} SOURCES)
+  list(FILTER sources EXCLUDE REGEX "\\.(cpp|hpp|h)$")
+  get_target_property(imported ${target} IMPORTED)
+  if(definitions OR sources OR imported OR target MATCHES "^mfal_pch_")
+    # other macros, C sources, or an origin itself
+  elseif(target IN_LIST tests)
+    set(kind TEST)
+  elseif(type STREQUAL "EXECUTABLE" OR type STREQUAL "STATIC_LIBRARY" OR type STREQUAL "MODULE_LIBRARY")
+    get_target_property(visibility ${target} CXX_VISIBILITY_PRESET)
+    get_target_property(inlines ${target} VISIBILITY_INLINES_HIDDEN)
+    if(type STREQUAL "MODULE_LIBRARY" AND visibility STREQUAL "hidden" AND inlines)
+      set(kind MODULE_LIBRARY)
+    elseif(NOT visibility)
+      set(kind ${type})
     endif()
-    list(FILTER definitions EXCLUDE REGEX "^MFAL_")
-    if(definitions)
+  endif()
+  set(${out} ${kind} PARENT_SCOPE)
+endfunction()
+
+function(mfal_sanitize_pch_dir dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    mfal_sanitize_pch_kind(${target} kind)
+    if(NOT kind)
       continue()
-    elseif(options STREQUAL o0)
-      target_precompile_headers(${test} REUSE_FROM mfal_test_pch_o0)
-    elseif(options STREQUAL o1)
-      target_precompile_headers(${test} REUSE_FROM mfal_test_pch_o1)
     endif()
+    get_target_property(options ${target} COMPILE_OPTIONS)
+    foreach(level o0 o1)
+      get_target_property(origin_options mfal_pch_${kind}_${level} COMPILE_OPTIONS)
+      if(options STREQUAL origin_options)
+        target_precompile_headers(${target} REUSE_FROM mfal_pch_${kind}_${level})
+      endif()
+    endforeach()
   endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(sub IN LISTS subdirs)
+    mfal_sanitize_pch_dir(${sub})
+  endforeach()
+endfunction()
+
+# Called at the top once every target exists, after mfal_sanitize_o1.
+function(mfal_sanitize_pch)
+  set(kinds STATIC_LIBRARY MODULE_LIBRARY EXECUTABLE)
+  if(MFAL_BUILD_TESTS)
+    find_package(GTest REQUIRED)  # its targets are the tests folder's; this runs at the top
+    list(APPEND kinds TEST)
+  endif()
+  foreach(kind IN LISTS kinds)
+    mfal_sanitize_pch_origin(mfal_pch_${kind}_o0 ${kind})
+    mfal_sanitize_pch_origin(mfal_pch_${kind}_o1 ${kind} -O1)
+  endforeach()
+  mfal_sanitize_pch_dir(${PROJECT_SOURCE_DIR})
 endfunction()
