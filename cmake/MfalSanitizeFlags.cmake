@@ -9,8 +9,7 @@
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_compile_options(${sanitize} -O0 -g0)
 add_link_options(${sanitize})
-set(MFAL_SANITIZE_O1_DIRS core/model core/acquisition plugins/acquisitions plugins/controllers tools/train
-  tests/model tests/acquisition)
+set(MFAL_SANITIZE_O1_DIRS core/model core/acquisition plugins/acquisitions plugins/controllers tools/train)
 
 function(mfal_sanitize_o1_dir dir)
   get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
