@@ -23,14 +23,14 @@ else()
   message(STATUS "python3 not found: test_arch_models left out")
 endif()
 mfal_add_test(test_arch_f16
-  SOURCES test_arch_f16.cpp ../campaign/helpers.cpp
-  LINK mfal_campaign
+  SOURCES test_arch_f16.cpp
+  LINK mfal_campaign_test_helpers
   DEPENDS ${arch_test_plugins}
   LABELS arch)
 target_include_directories(test_arch_f16 PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 mfal_add_test(test_arch_afc
-  SOURCES test_arch_afc.cpp ../campaign/helpers.cpp
-  LINK mfal_campaign
+  SOURCES test_arch_afc.cpp
+  LINK mfal_campaign_test_helpers
   DEPENDS ${arch_test_plugins}
   LABELS arch)
 target_include_directories(test_arch_afc PRIVATE ${PROJECT_SOURCE_DIR}/tests)
