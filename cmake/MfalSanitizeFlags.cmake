@@ -5,7 +5,9 @@
 # expression templates at -O0 run the numerical code 40-190x slower than the
 # Release tests (mfal_test_model: 87 s of CPU against 2.3 s), so the folders
 # of that code (MFAL_SANITIZE_O1_DIRS) get -O1 (mfal_sanitize_o1, called once
-# every target exists).
+# every target exists). The tests of that code stay at -O0: their own
+# sources mostly call into it, and -O1 doubled their compile time
+# (docs/performance.md#building).
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_compile_options(${sanitize} -O0 -g0)
 add_link_options(${sanitize})
