@@ -5,13 +5,14 @@
 # expression templates at -O0 run the numerical code 40-190x slower than the
 # Release tests (mfal_test_model: 87 s of CPU against 2.3 s), so the folders
 # of that code (MFAL_SANITIZE_O1_DIRS) get -O1 (mfal_sanitize_o1, called once
-# every target exists). The tests of that code stay at -O0: their own
-# sources mostly call into it, and -O1 doubled their compile time
-# (docs/performance.md#building).
+# every target exists), their tests too: they instantiate the inline
+# numerical code of those folders' headers, and at -O0 mfal_test_model
+# spent more CPU running than it saved compiling (docs/performance.md#building).
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_compile_options(${sanitize} -O0 -g0)
 add_link_options(${sanitize})
-set(MFAL_SANITIZE_O1_DIRS core/model core/acquisition plugins/acquisitions plugins/controllers tools/train)
+set(MFAL_SANITIZE_O1_DIRS core/model core/acquisition plugins/acquisitions plugins/controllers tools/train
+  tests/model tests/acquisition)
 
 function(mfal_sanitize_o1_dir dir)
   get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
