@@ -15,7 +15,7 @@ set(MFAL_UNITY_TARGETS
   test_campaign_core test_campaign_cli mfal_test_model foundation_plugin_test
   foundation_config_test acquisition_benchmarks_test test_evaluation test_fmu test_reliability
   test_hardening spec_stl_tests test_report
-  mfal_report mfal_analysis mfal_fmu_import mfal_plugin_arch mfal_plugin_benchmarks mfal_plugin_family
+  mfal_report mfal_analysis mfal_fmu_import mfal_plugin_family
   mfal_test_sparse_model family_test acquisition_failure_search_test test_controller_no_alloc
   test_arch_inputs test_scale_workers test_scale_sleep test_scale_batch test_scale_mpi
   test_report_page test_sparse_campaign)
