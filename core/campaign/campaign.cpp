@@ -205,9 +205,11 @@ Campaign parse_campaign(const json &doc, const std::filesystem::path &file) {
     if (m.contains("kernel")) c.model.kernel = model::parse_kernel_type(m.at("kernel").get<std::string>());  // schema: one of two
     if (m.contains("level_scale"))
       c.model.level_scale = model::parse_level_scale_setting(m.at("level_scale").get<std::string>());  // schema: one of three
-    if (m.contains("level_cut")) c.model.level_cut = model::parse_level_cut(m.at("level_cut").get<std::string>());  // schema: one of two
-    if (c.model.level_cut == model::LevelCut::sign && c.model.level_scale == model::LevelScaleSetting::automatic)
-      fail(file, "/model/level_cut", "\"sign\" needs a fixed level_scale (\"constant\" or \"linear\"), not \"auto\"");
+    if (m.contains("level_cut")) c.model.level_cut = model::parse_level_cut(m.at("level_cut").get<std::string>());  // schema: one of three
+    if (c.model.level_cut != model::LevelCut::none && c.model.level_scale == model::LevelScaleSetting::automatic)
+      fail(file, "/model/level_cut",
+           std::string("\"") + model::level_cut_name(c.model.level_cut) +
+               "\" needs a fixed level_scale (\"constant\" or \"linear\"), not \"auto\"");
     if (m.contains("refit")) c.model.refit = *parse_refit_policy(m.at("refit").get<std::string>());  // schema: one of two
     if (c.model.refit == RefitPolicy::when_moved) c.model.refit_every = 10;
     c.model.refit_every = m.value("refit_every", c.model.refit_every);

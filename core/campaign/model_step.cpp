@@ -182,8 +182,8 @@ class BoProposer final : public Proposer {
         linear.kind = model::LevelScale::linear;
         return model::fit_either_level_scale(fit_gp, linear, width_, fit_options(at, comp));
       }
-      if (level_cut_ == model::LevelCut::sign)
-        model::fit_cutting_levels(fit_gp, width_, fit_options(at, comp), distinct_rule_.prefix_levels);
+      if (level_cut_ != model::LevelCut::none)
+        model::fit_cutting_levels(fit_gp, width_, fit_options(at, comp), distinct_rule_.prefix_levels, level_cut_);
       else
         model::fit_hyperparameters(fit_gp, width_, fit_options(at, comp));
       return fit_gp;
@@ -273,7 +273,7 @@ class BoProposer final : public Proposer {
   model::KernelType kernel_;
   model::LevelScaleForm level_scale_;  // the form fits start from
   bool choose_scale_ = false;          // "auto": each refit keeps the form BIC prefers
-  model::LevelCut level_cut_ = model::LevelCut::none;  // "sign": level_cut.hpp, at every refit
+  model::LevelCut level_cut_ = model::LevelCut::none;  // level_cut.hpp, at every refit
   RefitPolicy refit_;
   int refit_every_, restarts_;
   double refit_gain_;

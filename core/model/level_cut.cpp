@@ -1,12 +1,13 @@
 #include "model/level_cut.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mfal::model {
 
-SignAgreement held_out_sign_agreement(const MultiFidelityGp &gp, uint32_t level, const Eigen::VectorXd &box_width,
-                                      const FitOptions &options) {
-  SignAgreement s;
+std::vector<HeldOutSign> held_out_signs(const MultiFidelityGp &gp, uint32_t level, const Eigen::VectorXd &box_width,
+                                        const FitOptions &options) {
+  std::vector<HeldOutSign> s;
   const uint32_t top = gp.num_levels() - 1;
   if (level >= top) return s;
   const size_t d = gp.dim();
@@ -38,30 +39,87 @@ SignAgreement held_out_sign_agreement(const MultiFidelityGp &gp, uint32_t level,
   own.cut_scale.clear();
   fit_hyperparameters(held_out, box_width, own);
   for (long i : at_top) {
-    double mean, var;
-    held_out.predict(gp.inputs().row(i).data(), level, mean, var, nullptr, nullptr);
-    if (mean * mean < std::max(var, 0.0)) continue;  // not decisive
-    const bool level_fails = mean < 0.0, top_fails = gp.targets()[i] < 0.0;
-    if (level_fails || top_fails) (level_fails == top_fails ? s.agree : s.disagree) += 1;
+    HeldOutSign h;
+    held_out.predict(gp.inputs().row(i).data(), level, h.mean, h.var, nullptr, nullptr);
+    h.top_fails = gp.targets()[i] < 0.0;
+    s.push_back(h);
   }
   return s;
 }
 
+SignAgreement sign_agreement(const std::vector<HeldOutSign> &signs) {
+  SignAgreement s;
+  for (const HeldOutSign &h : signs) {
+    if (h.mean * h.mean < std::max(h.var, 0.0)) continue;  // not decisive
+    const bool level_fails = h.mean < 0.0;
+    if (level_fails || h.top_fails) (level_fails == h.top_fails ? s.agree : s.disagree) += 1;
+  }
+  return s;
+}
+
+SignAgreement held_out_sign_agreement(const MultiFidelityGp &gp, uint32_t level, const Eigen::VectorXd &box_width,
+                                      const FitOptions &options) {
+  return sign_agreement(held_out_signs(gp, level, box_width, options));
+}
+
+double log_evidence_against(const std::vector<HeldOutSign> &signs) {
+  // q_i = P(f_l(x_i) < 0); an exact prediction (sd 0) gives 0, 1 or (mean 0) 1/2.
+  std::vector<double> q;
+  for (const HeldOutSign &h : signs) {
+    const double sd = std::sqrt(std::max(h.var, 0.0));
+    q.push_back(sd > 0.0 ? 0.5 * std::erfc(h.mean / (sd * std::sqrt(2.0))) : h.mean < 0.0 ? 1.0 : h.mean > 0.0 ? 0.0 : 0.5);
+  }
+  // log P(outcomes | a, pi) on a midpoint grid of (0, 1)^2, and at a = 0.
+  constexpr int kGrid = 64;
+  auto log_likelihood = [&](double a, double pi) {
+    double sum = 0.0;
+    for (size_t i = 0; i < q.size(); ++i)
+      sum += std::log(signs[i].top_fails ? a * q[i] + (1.0 - a) * pi : a * (1.0 - q[i]) + (1.0 - a) * (1.0 - pi));
+    return sum;
+  };
+  std::vector<double> follows, ignores;
+  for (int ip = 0; ip < kGrid; ++ip) {
+    const double pi = (ip + 0.5) / kGrid;
+    ignores.push_back(log_likelihood(0.0, pi));
+    for (int ia = 0; ia < kGrid; ++ia) follows.push_back(log_likelihood((ia + 0.5) / kGrid, pi));
+  }
+  // log of the grid's mean of exp(values), by log-sum-exp.
+  auto log_mean_exp = [](const std::vector<double> &v) {
+    const double peak = *std::max_element(v.begin(), v.end());
+    double sum = 0.0;
+    for (double x : v) sum += std::exp(x - peak);
+    return peak + std::log(sum / static_cast<double>(v.size()));
+  };
+  return log_mean_exp(ignores) - log_mean_exp(follows);
+}
+
+bool cuts(LevelCut rule, const std::vector<HeldOutSign> &signs) {
+  switch (rule) {
+    case LevelCut::none:
+      return false;
+    case LevelCut::sign:
+      return sign_agreement(signs).cut();
+    case LevelCut::calibrated:
+      return log_evidence_against(signs) > std::log(kEvidenceToCut);
+  }
+  return false;
+}
+
 std::vector<bool> levels_to_cut(const MultiFidelityGp &gp, const std::vector<bool> &exempt, const Eigen::VectorXd &box_width,
-                                const FitOptions &options) {
+                                const FitOptions &options, LevelCut rule) {
   std::vector<bool> cut(gp.num_levels(), false);
   bool any = false;
   for (uint32_t l = 0; l + 1 < gp.num_levels(); ++l) {
     if (l < exempt.size() && exempt[l]) continue;
-    if (held_out_sign_agreement(gp, l, box_width, options).cut()) any = cut[l + 1] = true;
+    if (cuts(rule, held_out_signs(gp, l, box_width, options))) any = cut[l + 1] = true;
   }
   return any ? cut : std::vector<bool>{};
 }
 
 std::vector<bool> fit_cutting_levels(MultiFidelityGp &gp, const Eigen::VectorXd &box_width, FitOptions options,
-                                     const std::vector<bool> &exempt) {
+                                     const std::vector<bool> &exempt, LevelCut rule) {
   fit_hyperparameters(gp, box_width, options);
-  std::vector<bool> cut = levels_to_cut(gp, exempt, box_width, options);
+  std::vector<bool> cut = levels_to_cut(gp, exempt, box_width, options, rule);
   if (cut.empty()) return cut;
   Ar1Hyperparameters h = gp.hyperparameters();
   for (uint32_t l = 1; l < h.num_levels(); ++l)

@@ -45,16 +45,21 @@ inline LevelScaleSetting parse_level_scale_setting(const std::string &name) {
 }
 
 // Whether a lower level the top level's data contradict is cut from the
-// levels above it (level_cut.hpp): never, or by held-out sign agreement.
-enum class LevelCut { none, sign };
+// levels above it (level_cut.hpp): never, by a margin of held-out sign
+// disagreements, or by the posterior of how often the top level follows the
+// level's calibrated held-out sign.
+enum class LevelCut { none, sign, calibrated };
 
-inline const char *level_cut_name(LevelCut c) { return c == LevelCut::none ? "none" : "sign"; }
+inline const char *level_cut_name(LevelCut c) {
+  return c == LevelCut::none ? "none" : c == LevelCut::sign ? "sign" : "calibrated";
+}
 
-// "none" / "sign"; throws sdk::InvalidArgument on anything else.
+// "none" / "sign" / "calibrated"; throws sdk::InvalidArgument on anything else.
 inline LevelCut parse_level_cut(const std::string &name) {
   if (name == "none") return LevelCut::none;
   if (name == "sign") return LevelCut::sign;
-  throw sdk::InvalidArgument("unknown level cut \"" + name + "\" (expected \"none\" or \"sign\")");
+  if (name == "calibrated") return LevelCut::calibrated;
+  throw sdk::InvalidArgument("unknown level cut \"" + name + "\" (expected \"none\", \"sign\" or \"calibrated\")");
 }
 
 // The form and, for "linear", the box that u(x) is measured in (empty

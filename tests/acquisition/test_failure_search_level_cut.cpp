@@ -48,7 +48,7 @@ struct Model {
   std::vector<bool> cut() const {
     mfal::model::FitOptions o;
     o.seed = 3;
-    return mfal::model::levels_to_cut(*gp, {}, Eigen::VectorXd::Ones(1), o);
+    return mfal::model::levels_to_cut(*gp, {}, Eigen::VectorXd::Ones(1), o, mfal::model::LevelCut::sign);
   }
   double value(double x, uint32_t level, const nlohmann::json &config = {}) const {
     AcquisitionInstance acq = bundled().create_acquisition("failure-search", config);

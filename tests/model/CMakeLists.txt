@@ -5,7 +5,7 @@ mfal_add_test(mfal_test_model
   LINK mfal_model
   LABELS model)
 mfal_add_test(mfal_test_level_cut
-  SOURCES test_level_cut.cpp
+  SOURCES test_level_cut.cpp test_level_cut_calibrated.cpp
   LINK mfal_model
   LABELS model)
 mfal_add_test(mfal_test_model_cli

@@ -76,21 +76,21 @@ TEST(LevelCut, CutAfterTwoMoreDisagreementsThanAgreementsAndNotBefore) {
   for (double scale : {1e-3, 1.0, 1e3}) {
     // One refuted cheap counterexample: kept, the scale fitted freely.
     MultiFidelityGp one = CutDesign({{0.25, 0.3}, {0.85, 0.2}}, scale).gp();
-    EXPECT_TRUE(fit_cutting_levels(one, kWidth, options(), {}).empty()) << scale;
+    EXPECT_TRUE(fit_cutting_levels(one, kWidth, options(), {}, LevelCut::sign).empty()) << scale;
     EXPECT_NE(one.hyperparameters().eta[1], 0.0) << scale;
     EXPECT_NE(cross_covariance_at(one, 0.5), 0.0) << scale;
     // Two: cut. The scale is exactly 0, so no covariance is left anywhere.
     MultiFidelityGp two = CutDesign({{0.25, 0.3}, {0.35, 0.4}, {0.85, 0.2}}, scale).gp();
-    const std::vector<bool> cut = fit_cutting_levels(two, kWidth, options(), {});
+    const std::vector<bool> cut = fit_cutting_levels(two, kWidth, options(), {}, LevelCut::sign);
     ASSERT_EQ(cut, (std::vector<bool>{false, true})) << scale;
     EXPECT_EQ(two.hyperparameters().eta[1], 0.0) << scale;
     for (double x : {0.0, 0.3, 0.5, 0.77, 1.0}) EXPECT_EQ(cross_covariance_at(two, x), 0.0) << scale << " " << x;
     // A confirmed one on top of the two refuted ones: 2 - 1 < 2, kept.
     MultiFidelityGp mixed = CutDesign({{0.05, -0.2}, {0.25, 0.3}, {0.35, 0.4}}, scale).gp();
-    EXPECT_TRUE(fit_cutting_levels(mixed, kWidth, options(), {}).empty()) << scale;
+    EXPECT_TRUE(fit_cutting_levels(mixed, kWidth, options(), {}, LevelCut::sign).empty()) << scale;
     // An exempt level (a prefix: its counterexamples count) is never cut.
     MultiFidelityGp exempt = CutDesign({{0.15, 0.3}, {0.25, 0.3}, {0.35, 0.4}}, scale).gp();
-    EXPECT_TRUE(fit_cutting_levels(exempt, kWidth, options(), {true}).empty()) << scale;
+    EXPECT_TRUE(fit_cutting_levels(exempt, kWidth, options(), {true}, LevelCut::sign).empty()) << scale;
     EXPECT_NE(exempt.hyperparameters().eta[1], 0.0) << scale;
   }
 }
@@ -98,7 +98,7 @@ TEST(LevelCut, CutAfterTwoMoreDisagreementsThanAgreementsAndNotBefore) {
 TEST(LevelCut, FaithfulLevelIsNotCut) {
   for (double scale : {1e-3, 1.0, 1e3}) {
     MultiFidelityGp gp = CutDesign({{0.05, -0.45}, {0.25, -0.25}, {0.45, -0.05}, {0.65, 0.15}}, scale).gp();
-    EXPECT_TRUE(fit_cutting_levels(gp, kWidth, options(), {}).empty()) << scale;
+    EXPECT_TRUE(fit_cutting_levels(gp, kWidth, options(), {}, LevelCut::sign).empty()) << scale;
     const SignAgreement s = held_out_sign_agreement(gp, 0, kWidth, options());
     EXPECT_EQ(s.agree, 3) << scale;
     EXPECT_EQ(s.disagree, 0) << scale;
