@@ -7,7 +7,9 @@
 // level's value is the ungated one (with every lower level cut the search
 // is the top level's alone). The hyperparameters are set by hand (a fit to
 // two or three top-level points is too sure of itself to leave anything to
-// probe); the rule's own fits decide the cut.
+// probe); the rule's own fits decide the cut. The calibrated rule
+// (model.level_cut "calibrated") cuts the same level one refuted
+// counterexample later.
 #include "fixture.hpp"
 
 #include "model/level_cut.hpp"
@@ -45,10 +47,10 @@ struct Model {
     host = std::make_unique<mfal::model::HostModel>(gp, std::vector<double>{1.0, 5.0}, std::vector<double>{0.0},
                                                     std::vector<double>{1.0});
   }
-  std::vector<bool> cut() const {
+  std::vector<bool> cut(mfal::model::LevelCut rule = mfal::model::LevelCut::sign) const {
     mfal::model::FitOptions o;
     o.seed = 3;
-    return mfal::model::levels_to_cut(*gp, {}, Eigen::VectorXd::Ones(1), o, mfal::model::LevelCut::sign);
+    return mfal::model::levels_to_cut(*gp, {}, Eigen::VectorXd::Ones(1), o, rule);
   }
   double value(double x, uint32_t level, const nlohmann::json &config = {}) const {
     AcquisitionInstance acq = bundled().create_acquisition("failure-search", config);
@@ -93,6 +95,25 @@ TEST(FailureSearchLevelCut, LevelThatKeepsDisagreeingStopsBeingProbed) {
   EXPECT_LT(m, 0.0);
   // The same data with the level kept (eta 1): probed, so it is the cut that stops it.
   EXPECT_GT(Model(two, 1.0).value(0.9, 0), 0.0);
+}
+
+}  // namespace
+}  // namespace mfal::acquisition::test
+
+namespace mfal::acquisition::test {
+namespace {
+
+// The calibrated rule on the same level: two refuted counterexamples and a
+// safe run are not yet enough (a Bayes factor of 2.8 against the level),
+// a third is, and the level is then worth nothing to failure search.
+TEST(FailureSearchLevelCut, CalibratedRuleCutsOnTheThirdRefutedCounterexample) {
+  using mfal::model::LevelCut;
+  std::vector<std::pair<double, double>> data = {{0.0417, 0.2}, {0.25, 0.3}, {0.5417, 0.4}};
+  EXPECT_TRUE(Model(data, 1.0).cut(LevelCut::calibrated).empty());
+  data.push_back({0.2917, 0.3});
+  EXPECT_EQ(Model(data, 1.0).cut(LevelCut::calibrated), (std::vector<bool>{false, true}));
+  const Model cut(data, 0.0);
+  for (double x = 0.0; x <= 1.0; x += 0.05) EXPECT_EQ(cut.value(x, 0), 0.0) << x;
 }
 
 }  // namespace

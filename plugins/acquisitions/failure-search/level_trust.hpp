@@ -14,9 +14,9 @@
 // where a level agrees in one region and misleads in another it believes
 // both alike, and the pairs correct it where they were observed.
 //
-// A level the model has cut from the top (model.level_cut "sign": its
-// held-out sign agreement with the top level's observations failed, and
-// the fit fixed its scale into the next level at 0) has no covariance with
+// A level the model has cut from the top (model.level_cut "sign" or
+// "calibrated": its held-out predictions of the top level's signs failed,
+// and the fit fixed its scale into the next level at 0) has no covariance with
 // the top level anywhere, so the view shows it as cov(f_l, f_T) = 0 at the
 // box's centre. Failure search then treats it as absent: no probe of it,
 // and none of its observations is evidence for the gate (failure_search.cpp),
