@@ -184,6 +184,7 @@ Proposal next_point(const mfal_model_api &model_api, plugin::AcquisitionInstance
     if (options.stop && options.stop->load(std::memory_order_relaxed)) throw SearchStopped();
   };
   acquisition.prepare(model_api, derive_seed(options.seed, 0));
+  if (options.prepared) *options.prepared = true;
   auto acquisition_at = [&](uint32_t level) -> UnitObjective {
     return [&, level](const std::vector<double> &u, double *grad) {
       throw_if_stopped();

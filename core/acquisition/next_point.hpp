@@ -74,6 +74,10 @@ struct NextPointOptions {
   // (model/fit.hpp: FitOptions::stop). The batched call is not split: its
   // values could differ by rounding from those of smaller batches.
   const std::atomic<bool> *stop = nullptr;
+  // Set to true once the acquisition has been prepared on `model` (then it
+  // may keep that table until its next prepare: model.h), so a caller whose
+  // search threw knows which table to keep.
+  bool *prepared = nullptr;
 };
 
 // A search broken off by NextPointOptions::stop: a request, not a failure.

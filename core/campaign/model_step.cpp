@@ -248,12 +248,15 @@ class BoProposer final : public Proposer {
     o.max_evaluations = static_cast<size_t>(optimizer_.max_evals);
     o.fallback_kappa = fallback_kappa_;
     o.stop = stop_;
-    // A failure here costs the iteration (the engine names it and falls back).
+    bool prepared = false;
+    o.prepared = &prepared;
+    // A failure here costs the iteration (the engine names it and falls back);
+    // the table the acquisition was last prepared with is kept either way.
     const auto next = [&] {
       try {
         return acquisition::next_point(*host->api(), acquisition_, o);
-      } catch (const acquisition::SearchStopped &) {
-        host_ = std::move(host);  // thrown after the prepare on it
+      } catch (...) {
+        if (prepared) host_ = std::move(host);
         throw;
       }
     }();

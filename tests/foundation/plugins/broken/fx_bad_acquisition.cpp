@@ -5,6 +5,9 @@
 // "wrong-gradient": declares a gradient and returns twice the true one;
 // "inf-in-batch": evaluate_batch returns +inf where x[0] > A (evaluate
 // stays finite, so only the batch's own output can name the point).
+// In every mode set_pending reads the table of the last prepare, which
+// model.h keeps valid until the next one, failed searches included: under
+// the sanitizers a host that released it early is a use after free.
 #include <mfal/plugin.hpp>
 
 #include <nlohmann/json.hpp>
@@ -24,7 +27,17 @@ class BadAcquisition : public mfal::sdk::Acquisition {
     at_ = config.value("at", 0.5);
   }
   uint32_t flags() const override { return mode_ == "wrong-gradient" ? MFAL_ACQ_HAS_GRADIENT : 0u; }
-  void prepare(const mfal::sdk::ModelView &model, uint64_t) override { model_ = model; }
+  void prepare(const mfal::sdk::ModelView &model, uint64_t) override {
+    model_ = model;
+    prepared_ = true;
+  }
+  void set_pending(const double *, size_t, const uint32_t *, size_t) override {
+    if (!prepared_) return;
+    std::vector<double> x;
+    uint32_t level = 0;
+    double y = 0.0;
+    for (size_t i = 0; i < model_.num_observations(); ++i) model_.observation(i, x, level, y);
+  }
   double evaluate(const double *x, uint32_t level, double *gradient) override {
     if (mode_ == "fail-above" && x[0] > at_) throw mfal::sdk::NumericalError("fx-bad-acquisition: deliberate failure");
     double mean = 0.0, var = 0.0;
@@ -45,6 +58,7 @@ class BadAcquisition : public mfal::sdk::Acquisition {
  private:
   std::string mode_;
   double at_ = 0.5, offset_ = 0.0;
+  bool prepared_ = false;
   mfal::sdk::ModelView model_;
   std::vector<double> grad_;
 };
