@@ -141,5 +141,5 @@ TEST_F(PluginFolder, ReportsBadConfigAndFiles) {
   // A misspelt key is refused (the policy would still load: it must not pass silently).
   write("p.policy.json", random_policy("tanh", {{"type", "discrete"}, {"num_actions", 4}}, 4));
   const std::string key = create_error(layout(true, 4), {{"polcy", "p.policy.json"}});
-  EXPECT_NE(key.find("config: /polcy: unknown key (known: policy)"), std::string::npos) << key;
+  EXPECT_NE(key.find("config: /polcy: unknown key; did you mean 'policy'?"), std::string::npos) << key;
 }

@@ -76,3 +76,8 @@ class PythonPolicyTest(ScratchTest):
                            "--controller-config", json.dumps({"policy": "no_such_module:f"}), check=False)
         self.assertNotEqual(missing.returncode, 0)
         self.assertIn("ModuleNotFoundError: No module named 'no_such_module'", missing.stderr)
+        typo = mfal_cli("simulate", "--simulator", "cartpole", "--controller", "python-policy",
+                        "--controller-config", json.dumps({"policy": "flaky_env:push_right", "methd": "predict"}),
+                        check=False)
+        self.assertEqual(typo.returncode, 2, typo.stderr)
+        self.assertIn("python-policy.plugin.json): config /methd: unknown property; did you mean 'method'?", typo.stderr)

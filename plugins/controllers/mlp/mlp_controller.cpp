@@ -20,10 +20,7 @@ class MlpController : public mfal::sdk::Controller {
     } catch (const nlohmann::json::parse_error &e) {
       throw mfal::sdk::InvalidArgument(std::string("config is not valid JSON: ") + e.what());
     }
-    if (config.is_object())
-      for (const auto &item : config.items())
-        if (item.key() != "policy")
-          throw mfal::sdk::InvalidArgument("config: /" + item.key() + ": unknown key (known: policy)");
+    mfal::sdk::Config(ctx.config_json(), {"policy"});  // a misspelt key would leave the policy unread
     auto it = config.find("policy");
     if (!config.is_object() || it == config.end() || !it->is_string() || it->get<std::string>().empty())
       throw mfal::sdk::InvalidArgument(

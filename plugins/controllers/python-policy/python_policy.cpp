@@ -38,10 +38,8 @@ class PythonPolicy : public sdk::Controller {
     } catch (const Json::exception &e) {
       throw sdk::InvalidArgument(std::string("config: not JSON: ") + e.what());
     }
-    for (const auto &[key, value] : cfg.items())
-      if (key != "policy" && key != "create" && key != "kwargs" && key != "method" && key != "call_kwargs" &&
-          key != "obs_dtype" && key != "python_path")
-        throw sdk::InvalidArgument("config: /" + key + ": unknown key");
+    sdk::Config(ctx.config_json(),
+                {"policy", "create", "kwargs", "method", "call_kwargs", "obs_dtype", "python_path"});
     if (!cfg.contains("policy") || !cfg.at("policy").is_string())
       throw sdk::InvalidArgument("config: /policy must name the policy, \"module:attribute\"");
     const std::string dtype = cfg.value("obs_dtype", std::string("float64"));
