@@ -125,6 +125,28 @@ TEST(CampaignLoader, ModelAndDesignRoundTripThroughTheirEnums) {
   EXPECT_EQ(names, (std::set<std::string>{"top-level", "confirmed", "refuted", "duplicate", "unconfirmed", "prefix"}));
 }
 
+// The level cut's three values round-trip (none is not written); a cut
+// with the scale chosen per refit is refused at its pointer.
+TEST(CampaignLoader, LevelCutRoundTripsAndRefusesAutoScale) {
+  for (const auto &[name, cut] : std::vector<std::pair<std::string, model::LevelCut>>{
+           {"none", model::LevelCut::none}, {"sign", model::LevelCut::sign}, {"calibrated", model::LevelCut::calibrated}}) {
+    json doc = minimal();
+    doc["model"] = {{"level_cut", name}};
+    const Campaign c = parse_campaign(doc, "c.json");
+    EXPECT_EQ(c.model.level_cut, cut) << name;
+    const json j = to_json(c);
+    EXPECT_EQ(j.at("model").contains("level_cut"), cut != model::LevelCut::none) << name;
+    if (cut != model::LevelCut::none) EXPECT_EQ(j.at("model").at("level_cut"), name);
+    doc["model"]["level_scale"] = "auto";
+    if (cut != model::LevelCut::none)
+      EXPECT_NE(error_of(doc).find("/model/level_cut: \"" + name + "\" needs a fixed level_scale"), std::string::npos)
+          << error_of(doc);
+  }
+  json doc = minimal();
+  doc["model"] = {{"level_cut", "vote"}};
+  EXPECT_NE(error_of(doc).find("/model/level_cut"), std::string::npos) << error_of(doc);
+}
+
 TEST(CampaignLoader, ThreeLevelDefaultDesignHalvesUpwards) {
   json doc = minimal();
   doc["system"]["levels"] = {"a", "b", "c"};
