@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 namespace mfal::campaign {
@@ -68,27 +69,52 @@ MethodFalsification method_falsification(const std::vector<RunFalsification> &ru
   return m;
 }
 
+std::vector<FalsificationRow> falsification_rows(const std::vector<const CampaignRecord *> &records) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const CampaignRecord *>> by_requirement;
+  for (const CampaignRecord *rec : records) {
+    const std::string &req = rec->campaign.experiment.empty() ? rec->campaign.name : rec->campaign.experiment;
+    if (!by_requirement.count(req)) order.push_back(req);
+    by_requirement[req].push_back(rec);
+  }
+  std::vector<FalsificationRow> rows;
+  for (const auto &req : order) {
+    std::map<std::string, size_t> campaigns_with_label;
+    for (const CampaignRecord *rec : by_requirement[req])
+      for (const auto &m : rec->campaign.methods) ++campaigns_with_label[m.label];
+    for (const CampaignRecord *rec : by_requirement[req])
+      for (const auto &m : rec->campaign.methods) {
+        std::vector<RunFalsification> runs;
+        for (const auto &r : rec->runs)
+          if (r.label == m.label) runs.push_back(run_falsification(r, *rec));
+        if (runs.empty()) continue;
+        FalsificationRow row;
+        row.requirement = req;
+        row.method = campaigns_with_label[m.label] > 1 ? m.label + " (" + rec->campaign.name + ")" : m.label;
+        row.uses_levels = rec->system.costs.size() > 1 && m.kind == MethodKind::mfbo;
+        row.figures = method_falsification(runs);
+        rows.push_back(std::move(row));
+      }
+  }
+  return rows;
+}
+
 std::string falsification_table(const std::vector<CampaignRecord> &records) {
+  std::vector<const CampaignRecord *> pointers;
+  for (const auto &rec : records) pointers.push_back(&rec);
   std::ostringstream os;
   os << std::left << std::setw(22) << "requirement" << std::setw(16) << "method" << std::right << std::setw(8) << "FR"
      << std::setw(12) << "mean sims" << std::setw(14) << "median sims" << std::setw(12) << "mean cost" << std::setw(14)
      << "median cost" << "\n";
-  for (const auto &rec : records) {
-    const bool multi = rec.system.costs.size() > 1;
-    std::string shown = rec.campaign.name;
-    for (const auto &m : rec.campaign.methods) {
-      std::vector<RunFalsification> runs;
-      for (const auto &r : rec.runs)
-        if (r.label == m.label) runs.push_back(run_falsification(r, rec));
-      if (runs.empty()) continue;
-      const MethodFalsification f = method_falsification(runs);
-      const bool uses_levels = multi && m.kind == MethodKind::mfbo;
-      os << std::left << std::setw(22) << shown << std::setw(16) << m.label << std::right
-         << pad(std::to_string(f.falsified) + "/" + std::to_string(f.runs), 8) << pad(number(f.mean_simulations), 12)
-         << pad(number(f.median_simulations), 14) << pad(uses_levels ? number(f.mean_cost) : "", 12)
-         << pad(uses_levels ? number(f.median_cost) : "", 14) << "\n";
-      shown.clear();
-    }
+  std::string last;
+  for (const auto &row : falsification_rows(pointers)) {
+    const MethodFalsification &f = row.figures;
+    os << std::left << std::setw(22) << (row.requirement == last ? "" : row.requirement) << std::setw(16) << row.method
+       << std::right << pad(std::to_string(f.falsified) + "/" + std::to_string(f.runs), 8)
+       << pad(number(f.mean_simulations), 12) << pad(number(f.median_simulations), 14)
+       << pad(row.uses_levels ? number(f.mean_cost) : "", 12) << pad(row.uses_levels ? number(f.median_cost) : "", 14)
+       << "\n";
+    last = row.requirement;
   }
   os << "FR: runs with a top-level violation (robustness < 0) out of all runs; sims: top-level simulations up to and\n"
         "including the first violation, mean and median over the runs with one; cost: the total cost to it (every\n"

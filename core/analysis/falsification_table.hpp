@@ -33,8 +33,19 @@ struct MethodFalsification {
 };
 MethodFalsification method_falsification(const std::vector<RunFalsification> &runs);
 
-// One row per campaign and method; a column pair of total cost for
-// campaigns with more than one level.
+// One row of the table: a method of one campaign, under its requirement.
+struct FalsificationRow {
+  std::string requirement;  // the campaign's experiment (several campaigns may share one)
+  std::string method;       // the method's label, with its campaign's name when two campaigns share the label
+  bool uses_levels = false;  // a multi-fidelity method on several levels: the cost columns apply
+  MethodFalsification figures;
+};
+// Rows grouped by requirement in the order requirements first appear,
+// methods in their campaign's order.
+std::vector<FalsificationRow> falsification_rows(const std::vector<const CampaignRecord *> &records);
+
+// The rows as text; a column pair of total cost for the methods that use
+// the cheap levels.
 std::string falsification_table(const std::vector<CampaignRecord> &records);
 
 }  // namespace mfal::campaign

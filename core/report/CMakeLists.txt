@@ -2,7 +2,9 @@
 # its parts: SVG charts (svg_plot.hpp), the parameter-space view
 # (pair_plot.hpp), the worst counterexample's signals (worst_trace_chart.hpp)
 # the failed evaluations (failures_html.hpp), the progress curves
-# (progress_curves.hpp), the counterexample tables (counterexample_table.hpp).
+# (progress_curves.hpp), the counterexample tables (counterexample_table.hpp),
+# the per-requirement summary (requirement_summary.hpp) and the comparisons
+# it reads from a specification's text (comparisons.hpp).
 add_library(mfal_report STATIC
   svg_plot.cpp
   failures_html.cpp
@@ -11,6 +13,8 @@ add_library(mfal_report STATIC
   progress_curves.cpp
   confirmation_rates.cpp
   counterexample_table.cpp
+  comparisons.cpp
+  requirement_summary.cpp
   report_script.cpp
   report.cpp)
 target_link_libraries(mfal_report PUBLIC mfal_campaign mfal_analysis)

@@ -31,6 +31,8 @@ std::vector<std::string> parameter_order(const json &trace, const std::vector<st
   return names;
 }
 
+}  // namespace
+
 std::string window_label(const Window &w, double dt, size_t last_row) {
   std::string text = w.operators;
   if (dt > 0) {
@@ -40,8 +42,6 @@ std::string window_label(const Window &w, double dt, size_t last_row) {
   if (w.from > last_row) text += " (past the end: its last row)";
   return text;
 }
-
-}  // namespace
 
 bool mentions(const std::string &predicate, const std::string &signal) {
   if (signal.empty()) return false;

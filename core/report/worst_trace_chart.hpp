@@ -40,5 +40,8 @@ struct Window {
   std::string operators;     // "always[20,60]"
 };
 std::optional<Window> predicate_window(const std::string &predicate);
+// "always[20,60] = 0.4–1.2 s" (in steps alone without a time step), noting
+// a window that starts past the trace's last row.
+std::string window_label(const Window &w, double dt, size_t last_row);
 
 }  // namespace mfal::campaign

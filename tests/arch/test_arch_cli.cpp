@@ -15,7 +15,7 @@ TEST(ArchCli, QuickSuitePrintsTheFalsificationTable) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const size_t table = r.out.find("requirement           method                FR   mean sims   median sims");
   ASSERT_NE(table, std::string::npos) << r.out;
-  for (const std::string row : {"CC1-fs                MF failure search", "                      BO failure search"}) {
+  for (const std::string row : {"CC1                   MF failure search", "                      BO failure search"}) {
     const size_t at = r.out.find(row, table);
     ASSERT_NE(at, std::string::npos) << row << "\n" << r.out;
     EXPECT_NE(r.out.substr(at, 48).find("/2"), std::string::npos) << r.out.substr(at, 80);

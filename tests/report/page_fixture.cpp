@@ -20,4 +20,17 @@ const Page &report_page() {
   return page;
 }
 
+const Page &requirements_page() {
+  static const Page page = [] {
+    Page p;
+    p.dir = scratch_dir("report-requirements") / "results";
+    const auto run = run_mfal(
+        {"run", MFAL_SOURCE_DIR "/tests/report/data/requirements", "--out", p.dir.string(), "--jobs", "2", "--quiet"});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    p.html = read_text(p.dir / "report.html");
+    return p;
+  }();
+  return page;
+}
+
 }  // namespace mfal::campaign::test

@@ -1,0 +1,228 @@
+#include "report/requirement_summary.hpp"
+
+#include "analysis/falsification_table.hpp"
+#include "campaign/counterexample_traces.hpp"
+#include "report/comparisons.hpp"
+#include "report/svg_plot.hpp"
+#include "report/worst_trace_chart.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace mfal::campaign {
+
+using nlohmann::json;
+
+namespace {
+
+std::string optional_number(const std::optional<double> &v) { return v ? fixed_number(*v, 1) : "&#8211;"; }
+
+// The op as plain text for an SVG label (the chart escapes it).
+std::string op_text(const std::string &op) {
+  if (op == "<=") return "\u2264";
+  if (op == ">=") return "\u2265";
+  return op;
+}
+
+std::string table_html(const std::vector<Requirement> &requirements) {
+  std::vector<const CampaignRecord *> records;
+  std::map<std::string, std::string> anchor;
+  for (const auto &r : requirements) {
+    anchor[r.name] = r.anchor;
+    for (const ReportInput *in : r.campaigns) records.push_back(&in->record);
+  }
+  std::ostringstream os;
+  os << "<table class=\"falsification\">\n<tr><th class=\"l\">requirement</th><th class=\"l\">method</th><th>FR</th>"
+        "<th>mean sims</th><th>median sims</th><th>mean cost</th><th>median cost</th></tr>\n";
+  std::string last;
+  for (const auto &row : falsification_rows(records)) {
+    const MethodFalsification &f = row.figures;
+    os << "<tr data-requirement=\"" << xml_escape(row.requirement) << "\"><td class=\"l\">";
+    if (row.requirement != last) os << "<a href=\"#" << anchor[row.requirement] << "\">" << xml_escape(row.requirement) << "</a>";
+    os << "</td><td class=\"l\">" << xml_escape(row.method) << "</td><td>" << f.falsified << "/" << f.runs << "</td><td>"
+       << optional_number(f.mean_simulations) << "</td><td>" << optional_number(f.median_simulations) << "</td><td>"
+       << (row.uses_levels ? optional_number(f.mean_cost) : "") << "</td><td>"
+       << (row.uses_levels ? optional_number(f.median_cost) : "") << "</td></tr>\n";
+    last = row.requirement;
+  }
+  os << "</table>\n<p class=\"note\"><b>FR</b>: runs with a top-level violation (robustness &lt; 0) out of all runs; "
+        "<b>sims</b>: top-level simulations up to and including the first violation, mean and median over the runs "
+        "with one (the competition's convention); <b>cost</b>: the total cost to it (every level and confirmation run) "
+        "in top-level simulations, for the methods that use the cheap levels.</p>\n";
+  return os.str();
+}
+
+// The lowest top-level robustness of the requirement's campaigns, and the campaign it is in.
+std::pair<const json *, const ReportInput *> lowest(const Requirement &r) {
+  std::pair<const json *, const ReportInput *> best{nullptr, nullptr};
+  for (const ReportInput *in : r.campaigns)
+    if (in->worst_trace.is_object() && in->worst_trace.contains("robustness") &&
+        (!best.first || in->worst_trace.at("robustness").get<double>() < best.first->at("robustness").get<double>()))
+      best = {&in->worst_trace, in};
+  return best;
+}
+
+std::string requirement_html(const Requirement &r) {
+  size_t runs = 0, methods = 0;
+  for (const ReportInput *in : r.campaigns) {
+    runs += in->record.runs.size();
+    methods += in->record.campaign.methods.size();
+  }
+  const auto [worst, campaign] = lowest(r);
+  const bool violated = worst && worst->at("robustness").get<double>() < 0;
+  std::ostringstream os;
+  os << "<div class=\"requirement\" data-requirement=\"" << xml_escape(r.name) << "\" data-violated=\""
+     << (violated ? "true" : "false") << "\">\n<h3><a href=\"#" << r.anchor << "\">" << xml_escape(r.name) << "</a>: "
+     << (violated ? "falsified" : "no violation") << "</h3>\n";
+  const std::string of = std::to_string(runs) + " run(s) of " + std::to_string(methods) + " method(s)";
+  if (!worst) {
+    os << "<p class=\"sys\">No top-level evaluation succeeded in " << of << ": nothing to draw.</p>\n</div>\n";
+    return os.str();
+  }
+  const std::string who = "<b>" + xml_escape(worst->at("label").get<std::string>()) + "</b>, seed <b>" +
+                          worst->at("seed").dump() + "</b> (evaluation " + worst->at("evaluation").dump() +
+                          " of campaign <code>" + xml_escape(campaign->record.campaign.name) + "</code>)";
+  const std::string rho = fixed_number(worst->at("robustness").get<double>(), 4);
+  if (!violated) {
+    os << "<p class=\"sys\">No violation in " << of << ": the lowest top-level robustness is <b>" << rho
+       << "</b>, found by " << who << ".</p>\n";
+  } else {
+    os << "<p class=\"sys\">Best falsifying input: the lowest top-level robustness over " << of << ", <b>" << rho
+       << "</b>, found by " << who << ".";
+    if (worst->contains("replayed_robustness"))
+      os << " Replayed: " << fixed_number(worst->at("replayed_robustness").get<double>(), 4) << ".";
+    os << "</p>\n";
+  }
+  const json &params = worst->contains("trace") ? worst->at("trace").at("params") : json();
+  if (violated && campaign->record.campaign.inputs.empty() && params.is_object()) {
+    os << "<p class=\"sys\">parameters: ";
+    bool first = true;
+    for (const auto &n : campaign->record.system.param_names)
+      if (params.contains(n)) {
+        os << (first ? "" : ", ") << "<code>" << xml_escape(n) << " = " << fixed_number(params.at(n).get<double>(), 4) << "</code>";
+        first = false;
+      }
+    os << "</p>\n";
+  }
+  os << "<p class=\"sys\">specification: <code>" << xml_escape(worst->at("formula").get<std::string>()) << "</code></p>\n";
+  if (violated) {
+    if (worst->contains("trace")) os << falsifying_input_charts(*worst);
+    else os << "<p class=\"note\">" << xml_escape(replay_failure_line(*worst)) << ".</p>\n";
+  }
+  os << "</div>\n";
+  return os.str();
+}
+
+std::vector<double> column(const std::vector<std::vector<double>> &rows, size_t i) {
+  std::vector<double> out;
+  for (const auto &row : rows) out.push_back(i < row.size() ? row[i] : 0.0);
+  return out;
+}
+
+}  // namespace
+
+bool searches_inputs(const std::vector<ReportInput> &inputs) {
+  return std::any_of(inputs.begin(), inputs.end(), [](const ReportInput &in) { return !in.record.campaign.inputs.empty(); });
+}
+
+std::string falsifying_input_charts(const json &w) {
+  const json &t = w.at("trace");
+  const auto names = t.at("signals").get<std::vector<std::string>>();
+  const auto rows = t.at("signal_values").get<std::vector<std::vector<double>>>();
+  const auto predicates = w.at("predicates").get<std::vector<std::string>>();
+  const auto input_names = t.value("input_names", std::vector<std::string>());
+  const double dt = t.value("time_step", 0.0);
+  const size_t last_row = rows.empty() ? 0 : rows.size() - 1;
+  std::vector<double> time;
+  for (size_t k = 0; k < rows.size(); ++k) time.push_back(dt > 0 ? static_cast<double>(k) * dt : static_cast<double>(k));
+  auto at_row = [&](size_t row) { return dt > 0 ? static_cast<double>(row) * dt : static_cast<double>(row); };
+  const std::string x_label = dt > 0 ? "time (s)" : "step";
+
+  // What each distinct expression is compared with, in text order.
+  std::vector<std::pair<std::string, std::vector<Comparison>>> compared;
+  for (auto &c : comparisons(predicates, names)) {
+    auto at = std::find_if(compared.begin(), compared.end(), [&](const auto &e) { return e.first == c.read.text(); });
+    if (at == compared.end()) compared.push_back({c.read.text(), {c}});
+    else at->second.push_back(c);
+  }
+  auto chart_of = [&](const std::string &title, const std::vector<double> &y, const std::vector<Comparison> &against,
+                      size_t colour) {
+    LineChart chart(title, x_label, title, 370, 220);
+    Series s;
+    s.colour = palette(colour < 1 ? colour : colour + 1);  // red (palette 1) marks the thresholds
+    s.x = time;
+    s.y = y;
+    chart.add(s);
+    std::set<std::string> bounds;
+    std::set<std::pair<size_t, size_t>> windows;
+    for (const auto &c : against) {
+      if (c.bound.constant()) {
+        const double v = c.bound.value({});
+        if (bounds.insert("=" + short_number(v)).second)
+          chart.add_rule({v, "threshold " + op_text(c.op) + " " + short_number(v), "#dc2626"});
+      } else if (bounds.insert(c.bound.text()).second) {
+        Series b;
+        b.name = "bound: " + c.bound.text();
+        b.colour = "#dc2626";
+        b.dashed = true;
+        b.x = time;
+        for (const auto &row : rows) b.y.push_back(c.bound.value(row));
+        chart.add(b);
+      }
+      if (const auto win = predicate_window(predicates[c.predicate])) {
+        const size_t to = win->to ? *win->to : std::max(last_row, win->from);
+        if (windows.insert({win->from, to}).second) chart.add_span({at_row(win->from), at_row(to), window_label(*win, dt, last_row), "#7c3aed"});
+      }
+    }
+    return chart.svg();
+  };
+
+  std::ostringstream os;
+  os << "<div class=\"grid falsifying\">\n";
+  size_t colour = 0;
+  std::set<std::string> drawn;
+  for (const auto &input : input_names) {
+    const auto at = std::find(names.begin(), names.end(), input);
+    if (at == names.end()) continue;
+    const size_t i = static_cast<size_t>(at - names.begin());
+    std::vector<Comparison> against;
+    for (const auto &[text, cs] : compared)
+      if (text == input) against = cs;
+    drawn.insert(input);
+    os << "<div class=\"input\">" << chart_of("input: " + input, column(rows, i), against, colour++) << "</div>\n";
+  }
+  for (const auto &[text, cs] : compared) {
+    if (drawn.count(text)) continue;
+    std::vector<double> y;
+    for (const auto &row : rows) y.push_back(cs.front().read.value(row));
+    os << "<div class=\"output\">" << chart_of(text, y, cs, colour++) << "</div>\n";
+  }
+  bool none_read = compared.empty();
+  if (none_read)  // nothing the report could read: the signals the predicates name, without thresholds
+    for (size_t i = 0; i < names.size(); ++i)
+      if (!drawn.count(names[i]) &&
+          std::any_of(predicates.begin(), predicates.end(), [&](const std::string &p) { return mentions(p, names[i]); }))
+        os << "<div class=\"output\">" << chart_of(names[i], column(rows, i), {}, colour++) << "</div>\n";
+  os << "</div>\n<p class=\"note\">";
+  if (!input_names.empty()) os << "The input signals the search chose (first), then ";
+  else os << "No input signals (the searched parameters are in the requirement's section); ";
+  os << "what the specification's predicates compare, over time. Dashed red: the threshold or bound each is compared "
+        "with, read from the specification's text";
+  if (none_read) os << " (none could be read from it: the signals its predicates name are drawn without one; the "
+                       "robustness and the formula above are the requirement)";
+  os << ". Shaded: the rows a bounded temporal operator reads (in steps).</p>\n";
+  return os.str();
+}
+
+std::string requirement_summary(const std::vector<Requirement> &requirements) {
+  std::ostringstream os;
+  os << "<section class=\"requirements\">\n<h2>Per requirement: falsification and the best falsifying input</h2>\n"
+     << table_html(requirements);
+  for (const auto &r : requirements) os << requirement_html(r);
+  os << "</section>\n";
+  return os.str();
+}
+
+}  // namespace mfal::campaign
