@@ -4,7 +4,10 @@
 // parameter-space view on the first screen, above the counterexample
 // table; the table's rows collapsed past 20 until "show all"; a click on a
 // heading sorts the rows (checked against counterexamples.json); a row's
-// "signals" button shows its episode below the table.
+// "signals" button shows its episode below the table. A suite that searches
+// input signals leads with its per-requirement section, on the first
+// screen: the competition's table, and each falsified requirement's input
+// and compared signals laid out side by side.
 #include "../campaign/helpers.hpp"
 #include "page_fixture.hpp"
 
@@ -58,9 +61,32 @@ const char *kProbe = R"js(<script>
 })();
 </script>)js";
 
-json probe(const std::filesystem::path &html_file) {
+// Where the suite's per-requirement section and its parts are laid out.
+const char *kRequirementsProbe = R"js(<script>
+(function () {
+  function box(e) { var r = e.getBoundingClientRect(); return {top: r.top + window.scrollY, left: r.left, width: r.width, height: r.height, shown: e.offsetParent !== null}; }
+  var out = {viewport: window.innerHeight, entries: []};
+  var s = document.querySelector('section.requirements');
+  out.section = s ? box(s) : null;
+  var first = document.querySelector('section[id^=experiment-]');
+  out.firstExperiment = first ? box(first).top : -1;
+  var t = document.querySelector('table.falsification');
+  out.table = t ? box(t) : null;
+  out.tableRows = t ? t.querySelectorAll('tr[data-requirement]').length : 0;
+  document.querySelectorAll('.requirement').forEach(function (d) {
+    out.entries.push({name: d.getAttribute('data-requirement'), violated: d.getAttribute('data-violated'), box: box(d),
+                      charts: Array.prototype.map.call(d.querySelectorAll('svg'), box)});
+  });
+  var pre = document.createElement('pre');
+  pre.id = 'probe';
+  pre.textContent = JSON.stringify(out);
+  document.body.appendChild(pre);
+})();
+</script>)js";
+
+json probe(const std::filesystem::path &html_file, const char *script = kProbe) {
   std::string html = test::read_text(html_file);
-  html.insert(html.rfind("</body>"), kProbe);
+  html.insert(html.rfind("</body>"), script);
   const auto dir = test::scratch_dir("report-browser");
   const auto page = dir / "probe.html", dom = dir / "dom.html", err = dir / "chromium.err";
   test::write_text(page, html);
@@ -120,6 +146,40 @@ TEST(ReportBrowser, FirstScreenShowsTheFailuresAndWhereTheyAreAndTheTableSorts) 
   const std::string heading = p.at("traceHeading"), id = p.at("traceFor");
   EXPECT_EQ(heading.rfind("Counterexample " + id.substr(id.rfind('-') + 1) + " of report-page", 0), 0u) << heading;
   EXPECT_GT(p.at("traceTop").get<double>(), p.at("table").get<double>());
+}
+
+TEST(ReportBrowser, ASuiteWithInputSignalsLeadsWithItsRequirements) {
+  const json p = probe(test::requirements_page().dir / "report.html", kRequirementsProbe);
+  ASSERT_TRUE(p.contains("entries")) << p.dump();
+  ASSERT_TRUE(p.at("section").is_object()) << "no per-requirement section";
+  const json &section = p.at("section");
+  EXPECT_TRUE(section.at("shown").get<bool>());
+  EXPECT_GE(section.at("top").get<double>(), 0);
+  EXPECT_LT(section.at("top").get<double>(), p.at("viewport").get<double>()) << "it starts on the first screen";
+  EXPECT_LT(section.at("top").get<double>() + section.at("height").get<double>(), p.at("firstExperiment").get<double>());
+  ASSERT_TRUE(p.at("table").is_object());
+  EXPECT_TRUE(p.at("table").at("shown").get<bool>());
+  EXPECT_LT(p.at("table").at("top").get<double>(), p.at("viewport").get<double>());
+  EXPECT_EQ(p.at("tableRows").get<int>(), 4);
+  ASSERT_EQ(p.at("entries").size(), 2u);
+  for (const auto &e : p.at("entries")) {
+    EXPECT_TRUE(e.at("box").at("shown").get<bool>()) << e.dump();
+    EXPECT_GT(e.at("box").at("height").get<double>(), 0) << e.dump();
+    if (e.at("violated") == "false") {
+      EXPECT_TRUE(e.at("charts").empty()) << e.dump();
+      continue;
+    }
+    // Falsified: both inputs and the compared gap, side by side in one row.
+    const auto &charts = e.at("charts");
+    ASSERT_EQ(charts.size(), 3u) << e.dump();
+    for (const auto &c : charts) {
+      EXPECT_TRUE(c.at("shown").get<bool>());
+      EXPECT_GT(c.at("width").get<double>(), 300);
+      EXPECT_NEAR(c.at("top").get<double>(), charts[0].at("top").get<double>(), 1.0) << "one row";
+    }
+    EXPECT_LT(charts[0].at("left").get<double>(), charts[1].at("left").get<double>());
+    EXPECT_LT(charts[1].at("left").get<double>(), charts[2].at("left").get<double>());
+  }
 }
 
 }  // namespace
