@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -115,6 +117,23 @@ std::string requirement_html(const Requirement &r) {
   return os.str();
 }
 
+// The last row any predicate can read: the sum of every temporal
+// operator's upper bound in it (nested ones add; side by side ones reach
+// less than their sum). Nothing when one is unbounded.
+std::optional<size_t> rows_read(const std::vector<std::string> &predicates) {
+  static const std::regex op(R"(\b(always|eventually|until)\b(\[([0-9]+),([0-9]+|inf)\])?)");
+  size_t most = 0;
+  for (const auto &p : predicates) {
+    size_t sum = 0;
+    for (auto it = std::sregex_iterator(p.begin(), p.end(), op); it != std::sregex_iterator(); ++it) {
+      if (!(*it)[2].matched || (*it)[4].str() == "inf") return std::nullopt;
+      sum += std::stoul((*it)[4].str());
+    }
+    most = std::max(most, sum);
+  }
+  return most;
+}
+
 std::vector<double> column(const std::vector<std::vector<double>> &rows, size_t i) {
   std::vector<double> out;
   for (const auto &row : rows) out.push_back(i < row.size() ? row[i] : 0.0);
@@ -130,11 +149,15 @@ bool searches_inputs(const std::vector<ReportInput> &inputs) {
 std::string falsifying_input_charts(const json &w) {
   const json &t = w.at("trace");
   const auto names = t.at("signals").get<std::vector<std::string>>();
-  const auto rows = t.at("signal_values").get<std::vector<std::vector<double>>>();
+  auto rows = t.at("signal_values").get<std::vector<std::vector<double>>>();
   const auto predicates = w.at("predicates").get<std::vector<std::string>>();
   const auto input_names = t.value("input_names", std::vector<std::string>());
   const double dt = t.value("time_step", 0.0);
   const size_t last_row = rows.empty() ? 0 : rows.size() - 1;
+  // Drawn as far as the specification reads (NNx reads 3 s of a 40 s run).
+  const auto read = rows_read(predicates);
+  const bool cut = read && *read > 0 && *read < last_row;
+  if (cut) rows.resize(*read + 1);
   std::vector<double> time;
   for (size_t k = 0; k < rows.size(); ++k) time.push_back(dt > 0 ? static_cast<double>(k) * dt : static_cast<double>(k));
   auto at_row = [&](size_t row) { return dt > 0 ? static_cast<double>(row) * dt : static_cast<double>(row); };
@@ -212,7 +235,11 @@ std::string falsifying_input_charts(const json &w) {
         "with, read from the specification's text";
   if (none_read) os << " (none could be read from it: the signals its predicates name are drawn without one; the "
                        "robustness and the formula above are the requirement)";
-  os << ". Shaded: the rows a bounded temporal operator reads (in steps).</p>\n";
+  os << ". Shaded: the rows a bounded temporal operator reads (in steps).";
+  if (cut)
+    os << " Drawn to row " << *read << (dt > 0 ? " (" + short_number(static_cast<double>(*read) * dt) + " s)" : "")
+       << " of " << last_row << ": the specification reads no further.";
+  os << "</p>\n";
   return os.str();
 }
 

@@ -157,19 +157,46 @@ TEST(FalsifyingInputCharts, TheInputThenTheComparedExpressionAgainstItsThreshold
   ASSERT_EQ(labels.size(), 1u);
   EXPECT_EQ(labels[0].node.data(), "threshold \u2264 40");
   EXPECT_TRUE(std::none_of(svgs[0].begin(), svgs[0].end(), [](const Element &e) { return e.attr("class") == "rule"; }));
-  // The expression's values: the line ends at row 100's y5 - y4 = 50, at 10 s.
+  // The expression's values, drawn as far as the specification reads: the
+  // line ends at row 60's y5 - y4 = 30 (6 s of the 10 s run).
   std::string path;
   for (const auto &e : svgs[1])
     if (e.name == "path" && e.attr("class").find("line") != std::string::npos) path = e.attr("d");
   const std::regex last_point(R"(([-0-9.]+),([-0-9.]+)\s*$)");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(path, m, last_point)) << path.substr(0, 200);
-  EXPECT_NEAR(value_at(svgs[1], std::stod(m[2].str())), 50.0, 0.3);
+  EXPECT_NEAR(value_at(svgs[1], std::stod(m[2].str())), 30.0, 0.3);
   // always[0,60] reads rows 0..60: 0-6 s.
   bool window = false;
   for (const auto &e : svgs[1])
     if (e.attr("class") == "windowlabel") window = e.node.data().find("always[0,60] = 0\u20136 s") != std::string::npos;
   EXPECT_TRUE(window);
+}
+
+// The last point of a chart's line, as the value its y axis gives it.
+double last_value(const std::vector<Element> &svg) {
+  std::string path;
+  for (const auto &e : svg)
+    if (e.name == "path" && e.attr("class").find("line") != std::string::npos) path = e.attr("d");
+  std::smatch m;
+  const std::regex last_point(R"(([-0-9.]+),([-0-9.]+)\s*$)");
+  if (!std::regex_search(path, m, last_point)) return std::nan("");
+  return value_at(svg, std::stod(m[2].str()));
+}
+
+TEST(FalsifyingInputCharts, DrawnAsFarAsTheSpecificationReads) {
+  json w = episode();
+  EXPECT_NE(falsifying_input_charts(w).find("Drawn to row 60 (6 s) of 100"), std::string::npos);
+  // Nested operators add up: 20 + 30 rows.
+  w["predicates"] = {"always[0,20] eventually[0,30] y5 - y4 <= 4e+01"};
+  EXPECT_NEAR(last_value(svgs_of(falsifying_input_charts(w))[1]), 25.0, 0.3);
+  // Unbounded (or open-ended) operators read to the end: every row drawn.
+  for (const char *p : {"always y5 - y4 <= 4e+01", "always[0,20] eventually[0,inf] y5 - y4 <= 4e+01"}) {
+    w["predicates"] = {p};
+    const std::string html = falsifying_input_charts(w);
+    EXPECT_EQ(html.find("Drawn to row"), std::string::npos) << p;
+    EXPECT_NEAR(last_value(svgs_of(html)[1]), 50.0, 0.3) << p;
+  }
 }
 
 TEST(FalsifyingInputCharts, WhatTheTextDoesNotExposeIsDrawnWithoutAThreshold) {
