@@ -246,6 +246,7 @@ std::string LineChart::svg() const {
     const double w = label_width(text.size(), LabelLayout::kFont);
     if (!anchor_end && x + w > ml + pw) x -= 6, anchor_end = true;
     else if (anchor_end && x - w < ml) x += 6, anchor_end = false;
+    if (anchor_end && x - w < ml) x = ml + 3, anchor_end = false;  // fits neither way: from the plot's left edge
     const double at = layout.place(x, anchor_end, y, text.size());
     os << "<text x=\"" << x << "\" y=\"" << at << "\" class=\"" << cls << "\" fill=\"" << colour
        << "\" text-anchor=\"" << (anchor_end ? "end" : "start") << "\">" << xml_escape(text) << "</text>\n";
