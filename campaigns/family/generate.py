@@ -18,7 +18,7 @@ The tuning sample is instances 0-29 (this folder); the held-out samples,
 instances 30-59 (holdout/) and 60-89 (holdout2/, drawn after the first had
 been looked at), were drawn by the same rule and run only to report final
 figures (docs/benchmarks-family.md). --methods picks methods by label (the
-baselines, falsify, a variant).
+baselines, falsify, a variant; VARIANTS only when named).
 
 usage: generate.py [--first I] [--instances N] [--seeds S] [--out DIR]
                    [--methods LABEL,...]
@@ -39,6 +39,10 @@ METHODS = [
     {"name": "bo", "label": "BO+EI", "acquisition": "ei", "optimizer": OPTIMIZER, "iterations": ITERATIONS},
     "falsify",
     {"name": "falsify", "label": "falsify, region discount", "acquisition_config": {"region_discount": 0.8}},
+]
+# Written only when --methods names them: falsify without a rule, to pair against.
+VARIANTS = [
+    {"name": "falsify", "label": "falsify without spend balance", "acquisition_config": {"search_balance": False}},
 ]
 
 def label(method):
@@ -95,7 +99,7 @@ def main():
     methods = METHODS
     if args.methods:
         wanted = args.methods.split(",")
-        methods = [m for m in METHODS if label(m) in wanted]
+        methods = [m for m in METHODS + VARIANTS if label(m) in wanted]
         missing = set(wanted) - set(label(m) for m in methods)
         if missing:
             sys.exit("generate.py: --methods: no method labelled %s" % ", ".join(sorted(missing)))

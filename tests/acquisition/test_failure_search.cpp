@@ -633,6 +633,52 @@ TEST(FailureSearchPhase, AFailureSeenOrConfirmedHandsOverToCoverage) {
   EXPECT_THROW(bundled().create_acquisition("failure-search", {{"phase", "first"}}), std::exception);
 }
 
+// The spend balance (phase.hpp): no failure seen, a cheap level at cost 1
+// (its probes leading: rare failures, covariance 0.999) and a top level at
+// cost 10. Ten safe probes have spent what one top-level run costs: the
+// probe keeps its value (the value without the balance, bit for bit); an
+// eleventh and the probe is worth 0, the top level's value unchanged, so
+// the search runs the top level; one safe top-level run reopens the
+// probes. The spend counts a probe at the value's probe cost: at 1:100 a
+// probe counts as 100 / 30, so 30 probes are within one top run and 31 are
+// not, though they cost 31 of 100. A failure seen (coverage) or
+// search_balance false: the value without it.
+TEST(FailureSearchPhase, CheapProbesStopWhenTheyHaveOutspentTheTopLevel) {
+  const nlohmann::json automatic = {{"phase", "auto"}};
+  const nlohmann::json unbalanced = {{"phase", "auto"}, {"search_balance", false}};
+  auto model = [](double top_cost, int probes) {
+    HandMadeModel m = two_levels(12.0, 0.999);
+    m.belief[0] = [](double) { return Belief{12.0, 1.0}; };
+    m.costs = {1.0, top_cost};
+    for (int i = 0; i < probes; ++i) m.observations.push_back({0.005 + 0.009 * i, 0, 3.0});
+    return m;
+  };
+  HandMadeModel within = model(10.0, 10), over = model(10.0, 11);
+  const double probe = value(within, 0.5, 0, automatic);
+  EXPECT_GT(probe, 0.0);
+  EXPECT_EQ(probe, value(within, 0.5, 0, unbalanced));
+  EXPECT_GT(probe, value(within, 0.5, 1, automatic));  // probing leads while it may
+  EXPECT_EQ(value(over, 0.5, 0, automatic), 0.0);
+  EXPECT_GT(value(over, 0.5, 0, unbalanced), value(over, 0.5, 1, automatic));  // without the balance: probes still lead
+  EXPECT_EQ(value(over, 0.5, 1, automatic), value(over, 0.5, 1, unbalanced));
+  EXPECT_GT(value(over, 0.5, 1, automatic), 0.0);
+  HandMadeModel reopened = over;
+  reopened.observations.push_back({0.95, 1, 4.0});  // a safe top-level run
+  EXPECT_EQ(value(reopened, 0.5, 0, automatic), value(reopened, 0.5, 0, unbalanced));
+  EXPECT_GT(value(reopened, 0.5, 0, automatic), 0.0);
+  HandMadeModel floored = model(100.0, 30), floored_over = model(100.0, 31);
+  EXPECT_EQ(value(floored, 0.5, 0, automatic), value(floored, 0.5, 0, unbalanced));
+  EXPECT_GT(value(floored, 0.5, 0, automatic), 0.0);
+  EXPECT_EQ(value(floored_over, 0.5, 0, automatic), 0.0);
+  EXPECT_GT(value(floored_over, 0.5, 0, {{"phase", "auto"}, {"probe_cost_floor", 0.0}}), 0.0);  // 31 of 100
+  HandMadeModel seen = model(10.0, 40);
+  seen.belief[1] = [](double) { return Belief{0.5, 1.0}; };  // the coverage value does not underflow here
+  seen.observations.push_back({0.99, 0, -0.1});              // a cheap failure: coverage
+  EXPECT_EQ(value(seen, 0.5, 0, automatic), value(seen, 0.5, 0));
+  EXPECT_GT(value(seen, 0.5, 0, automatic), 0.0);
+  EXPECT_THROW(bundled().create_acquisition("failure-search", {{"search_balance", 1}}), std::exception);
+}
+
 // The search phase's batched values are its single-point values (lower
 // levels bit for bit, top level to the batched prediction's rounding).
 TEST(FailureSearchPhase, BatchedSearchValuesAreTheSinglePointValues) {

@@ -38,7 +38,8 @@
 // alone) and trust_prior (2): level_trust.hpp, phase ("coverage", the
 // default: this value throughout; "auto": phase.hpp's rule, a search for any
 // failure before the first one is seen, the falsify preset's; "search": the
-// search value throughout), region_discount (0, off;
+// search value throughout; search_balance, true: phase.hpp's spend balance
+// in the search phase), region_discount (0, off;
 // in [0, 1]: region_discount.hpp), probe_cost_floor (1/30: a lower level's
 // cost counts as at least this share of the top level's, probe_cost),
 // skip_refuted (false; the falsify preset's true: refuted.hpp).
@@ -67,7 +68,8 @@ class FailureSearch : public mfal::sdk::Acquisition {
     const mfal::sdk::Config c(ctx.config_json(),
                                               {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals",
                                                "evidence_radius", "evidence_floor", "trust_radius", "trust_prior",
-                                               "phase", "region_discount", "probe_cost_floor", "skip_refuted"});
+                                               "phase", "search_balance", "region_discount", "probe_cost_floor",
+                                               "skip_refuted"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
     radius_ = c.number("penalty_radius", 0.2, 0.0, 10.0);
@@ -78,6 +80,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     trust_ = LevelTrust(c.number("trust_radius", 0.2, 0.0, 10.0), c.number("trust_prior", 2.0, 0.01, 1e6));
     if (intervals_ % 2) throw mfal::sdk::InvalidArgument("config: /quadrature_intervals must be even");
     phase_rule_ = parse_phase_rule(c.text("phase", "coverage"));
+    balance_ = c.flag("search_balance", true);
     region_ = RegionDiscount(c.number("region_discount", 0.0, 0.0, 1.0));
     probe_floor_ = c.number("probe_cost_floor", 1.0 / 30.0, 0.0, 1.0);
     refuted_ = RefutedPoints(c.flag("skip_refuted", false));
@@ -127,6 +130,9 @@ class FailureSearch : public mfal::sdk::Acquisition {
       failure_seen = y < 0.0;
     }
     phase_ = phase_of(phase_rule_, failure_seen);
+    overspent_.assign(model.num_levels(), false);
+    if (phase_ == Phase::search && balance_)
+      overspent_ = overspent_levels(model, [this](uint32_t level) { return probe_cost(level); });
   }
 
   double evaluate(const double *x, uint32_t level, double * /*no gradient*/) override {
@@ -182,6 +188,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
   // phi R_l / (c_l + c_T G_l), f_l(x) and f_T(x) from one joint posterior.
   double lower_level_value(const double *x, uint32_t level, double penalty) {
     if (trust_.cut(level)) return 0.0;  // level_trust.hpp
+    if (phase_ == Phase::search && overspent_[level]) return 0.0;  // phase.hpp: the spend balance
     joint_.compute(model_, x, level);
     const double sd = std::sqrt(std::max(joint_.var_top, 0.0));
     const double observed_var = std::max(joint_.var_level, 0.0) + std::max(model_.noise_variance(level), 0.0);
@@ -257,6 +264,8 @@ class FailureSearch : public mfal::sdk::Acquisition {
   int intervals_ = 48;
   PhaseRule phase_rule_ = PhaseRule::coverage;
   Phase phase_ = Phase::coverage;
+  bool balance_ = true;          // phase.hpp's spend balance in the search phase
+  std::vector<bool> overspent_;  // per level, in the search phase
   mfal::sdk::ModelView model_;
   uint32_t top_ = 0;
   std::vector<double> lower_, width_;

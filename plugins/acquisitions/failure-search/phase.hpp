@@ -24,6 +24,19 @@
 //           sought even where the model does not yet trust the level. The
 //           value returned is exp(L / kSearchCompression): monotone in L,
 //           the same ranking, never 0 above L = -11 900.
+//           The spend balance (config `search_balance`, on): a lower level l
+//           is worth probing only while what the search has spent on it is
+//           at most what it has spent on the top level plus one top-level
+//           run, S_l <= S_T + c_T (S_l: its observations at the value's
+//           probe cost, S_T: the top level's at c_T); past that its value is
+//           0 and the search runs the top level. Before the first failure it
+//           is unknown which level will show one first, and where a cheap
+//           level keeps answering safe its probe value does not fall (the
+//           model stays uncertain somewhere in a large box). Spending on
+//           each level no more than on the other plus one top run keeps the
+//           cost to the first failure within 2 C + c_T, C the cost on the
+//           level that shows it (the ski-rental bound); without it a run
+//           whose cheap level never fails probes until the iteration cap.
 // coverage  the first failure seen (on any level) or confirmed: the value of
 //           failure_search.cpp (gate, lookahead, penalised neighbourhoods),
 //           bit for bit.
@@ -35,10 +48,13 @@
 #include "lookahead.hpp"
 
 #include <mfal/cpp/errors.hpp>
+#include <mfal/cpp/model_view.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace mfal::plugins::failure_search {
 
@@ -58,6 +74,31 @@ inline Phase phase_of(PhaseRule rule, bool failure_seen) {
   if (rule == PhaseRule::search) return Phase::search;
   if (rule == PhaseRule::coverage) return Phase::coverage;
   return failure_seen ? Phase::coverage : Phase::search;
+}
+
+// The spend balance: whether a lower level has had more than the top level
+// plus one top-level run (spent_level > spent_top + c_top), so that the
+// search phase runs the top level next.
+inline bool probes_overspent(double spent_level, double spent_top, double c_top) {
+  return spent_level > spent_top + c_top;
+}
+
+// Per level, whether the balance stops its probes, from the model's
+// observations; probe_cost(level) is the value's cost of a lower level.
+template <class ProbeCost>
+std::vector<bool> overspent_levels(const mfal::sdk::ModelView &model, const ProbeCost &probe_cost) {
+  const uint32_t top = model.top_level();
+  std::vector<double> spent(model.num_levels(), 0.0);
+  std::vector<double> x;
+  uint32_t level;
+  double y;
+  for (size_t i = 0; i < model.num_observations(); ++i) {
+    model.observation(i, x, level, y);
+    spent[level] += level == top ? model.cost(top) : probe_cost(level);
+  }
+  std::vector<bool> over(model.num_levels(), false);
+  for (uint32_t l = 0; l < top; ++l) over[l] = probes_overspent(spent[l], spent[top], model.cost(top));
+  return over;
 }
 
 // exp(L / kSearchCompression) for a log value L (0 for L = -inf).
