@@ -635,14 +635,14 @@ TEST(FailureSearchPhase, AFailureSeenOrConfirmedHandsOverToCoverage) {
 
 // The spend balance (phase.hpp): no failure seen, a cheap level at cost 1
 // (its probes leading: rare failures, covariance 0.999) and a top level at
-// cost 10. Ten safe probes have spent what one top-level run costs: the
-// probe keeps its value (the value without the balance, bit for bit); an
-// eleventh and the probe is worth 0, the top level's value unchanged, so
-// the search runs the top level; one safe top-level run reopens the
-// probes. The spend counts a probe at the value's probe cost: at 1:100 a
-// probe counts as 100 / 30, so 30 probes are within one top run and 31 are
-// not, though they cost 31 of 100. A failure seen (coverage) or
-// search_balance false: the value without it.
+// cost 10. A probe costs the fit 1/30 of a top-level run (the default
+// probe_cost_floor): 30 safe probes have cost what one top-level run does
+// and the probe keeps its value (the value without the balance, bit for
+// bit; so do 11, past the top run's cost in simulation); at 31 the probe is
+// worth 0, the top level's value unchanged, so the search runs the top
+// level; one safe top-level run reopens the probes. The same counts at
+// 1:100; with probe_cost_floor 0 there is no balance. A failure seen
+// (coverage) or search_balance false: the value without it.
 TEST(FailureSearchPhase, CheapProbesStopWhenTheyHaveOutspentTheTopLevel) {
   const nlohmann::json automatic = {{"phase", "auto"}};
   const nlohmann::json unbalanced = {{"phase", "auto"}, {"search_balance", false}};
@@ -653,11 +653,12 @@ TEST(FailureSearchPhase, CheapProbesStopWhenTheyHaveOutspentTheTopLevel) {
     for (int i = 0; i < probes; ++i) m.observations.push_back({0.005 + 0.009 * i, 0, 3.0});
     return m;
   };
-  HandMadeModel within = model(10.0, 10), over = model(10.0, 11);
+  HandMadeModel within = model(10.0, 30), over = model(10.0, 31), eleven = model(10.0, 11);
   const double probe = value(within, 0.5, 0, automatic);
   EXPECT_GT(probe, 0.0);
   EXPECT_EQ(probe, value(within, 0.5, 0, unbalanced));
   EXPECT_GT(probe, value(within, 0.5, 1, automatic));  // probing leads while it may
+  EXPECT_EQ(value(eleven, 0.5, 0, automatic), value(eleven, 0.5, 0, unbalanced));
   EXPECT_EQ(value(over, 0.5, 0, automatic), 0.0);
   EXPECT_GT(value(over, 0.5, 0, unbalanced), value(over, 0.5, 1, automatic));  // without the balance: probes still lead
   EXPECT_EQ(value(over, 0.5, 1, automatic), value(over, 0.5, 1, unbalanced));
@@ -666,11 +667,13 @@ TEST(FailureSearchPhase, CheapProbesStopWhenTheyHaveOutspentTheTopLevel) {
   reopened.observations.push_back({0.95, 1, 4.0});  // a safe top-level run
   EXPECT_EQ(value(reopened, 0.5, 0, automatic), value(reopened, 0.5, 0, unbalanced));
   EXPECT_GT(value(reopened, 0.5, 0, automatic), 0.0);
-  HandMadeModel floored = model(100.0, 30), floored_over = model(100.0, 31);
-  EXPECT_EQ(value(floored, 0.5, 0, automatic), value(floored, 0.5, 0, unbalanced));
-  EXPECT_GT(value(floored, 0.5, 0, automatic), 0.0);
-  EXPECT_EQ(value(floored_over, 0.5, 0, automatic), 0.0);
-  EXPECT_GT(value(floored_over, 0.5, 0, {{"phase", "auto"}, {"probe_cost_floor", 0.0}}), 0.0);  // 31 of 100
+  HandMadeModel far = model(100.0, 30), far_over = model(100.0, 31);
+  EXPECT_EQ(value(far, 0.5, 0, automatic), value(far, 0.5, 0, unbalanced));
+  EXPECT_GT(value(far, 0.5, 0, automatic), 0.0);
+  EXPECT_EQ(value(far_over, 0.5, 0, automatic), 0.0);
+  const nlohmann::json no_floor = {{"phase", "auto"}, {"probe_cost_floor", 0.0}};
+  EXPECT_EQ(value(far_over, 0.5, 0, no_floor), value(far_over, 0.5, 0, {{"phase", "auto"}, {"probe_cost_floor", 0.0}, {"search_balance", false}}));
+  EXPECT_GT(value(far_over, 0.5, 0, no_floor), 0.0);
   HandMadeModel seen = model(10.0, 40);
   seen.belief[1] = [](double) { return Belief{0.5, 1.0}; };  // the coverage value does not underflow here
   seen.observations.push_back({0.99, 0, -0.1});              // a cheap failure: coverage

@@ -132,7 +132,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     phase_ = phase_of(phase_rule_, failure_seen);
     overspent_.assign(model.num_levels(), false);
     if (phase_ == Phase::search && balance_)
-      overspent_ = overspent_levels(model, [this](uint32_t level) { return probe_cost(level); });
+      overspent_ = overspent_levels(model, probe_floor_);
   }
 
   double evaluate(const double *x, uint32_t level, double * /*no gradient*/) override {

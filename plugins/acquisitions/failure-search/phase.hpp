@@ -25,18 +25,25 @@
 //           value returned is exp(L / kSearchCompression): monotone in L,
 //           the same ranking, never 0 above L = -11 900.
 //           The spend balance (config `search_balance`, on): a lower level l
-//           is worth probing only while what the search has spent on it is
-//           at most what it has spent on the top level plus one top-level
-//           run, S_l <= S_T + c_T (S_l: its observations at the value's
-//           probe cost, S_T: the top level's at c_T); past that its value is
-//           0 and the search runs the top level. Before the first failure it
-//           is unknown which level will show one first, and where a cheap
-//           level keeps answering safe its probe value does not fall (the
-//           model stays uncertain somewhere in a large box). Spending on
-//           each level no more than on the other plus one top run keeps the
-//           cost to the first failure within 2 C + c_T, C the cost on the
-//           level that shows it (the ski-rental bound); without it a run
-//           whose cheap level never fails probes until the iteration cap.
+//           is worth probing only while what its probes have cost the fit
+//           is at most what the top level has cost plus one top-level run,
+//           n_l f c_T <= S_T + c_T (n_l probes, f = probe_cost_floor, each
+//           probe one more observation for the fit; S_T = n_T c_T): at
+//           most 1 / f probes per top-level run; past that the probe is
+//           worth 0 and the search runs the top level. Before the first
+//           failure it is unknown which level will show one first, and
+//           where a cheap level keeps answering safe its probe value does
+//           not fall (the model stays uncertain somewhere in a large box):
+//           the search probed until the iteration cap, the fit's budget
+//           (at most 400 iterations: at cost ratios above 1 / f the cap,
+//           not the cost, ends a run of probes). Balanced, what the search
+//           spends before a failure on each side stays within what it
+//           spends on the other plus one top run (the ski-rental bound on
+//           the cost to the first failure), and a run of probes cannot use
+//           the iterations up with the budget unspent. Where a probe costs
+//           more than f c_T (cost ratios up to 1 / f) its simulation, not
+//           the fit, is what it costs, and 1 / f probes per top run rarely
+//           bind there. f = 0: no balance.
 // coverage  the first failure seen (on any level) or confirmed: the value of
 //           failure_search.cpp (gate, lookahead, penalised neighbourhoods),
 //           bit for bit.
@@ -76,17 +83,16 @@ inline Phase phase_of(PhaseRule rule, bool failure_seen) {
   return failure_seen ? Phase::coverage : Phase::search;
 }
 
-// The spend balance: whether a lower level has had more than the top level
-// plus one top-level run (spent_level > spent_top + c_top), so that the
-// search phase runs the top level next.
+// The spend balance: whether a lower level's probes have cost the fit more
+// than the top level has cost plus one top-level run (spent_level >
+// spent_top + c_top), so that the search phase runs the top level next.
 inline bool probes_overspent(double spent_level, double spent_top, double c_top) {
   return spent_level > spent_top + c_top;
 }
 
 // Per level, whether the balance stops its probes, from the model's
-// observations; probe_cost(level) is the value's cost of a lower level.
-template <class ProbeCost>
-std::vector<bool> overspent_levels(const mfal::sdk::ModelView &model, const ProbeCost &probe_cost) {
+// observations; a probe costs the fit probe_floor c_T.
+inline std::vector<bool> overspent_levels(const mfal::sdk::ModelView &model, double probe_floor) {
   const uint32_t top = model.top_level();
   std::vector<double> spent(model.num_levels(), 0.0);
   std::vector<double> x;
@@ -94,7 +100,7 @@ std::vector<bool> overspent_levels(const mfal::sdk::ModelView &model, const Prob
   double y;
   for (size_t i = 0; i < model.num_observations(); ++i) {
     model.observation(i, x, level, y);
-    spent[level] += level == top ? model.cost(top) : probe_cost(level);
+    spent[level] += level == top ? model.cost(top) : probe_floor * model.cost(top);
   }
   std::vector<bool> over(model.num_levels(), false);
   for (uint32_t l = 0; l < top; ++l) over[l] = probes_overspent(spent[l], spent[top], model.cost(top));
