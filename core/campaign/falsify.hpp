@@ -1,6 +1,7 @@
 // The recommended configuration, `"method": "falsify"`: the failure-search
 // acquisition with its phase rule (phase "auto": a search for any failure
-// until one is seen, then its coverage value) and no top-level run where one
+// until one is seen, its probes balanced against top-level runs by the
+// plugin's search_balance, then its coverage value) and no top-level run where one
 // already did not fail (skip_refuted), a design of a few cheap points and no
 // top-level point, every failing probe confirmed on the top level at once
 // (confirm "immediately": the first real counterexample is sought exactly
