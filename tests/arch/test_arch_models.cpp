@@ -134,6 +134,25 @@ TEST(ArchModels, MaglevPiecewiseLinear) {
         kMaglevSpecs, kMaglevTolerance);
 }
 
+// The instance-1 campaigns' input: Ref piecewise linear through 41 values
+// a second apart. Ramps of 2 /s (here 1 to 3 and back) leave the magnet
+// lagging by more than either band for seconds: a violation far outside
+// the few thousandths the loop's chaos moves the robustness by near the
+// threshold, on the cheap level too (the reference checks the top level's
+// outputs and robustness; the margin is the model's, about -0.17 / -0.15).
+TEST(ArchModels, MaglevSteepRampsViolateBothBandsOnBothLevels) {
+  const json ramps = {{"Ref", {{"shape", "piecewise-linear"}, {"control_points", 41}}}};
+  std::vector<double> zigzag;
+  for (int k = 0; k <= 40; ++k) zigzag.push_back(k % 2 == 0 ? 1.0 : 3.0);
+  check("arch-nn-high", ramps, zigzag, kMaglevSpecs, kMaglevTolerance);
+  for (const std::string level : {"arch-nn-low", "arch-nn-high"})
+    for (const std::string spec : {"spec-arch-nn-003", "spec-arch-nn-004"}) {
+      const json doc = {{"system", {{"levels", {level}}, {"specification", spec}}}, {"space", {{"inputs", ramps}}}};
+      System sys(parse_campaign(doc, "arch.json"), test::registry());
+      EXPECT_LT(sys.evaluate(zigzag, 0, 0).robustness, -0.1) << level << " " << spec;
+    }
+}
+
 TEST(ArchModels, MaglevNnxRange) {
   check("arch-nn-high", {{"Ref", {{"control_points", 2}, {"lower", 1.95}, {"upper", 2.05}}}}, {2.05, 1.95}, kMaglevSpecs,
         kMaglevTolerance);
