@@ -121,6 +121,41 @@ TEST(ArchModels, ChasingCarsPiecewiseLinear) {
         kCarsTolerance);
 }
 
+// The cheap chasing-cars level computes less (one RK4 step per output,
+// switches bracketed to 1e-4 s) but reads the same inputs at the same
+// times and gives the requirements the same samples: its trace has the
+// top level's rows and inputs, and every CC requirement the top level's
+// sign and, to 0.05, its robustness (0.026 at most measured; the level
+// that took the followers' switches at 0.5 s step ends gave -31.0 for CC4
+// on the first point, where the top level gives +1.96). Positions drift
+// apart by up to 1.9 m over the 100 s (switch times 1e-4 s off, repeated);
+// that level drifted by tens of metres.
+TEST(ArchModels, ChasingCarsCheapLevelReadsTheSameSignal) {
+  const json pc = {{"control_points", 5}};
+  const std::vector<std::vector<double>> points = {{0.2, 0.9, 0.0, 0.6, 0.3, 0.1, 0.0, 0.8, 0.2, 0.5},
+                                                   {0.05, 0.0, 0.95, 0.4, 0.6, 0.9, 0.2, 0.1, 0.0, 0.7}};
+  for (const auto &spec : kCarsSpecs) {
+    const json doc = {{"system", {{"levels", {"arch-cc-low", "arch-cc-high"}}, {"specification", spec}}},
+                      {"space", {{"inputs", {{"throttle", pc}, {"brake", pc}}}}}};
+    System sys(parse_campaign(doc, "arch.json"), test::registry());
+    for (size_t p = 0; p < points.size(); ++p) {
+      Trace low, high;
+      const EvalResult rl = sys.evaluate(points[p], 0, 0, &low), rh = sys.evaluate(points[p], 1, 0, &high);
+      ASSERT_TRUE(rl.ok() && rh.ok()) << spec;
+      EXPECT_EQ(low.time_step, high.time_step);
+      ASSERT_EQ(low.signals.size(), high.signals.size());
+      EXPECT_EQ(low.inputs, high.inputs);
+      double worst = 0.0;
+      for (size_t t = 0; t < high.signals.size(); ++t)
+        for (size_t k = 0; k < 5; ++k) worst = std::max(worst, std::abs(low.signals[t][k] - high.signals[t][k]));
+      EXPECT_LE(worst, 2.5) << spec << " point " << p;
+      EXPECT_EQ(rl.robustness < 0, rh.robustness < 0) << spec << " point " << p << ": " << rl.robustness << " against "
+                                                      << rh.robustness;
+      EXPECT_NEAR(rl.robustness, rh.robustness, 0.05) << spec << " point " << p;
+    }
+  }
+}
+
 TEST(ArchModels, MaglevThreeSteps) {
   const Checked c = check("arch-nn-high", {{"Ref", {{"control_points", 3}}}}, {2.0, 1.2, 2.8}, kMaglevSpecs, kMaglevTolerance);
   // The controller brings the magnet to each reference: within 2 % at the

@@ -77,7 +77,7 @@ void ChasingCars::advance(const double *u, double h, int substeps) {
   for (int i = 0; i < substeps; ++i) {
     double left = h;
     // Each switch inside the step: the earliest time a guard holds, to
-    // 1e-12 s; the rest of the step goes on in the new modes. At speed the
+    // the switch tolerance (1e-12 s by default); the rest of the step goes on in the new modes. At speed the
     // followers switch every few hundredths of a second, so a long step
     // holds many; past kMaxSwitches the rest of the step is taken whole, so
     // no guard can stall the clock.
@@ -89,7 +89,7 @@ void ChasingCars::advance(const double *u, double h, int substeps) {
         break;
       }
       double lo = 0.0, hi = left;
-      while (hi - lo > 1e-12) {
+      while (hi - lo > tolerance_) {
         const double mid = 0.5 * (lo + hi);
         (any_guard(rk4(s_, mid, throttle, brake)) ? hi : lo) = mid;
       }

@@ -13,8 +13,12 @@
 // at the end of each step differ from the located solution by metres even
 // at a 1e-4 s step. So by default each switch is located (bisection on the
 // step to 1e-12 s, as the competition's variable-step solver locates its
-// zero crossings); "locate_switches": false checks the guards at the end of
-// each step only (cheaper, and tens of metres off by the end of a run).
+// zero crossings; "switch_tolerance" widens that bracket, which is what
+// the cheap level saves); "locate_switches": false checks the guards at
+// the end of each step only (cheaper, but a follower then keeps chasing or
+// braking to the step's end: gaps overshoot their guards by metres at a
+// 0.5 s step, cars pass each other, and the gap requirements fail where
+// the located model satisfies them).
 #pragma once
 
 #include "model.hpp"
@@ -27,7 +31,9 @@ class ChasingCars : public Model {
  public:
   enum class Mode { keeping, chasing, braking };
 
-  explicit ChasingCars(bool locate_switches) : locate_(locate_switches) {}
+  // `switch_tolerance`: seconds to which each located switch is bracketed.
+  ChasingCars(bool locate_switches, double switch_tolerance)
+      : locate_(locate_switches), tolerance_(switch_tolerance) {}
 
   std::vector<sdk::InputSignal> inputs() const override;
   std::vector<std::string> outputs() const override;
@@ -46,6 +52,7 @@ class ChasingCars : public Model {
   void switch_modes();
 
   bool locate_ = true;
+  double tolerance_ = 1e-12;
   State s_{};
   std::array<Mode, 5> mode_{};  // index 0 (car 1) unused
 };

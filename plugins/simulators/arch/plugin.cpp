@@ -9,7 +9,9 @@
 // (the trace the requirements are evaluated on); "substeps": integration
 // steps per output step (time_step / substeps is the integrator's step);
 // "locate_switches" (cc only, default true): locate each mode switch inside
-// a step instead of taking it at the step's end; "initial_altitude" (f16
+// a step instead of taking it at the step's end; "switch_tolerance" (cc
+// only, default 1e-12 s): how closely each located switch is bracketed;
+// "initial_altitude" (f16
 // only, default 2338 ft).
 #include "afc.hpp"
 #include "chasing_cars.hpp"
@@ -29,7 +31,12 @@ namespace {
 namespace cfg = simulators;
 
 std::unique_ptr<Model> make_model(const std::string &problem, const cfg::Json &c, const sdk::CreateContext &ctx) {
-  if (problem == "cc") return std::make_unique<ChasingCars>(cfg::bool_or(c, "", "locate_switches", true));
+  if (problem == "cc") {
+    const double tolerance = cfg::number_or(c, "", "switch_tolerance", 1e-12);
+    if (!(tolerance > 0.0 && tolerance <= 0.01))
+      throw sdk::InvalidArgument("/switch_tolerance: must be in (0, 0.01] s");
+    return std::make_unique<ChasingCars>(cfg::bool_or(c, "", "locate_switches", true), tolerance);
+  }
   if (problem == "nn") return std::make_unique<Maglev>(NarmaL2::load(ctx.resource_path("narmamaglev.json")));
   if (problem == "at") return std::make_unique<Transmission>();
   if (problem == "afc") return std::make_unique<FuelControl>();
@@ -48,7 +55,7 @@ class ArchSimulator : public sdk::Simulator {
  public:
   explicit ArchSimulator(const sdk::CreateContext &ctx) {
     const auto c = cfg::parse_config(ctx.config_json());
-    cfg::check_keys(c, "", {"problem", "time_step", "substeps", "locate_switches", "initial_altitude"});
+    cfg::check_keys(c, "", {"problem", "time_step", "substeps", "locate_switches", "switch_tolerance", "initial_altitude"});
     if (!c.contains("problem") || !c.at("problem").is_string())
       throw sdk::InvalidArgument("/problem: a string naming the model is required");
     model_ = make_model(c.at("problem").get<std::string>(), c, ctx);
