@@ -156,6 +156,22 @@ TEST(ArchModels, ChasingCarsCheapLevelReadsTheSameSignal) {
   }
 }
 
+TEST(ArchModels, ChasingCarsRejectsABadSwitchTolerance) {
+  for (const double tolerance : {0.0, -1e-6, 0.5}) {
+    const json doc = {
+        {"system",
+         {{"levels", {{{"simulator", "arch-cc-low"}, {"config", {{"switch_tolerance", tolerance}}}}}},
+          {"specification", "spec-arch-cc1"}}},
+        {"space", {{"inputs", {{"throttle", {{"control_points", 1}}}, {"brake", {{"control_points", 1}}}}}}}};
+    try {
+      System sys(parse_campaign(doc, "cc.json"), test::registry());
+      ADD_FAILURE() << tolerance << " accepted";
+    } catch (const std::exception &e) {
+      EXPECT_NE(std::string(e.what()).find("switch_tolerance"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ArchModels, MaglevThreeSteps) {
   const Checked c = check("arch-nn-high", {{"Ref", {{"control_points", 3}}}}, {2.0, 1.2, 2.8}, kMaglevSpecs, kMaglevTolerance);
   // The controller brings the magnet to each reference: within 2 % at the

@@ -77,10 +77,10 @@ void ChasingCars::advance(const double *u, double h, int substeps) {
   for (int i = 0; i < substeps; ++i) {
     double left = h;
     // Each switch inside the step: the earliest time a guard holds, to
-    // the switch tolerance (1e-12 s by default); the rest of the step goes on in the new modes. At speed the
-    // followers switch every few hundredths of a second, so a long step
-    // holds many; past kMaxSwitches the rest of the step is taken whole, so
-    // no guard can stall the clock.
+    // the switch tolerance (1e-12 s by default); the rest of the step goes
+    // on in the new modes. At speed the followers switch every few
+    // hundredths of a second, so a long step holds many; past kMaxSwitches
+    // the rest of the step is taken whole, so no guard can stall the clock.
     constexpr int kMaxSwitches = 1000;
     for (int switches = 0; left > 0.0; ++switches) {
       const State end = rk4(s_, left, throttle, brake);

@@ -11,8 +11,7 @@
 // "locate_switches" (cc only, default true): locate each mode switch inside
 // a step instead of taking it at the step's end; "switch_tolerance" (cc
 // only, default 1e-12 s): how closely each located switch is bracketed;
-// "initial_altitude" (f16
-// only, default 2338 ft).
+// "initial_altitude" (f16 only, default 2338 ft).
 #include "afc.hpp"
 #include "chasing_cars.hpp"
 #include "common/config.hpp"
