@@ -67,6 +67,31 @@ TEST(ArchCli, SimulateTakesInputSignalsByTheirControlPoints) {
   EXPECT_NE(help.out.find("--input"), std::string::npos) << help.out;
 }
 
+// `mfal evaluate` on a campaign that searches input signals: control points
+// given by name, the others at their lower bounds, the same robustness as
+// the same input run by `mfal simulate`.
+TEST(ArchCli, EvaluateTakesAnInputsControlPointsByName) {
+  const std::string campaign = test::campaign_file("arch/at1.json").string();
+  std::vector<std::string> args = {"evaluate", campaign, "--level", "1"};
+  for (int k = 0; k < 4; ++k) args.insert(args.end(), {"--param", "throttle[" + std::to_string(k) + "]=100"});
+  const auto r = test::run_mfal(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("params").at("throttle[3]"), 100.0);
+  EXPECT_EQ(j.at("params").at("brake[0]"), 0.0);  // not given: its lower bound
+  const auto sim = test::run_mfal({"simulate", "--simulator", "arch-at-high", "--input", "throttle=100"});
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const auto t = nlohmann::json::parse(sim.out);
+  double top = 0.0;  // always[0,20] speed < 120, 0.01 s rows
+  for (size_t i = 0; i <= 2000; ++i) top = std::max(top, t.at("signal_values")[i][0].get<double>());
+  EXPECT_NEAR(j.at("robustness").get<double>(), 120.0 - top, 1e-9);
+  EXPECT_LT(j.at("robustness").get<double>(), 0.0);  // full throttle breaks AT1
+
+  const auto plain = test::run_mfal({"evaluate", campaign, "--level", "0"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(nlohmann::json::parse(plain.out).at("params").at("throttle[0]"), 0.0);
+}
+
 TEST(ArchCli, SimulateRefusesBadInputSignals) {
   const auto out = test::scratch_dir("arch-simulate-bad") / "trace.json";
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {

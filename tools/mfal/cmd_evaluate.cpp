@@ -1,7 +1,8 @@
 // `mfal evaluate CAMPAIGN.json --level I [--param NAME=VALUE]... [--seed S]
 // [--trace FILE]`: one evaluation of the campaign's system, as JSON, so that
 // scripts and other optimisers can use mfal's systems directly. Searched
-// parameters not given take the simulator's default value. It runs as
+// parameters not given take the simulator's default value, an input's
+// control points and switches their lower bounds. It runs as
 // `mfal run` evaluates (the campaign's evaluation.isolation and timeout: an
 // mfal-worker process by default), so a crash or a hang is a failed
 // evaluation ("status": "failed", its reason and message naming the call
@@ -36,8 +37,11 @@ int evaluate_command(const EvaluateArgs &a) {
   const auto &space = system.space();
   if (a.level < 0 || static_cast<uint32_t>(a.level) >= system.num_levels())
     throw InputError("--level: must be 0.." + std::to_string(system.num_levels() - 1) + " (0 = lowest fidelity)");
+  // The simulator's own parameters first, then the inputs' control points
+  // and switches, which have no default: their lower bounds, as `mfal
+  // simulate` holds an input not given.
   std::vector<double> x;
-  for (size_t i = 0; i < space.dim(); ++i) x.push_back(space.base[space.index[i]]);
+  for (size_t i = 0; i < space.dim(); ++i) x.push_back(i < space.index.size() ? space.base[space.index[i]] : space.lower[i]);
   for (const auto &p : a.params) {
     const auto eq = p.find('=');
     if (eq == std::string::npos) throw InputError("--param '" + p + "': expected NAME=VALUE");
@@ -80,6 +84,7 @@ int evaluate_command(const EvaluateArgs &a) {
   nlohmann::json params = nlohmann::json::object();
   const auto full = space.full(x);
   for (size_t i = 0; i < full.size(); ++i) params[space.all_names[i]] = full[i];
+  for (size_t i = space.index.size(); i < space.dim(); ++i) params[space.names[i]] = x[i];
   nlohmann::json preds = nlohmann::json::array();
   for (size_t i = 0; i < r.predicates.size(); ++i)
     preds.push_back({{"predicate", system.specification().predicate_texts.at(i)}, {"robustness", r.predicates[i]}});
