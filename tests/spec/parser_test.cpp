@@ -43,6 +43,9 @@ TEST(StlParser, NormalisedText) {
   EXPECT_EQ(normalised("x > -0.6 - 0.1"), "x > -0.7");
   EXPECT_EQ(normalised("x > 1e-5"), "x > 1e-05");
   EXPECT_EQ(normalised("x\n  >\t2"), "x > 2");
+  // Whole numbers written out, as the ARCH thresholds read: 120, 4750, not 1.2e+02.
+  EXPECT_EQ(normalised("x < 120 and y < 4750 and momentum > -3000"), "x < 120 and y < 4750 and momentum > -3000");
+  EXPECT_EQ(normalised("x < 1e20"), "x < 1e+20");
 }
 
 TEST(StlParser, PrecedenceAndAssociativity) {

@@ -56,8 +56,14 @@ namespace {
 enum ExprLevel { kSum = 1, kProduct, kSign, kAtom };
 enum FormulaLevel { kImplies = 1, kOr, kAnd, kUntil, kUnary, kCompare };
 
+// The shortest text that reads back as v, without an exponent for whole
+// numbers a reader would write out (120, not 1.2e+02).
 std::string number_text(double v) {
   char buf[32];
+  if (v == std::floor(v) && std::fabs(v) < 1e15) {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
   for (int precision = 1; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, v);
     if (std::strtod(buf, nullptr) == v) break;
