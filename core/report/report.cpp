@@ -389,11 +389,7 @@ std::string experiment_section(const std::string &experiment, const std::vector<
   if (strips) os << "</div>\n";
 
   // The worst counterexample across the experiment's campaigns.
-  const ReportInput *worst = nullptr;
-  for (const ReportInput *in : inputs)
-    if (in->worst_trace.is_object() && in->worst_trace.contains("trace") &&
-        (!worst || in->worst_trace.at("robustness").get<double>() < worst->worst_trace.at("robustness").get<double>()))
-      worst = in;
+  const ReportInput *worst = lowest_worst_trace(inputs, "trace");
   if (worst) os << worst_trace_section(worst->worst_trace, worst->record.system.param_names);
   for (const ReportInput *in : inputs)
     if (in->worst_trace.is_object() && in->worst_trace.contains("replay_failure"))
@@ -407,6 +403,15 @@ std::string experiment_section(const std::string &experiment, const std::vector<
 }
 
 }  // namespace
+
+const ReportInput *lowest_worst_trace(const std::vector<const ReportInput *> &inputs, const char *key) {
+  const ReportInput *worst = nullptr;
+  for (const ReportInput *in : inputs)
+    if (in->worst_trace.is_object() && in->worst_trace.contains(key) &&
+        (!worst || in->worst_trace.at("robustness").get<double>() < worst->worst_trace.at("robustness").get<double>()))
+      worst = in;
+  return worst;
+}
 
 std::string render_report(const std::vector<ReportInput> &inputs) {
   std::vector<std::string> order;

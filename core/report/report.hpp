@@ -26,6 +26,10 @@ struct ReportInput {
   nlohmann::json counterexample_traces;  // counterexample_traces.json, or null
 };
 
+// The campaign whose worst_trace.json has the lowest robustness among those
+// that hold `key` ("robustness": any; "trace": a replayed episode), or null.
+const ReportInput *lowest_worst_trace(const std::vector<const ReportInput *> &inputs, const char *key);
+
 std::string render_report(const std::vector<ReportInput> &inputs);
 
 // Reads a results folder, or a suite folder whose subfolders are results

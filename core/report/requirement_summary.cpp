@@ -56,23 +56,14 @@ std::string table_html(const std::vector<Requirement> &requirements) {
   return os.str();
 }
 
-// The lowest top-level robustness of the requirement's campaigns, and the campaign it is in.
-std::pair<const json *, const ReportInput *> lowest(const Requirement &r) {
-  std::pair<const json *, const ReportInput *> best{nullptr, nullptr};
-  for (const ReportInput *in : r.campaigns)
-    if (in->worst_trace.is_object() && in->worst_trace.contains("robustness") &&
-        (!best.first || in->worst_trace.at("robustness").get<double>() < best.first->at("robustness").get<double>()))
-      best = {&in->worst_trace, in};
-  return best;
-}
-
 std::string requirement_html(const Requirement &r) {
   size_t runs = 0, methods = 0;
   for (const ReportInput *in : r.campaigns) {
     runs += in->record.runs.size();
     methods += in->record.campaign.methods.size();
   }
-  const auto [worst, campaign] = lowest(r);
+  const ReportInput *campaign = lowest_worst_trace(r.campaigns, "robustness");
+  const json *worst = campaign ? &campaign->worst_trace : nullptr;
   const bool violated = worst && worst->at("robustness").get<double>() < 0;
   std::ostringstream os;
   os << "<div class=\"requirement\" data-requirement=\"" << xml_escape(r.name) << "\" data-violated=\""
@@ -158,9 +149,9 @@ std::string falsifying_input_charts(const json &w) {
   const auto read = rows_read(predicates);
   const bool cut = read && *read > 0 && *read < last_row;
   if (cut) rows.resize(*read + 1);
-  std::vector<double> time;
-  for (size_t k = 0; k < rows.size(); ++k) time.push_back(dt > 0 ? static_cast<double>(k) * dt : static_cast<double>(k));
   auto at_row = [&](size_t row) { return dt > 0 ? static_cast<double>(row) * dt : static_cast<double>(row); };
+  std::vector<double> time;
+  for (size_t k = 0; k < rows.size(); ++k) time.push_back(at_row(k));
   const std::string x_label = dt > 0 ? "time (s)" : "step";
 
   // What each distinct expression is compared with, in text order.
