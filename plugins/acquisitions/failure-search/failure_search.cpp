@@ -188,7 +188,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
   // phi R_l / (c_l + c_T G_l), f_l(x) and f_T(x) from one joint posterior.
   double lower_level_value(const double *x, uint32_t level, double penalty) {
     if (trust_.cut(level)) return 0.0;  // level_trust.hpp
-    if (phase_ == Phase::search && overspent_[level]) return 0.0;  // phase.hpp: the spend balance
+    if (overspent_[level]) return 0.0;  // phase.hpp: the spend balance (search phase only)
     joint_.compute(model_, x, level);
     const double sd = std::sqrt(std::max(joint_.var_top, 0.0));
     const double observed_var = std::max(joint_.var_level, 0.0) + std::max(model_.noise_variance(level), 0.0);
