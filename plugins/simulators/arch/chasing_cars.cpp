@@ -84,16 +84,23 @@ void ChasingCars::advance(const double *u, double h, int substeps) {
     constexpr int kMaxSwitches = 1000;
     for (int switches = 0; left > 0.0; ++switches) {
       const State end = rk4(s_, left, throttle, brake);
-      if (!locate_ || switches == kMaxSwitches || !any_guard(end)) {
+      if (switches == kMaxSwitches || !any_guard(end)) {
         s_ = end;
         break;
       }
       double lo = 0.0, hi = left;
+      State at_hi = end;  // the state at `hi`, kept as the bracket shrinks
       while (hi - lo > tolerance_) {
         const double mid = 0.5 * (lo + hi);
-        (any_guard(rk4(s_, mid, throttle, brake)) ? hi : lo) = mid;
+        const State at_mid = rk4(s_, mid, throttle, brake);
+        if (any_guard(at_mid)) {
+          hi = mid;
+          at_hi = at_mid;
+        } else {
+          lo = mid;
+        }
       }
-      s_ = rk4(s_, hi, throttle, brake);
+      s_ = at_hi;
       left -= hi;
       switch_modes();
     }

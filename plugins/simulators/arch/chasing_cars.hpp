@@ -11,14 +11,13 @@
 // The followers chatter between keeping and chasing, and a switch taken
 // late moves every later one: positions taken with the guards checked only
 // at the end of each step differ from the located solution by metres even
-// at a 1e-4 s step. So by default each switch is located (bisection on the
-// step to 1e-12 s, as the competition's variable-step solver locates its
-// zero crossings; "switch_tolerance" widens that bracket, which is what
-// the cheap level saves); "locate_switches": false checks the guards at
-// the end of each step only (cheaper, but a follower then keeps chasing or
-// braking to the step's end: gaps overshoot their guards by metres at a
+// at a 1e-4 s step. So each switch is located (bisection on the step to
+// 1e-12 s, as the competition's variable-step solver locates its zero
+// crossings; "switch_tolerance" widens that bracket, which is what the
+// cheap level saves). Taken at the step's end instead, a follower keeps
+// chasing or braking to it: gaps overshoot their guards by metres at a
 // 0.5 s step, cars pass each other, and the gap requirements fail where
-// the located model satisfies them).
+// the located model satisfies them.
 #pragma once
 
 #include "model.hpp"
@@ -32,8 +31,7 @@ class ChasingCars : public Model {
   enum class Mode { keeping, chasing, braking };
 
   // `switch_tolerance`: seconds to which each located switch is bracketed.
-  ChasingCars(bool locate_switches, double switch_tolerance)
-      : locate_(locate_switches), tolerance_(switch_tolerance) {}
+  explicit ChasingCars(double switch_tolerance) : tolerance_(switch_tolerance) {}
 
   std::vector<sdk::InputSignal> inputs() const override;
   std::vector<std::string> outputs() const override;
@@ -51,7 +49,6 @@ class ChasingCars : public Model {
   bool any_guard(const State &s) const;
   void switch_modes();
 
-  bool locate_ = true;
   double tolerance_ = 1e-12;
   State s_{};
   std::array<Mode, 5> mode_{};  // index 0 (car 1) unused

@@ -8,9 +8,8 @@
 // Config: "problem": "at" | "cc" | "nn" | "f16" | "afc"; "time_step": seconds between outputs
 // (the trace the requirements are evaluated on); "substeps": integration
 // steps per output step (time_step / substeps is the integrator's step);
-// "locate_switches" (cc only, default true): locate each mode switch inside
-// a step instead of taking it at the step's end; "switch_tolerance" (cc
-// only, default 1e-12 s): how closely each located switch is bracketed;
+// "switch_tolerance" (cc only, default 1e-12 s): how closely each mode
+// switch inside a step is bracketed;
 // "initial_altitude" (f16 only, default 2338 ft).
 #include "afc.hpp"
 #include "chasing_cars.hpp"
@@ -34,7 +33,7 @@ std::unique_ptr<Model> make_model(const std::string &problem, const cfg::Json &c
     const double tolerance = cfg::number_or(c, "", "switch_tolerance", 1e-12);
     if (!(tolerance > 0.0 && tolerance <= 0.01))
       throw sdk::InvalidArgument("/switch_tolerance: must be in (0, 0.01] s");
-    return std::make_unique<ChasingCars>(cfg::bool_or(c, "", "locate_switches", true), tolerance);
+    return std::make_unique<ChasingCars>(tolerance);
   }
   if (problem == "nn") return std::make_unique<Maglev>(NarmaL2::load(ctx.resource_path("narmamaglev.json")));
   if (problem == "at") return std::make_unique<Transmission>();
@@ -54,7 +53,7 @@ class ArchSimulator : public sdk::Simulator {
  public:
   explicit ArchSimulator(const sdk::CreateContext &ctx) {
     const auto c = cfg::parse_config(ctx.config_json());
-    cfg::check_keys(c, "", {"problem", "time_step", "substeps", "locate_switches", "switch_tolerance", "initial_altitude"});
+    cfg::check_keys(c, "", {"problem", "time_step", "substeps", "switch_tolerance", "initial_altitude"});
     if (!c.contains("problem") || !c.at("problem").is_string())
       throw sdk::InvalidArgument("/problem: a string naming the model is required");
     model_ = make_model(c.at("problem").get<std::string>(), c, ctx);
