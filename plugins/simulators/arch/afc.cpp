@@ -119,9 +119,7 @@ std::vector<sdk::InputSignal> FuelControl::inputs() const { return {{"throttle",
 std::vector<std::string> FuelControl::outputs() const { return {"AF", "AFref", "mu", "mode"}; }
 
 void FuelControl::check_step(double h) const {
-  const double per = kSample / h;
-  if (std::abs(per - std::round(per)) > 1e-9 * per)
-    throw sdk::InvalidArgument("/substeps: the integration step must divide the controller's 0.01 s sample");
+  require_step_divides(kSample, h, "the controller's 0.01 s sample");
 }
 
 void FuelControl::reset(const double *) {

@@ -57,9 +57,7 @@ std::vector<std::string> F16::outputs() const {
 }
 
 void F16::check_step(double h) const {
-  const double ratio = kSample / h;
-  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
-    throw sdk::InvalidArgument("/substeps: the integration step must divide the autopilot's 1/30 s sample");
+  require_step_divides(kSample, h, "the autopilot's 1/30 s sample");
 }
 
 void F16::reset(const double *params) {

@@ -63,10 +63,7 @@ NarmaL2 NarmaL2::load(const std::string &path) {
 }
 
 void Maglev::check_step(double h) const {
-  const double ratio = net_.Ts / h;
-  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
-    throw sdk::InvalidArgument("/substeps: the integration step must divide the controller's sample time " +
-                               std::to_string(net_.Ts) + " s");
+  require_step_divides(net_.Ts, h, "the controller's sample time " + std::to_string(net_.Ts) + " s");
 }
 
 void Maglev::reset(const double *) {

@@ -5,8 +5,10 @@
 // what the cheap level changes).
 #pragma once
 
+#include <mfal/cpp/errors.hpp>
 #include <mfal/cpp/simulator.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -31,5 +33,14 @@ class Model {
   // One value per outputs() name.
   virtual void read(double *out) const = 0;
 };
+
+// For check_step: an integration step `h` must divide a sampled part's
+// `period` (the controller, the shift logic, the autopilot) to a relative
+// 1e-9; `what` names that part in the message.
+inline void require_step_divides(double period, double h, const std::string &what) {
+  const double ratio = period / h;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
+    throw sdk::InvalidArgument("/substeps: the integration step must divide " + what);
+}
 
 }  // namespace mfal::plugins::arch

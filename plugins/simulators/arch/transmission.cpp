@@ -90,9 +90,7 @@ std::vector<sdk::InputSignal> Transmission::inputs() const { return {{"throttle"
 std::vector<std::string> Transmission::outputs() const { return {"speed", "RPM", "gear"}; }
 
 void Transmission::check_step(double h) const {
-  const double ratio = kChartPeriod / h;
-  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
-    throw sdk::InvalidArgument("/substeps: the integration step must divide the shift logic's sample time of 0.04 s");
+  require_step_divides(kChartPeriod, h, "the shift logic's sample time of 0.04 s");
 }
 
 void Transmission::reset(const double *) {
