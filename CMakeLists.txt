@@ -32,6 +32,14 @@ option(MFAL_SANITIZE_TESTS "Add the sanitize.* tests: the unit tests under ASan/
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(MfalPlugin)
+include(MfalLinker)
+# The folders of the numerical code (Eigen's expression templates, the
+# hand-written linear algebra) and of its tests: at -O0 they run 40-190x
+# slower, so they keep an optimisation level where the rest of a tree's
+# code gets none (the sanitizer tree's objects, the tests' own sources:
+# MfalSanitizeFlags.cmake, MfalTest.cmake).
+set(MFAL_NUMERICAL_DIRS core/model core/acquisition plugins/acquisitions plugins/controllers tools/train
+  tests/model tests/acquisition)
 if(MFAL_SANITIZE)
   include(MfalSanitizeFlags)
 endif()
