@@ -4,15 +4,13 @@
 # any UB report fatal. -O0 compiles in half the time of -O1, but Eigen's
 # expression templates at -O0 run the numerical code 40-190x slower than the
 # Release tests (mfal_test_model: 87 s of CPU against 2.3 s), so the folders
-# of that code (MFAL_SANITIZE_O1_DIRS) get -O1 (mfal_sanitize_o1, called once
+# of that code (MFAL_NUMERICAL_DIRS) get -O1 (mfal_sanitize_o1, called once
 # every target exists), their tests too: they instantiate the inline
 # numerical code of those folders' headers, and at -O0 mfal_test_model
 # spent more CPU running than it saved compiling (docs/performance.md#building).
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_compile_options(${sanitize} -O0 -g0)
 add_link_options(${sanitize})
-set(MFAL_SANITIZE_O1_DIRS core/model core/acquisition plugins/acquisitions plugins/controllers tools/train
-  tests/model tests/acquisition)
 
 # Every target defined in `dir` and the folders below it, into `out`.
 function(mfal_targets_under dir out)
@@ -26,7 +24,7 @@ function(mfal_targets_under dir out)
 endfunction()
 
 function(mfal_sanitize_o1)
-  foreach(dir IN LISTS MFAL_SANITIZE_O1_DIRS)
+  foreach(dir IN LISTS MFAL_NUMERICAL_DIRS)
     mfal_targets_under(${PROJECT_SOURCE_DIR}/${dir} targets)
     foreach(target IN LISTS targets)
       get_target_property(type ${target} TYPE)
@@ -43,7 +41,7 @@ endfunction()
 # templates are parsed and instantiated once: a single-source test compiles
 # in about half the CPU time (docs/performance.md#building). Clang refuses a
 # PCH built with other options, so there is one per optimisation level (-O0,
-# or -O1 in MFAL_SANITIZE_O1_DIRS) and per kind: the tests (-fPIE, with
+# or -O1 in MFAL_NUMERICAL_DIRS) and per kind: the tests (-fPIE, with
 # GoogleTest), the static libraries and executables (-fPIC or -fPIE), the
 # plugins (-fPIC with hidden visibility). A target with other options, C
 # sources, or a macro of its own that may change those headers

@@ -23,13 +23,22 @@ function(mfal_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LINK})
   mfal_test_definitions(${name})
-  # The tests' own sources at -O1 in Release: what they test (the core
-  # libraries, the plugins, mfal) stays at -O3, and without -ffast-math the
-  # optimisation level changes no floating-point result, so the tests check
-  # the same bits; -O3 compiles test code about 40 % longer for no gain
+  # The tests' own sources at -O0 in Release, those of the numerical code's
+  # tests (MFAL_NUMERICAL_DIRS: they instantiate its inline Eigen code) at
+  # -O1: what they test (the core libraries, the plugins, mfal) stays at
+  # -O3, and without -ffast-math the optimisation level changes no
+  # floating-point result, so the tests check the same bits; -O3 compiles
+  # test code about 40 % longer than -O1, -O1 about 15 % longer than -O0
   # (docs/performance.md#building). The sanitizer tree keeps its own levels.
   if(NOT MFAL_SANITIZE)
-    target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+    set(level -O0)
+    foreach(dir IN LISTS MFAL_NUMERICAL_DIRS)
+      string(FIND "${CMAKE_CURRENT_SOURCE_DIR}/" "${PROJECT_SOURCE_DIR}/${dir}/" at)
+      if(at EQUAL 0)
+        set(level -O1)
+      endif()
+    endforeach()
+    target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:${level}>)
   endif()
   if(ARG_DEPENDS)
     add_dependencies(${name} ${ARG_DEPENDS})
