@@ -16,6 +16,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_compile_options(${sanitize} -g -O1)
 add_link_options(${sanitize})
+include(${src}/cmake/MfalLinker.cmake)
 
 # What the harnesses reach, with libFuzzer's coverage instrumentation.
 add_library(fuzz_parsers STATIC
