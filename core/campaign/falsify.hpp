@@ -2,7 +2,9 @@
 // acquisition with its phase rule (phase "auto": a search for any failure
 // until one is seen, its probes balanced against top-level runs by the
 // plugin's search_balance, then its coverage value) and no top-level run where one
-// already did not fail (skip_refuted), a design of a few cheap points and no
+// already did not fail (skip_refuted), after the first confirmed
+// counterexample a share of the cost for cheap probes that look for other
+// regions and none past it (explore_share), a design of a few cheap points and no
 // top-level point, every failing probe confirmed on the top level at once
 // (confirm "immediately": the first real counterexample is sought exactly
 // where the cheap level failed, not next to it), when the
@@ -27,6 +29,7 @@ namespace mfal::campaign {
 constexpr int kFalsifyCheapPoints = 4;      // initial points on the lowest level
 constexpr double kFalsifyTopRuns = 30.0;    // default total cost, in top-level runs
 constexpr int kFalsifyMaxIterations = 400;  // the cost-derived iteration cap's ceiling
+constexpr double kFalsifyExploreShare = 0.25;  // failure search's explore_share: probes for new regions
 
 // The method for a campaign of `levels` levels (one level: BO on it, no design).
 MethodSpec falsify_method(size_t levels);

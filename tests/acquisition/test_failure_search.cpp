@@ -730,3 +730,94 @@ TEST(FailureSearch, PrefixLevelCounterexampleIsWorthItsOwnFailureProbability) {
   m.scale = 1e3;  // the rule reads exact values, at every output scale
   EXPECT_NEAR(value(m, x, 0, kUngated), counted, 1e-12);
 }
+
+// The exploration share (exploration.hpp) on a hand-made model of two
+// failure intervals, [0.1, 0.3] found (a confirmed top-level failure at
+// 0.2) and [0.6, 0.8] not: the model is surer of a failure at 0.28, beside
+// the found one (mean -2), than at 0.7 (mean -0.5), on both levels (costs 1
+// and 10; a thin penalty, so that only the rule tells the two apart).
+// Without the rule the top-level run at 0.28 leads; while the share is
+// unspent a top-level run is worth 0 and a probe at 0.7 leads over one at
+// 0.28, each worth phi (1 - P_T(midpoint)) P_l / (c_l + c_T P_l) in the
+// search value's log domain (computed here from the beliefs). Once the
+// probes since the confirmed failure have cost more than the share of the
+// top-level runs since it (probes at 1 and, at 1:100, at the probe cost
+// floor, 100 / 30; a safe top-level run at a probe's point counts as the
+// probes'), a probe is worth 0 and a top-level run its coverage value bit
+// for bit; probes before the failure do not count; nothing confirmed, or
+// one level: the value without the rule.
+TEST(FailureSearchExploration, AFoundRegionsNeighbourhoodIsNoLongerPreferred) {
+  auto belief = [](double x) {
+    if (x >= 0.1 && x <= 0.3) return Belief{-2.0, 1.0};
+    if (x >= 0.6 && x <= 0.8) return Belief{-0.5, 1.0};
+    return Belief{2.0, 1.0};
+  };
+  auto model = [&](double top_cost) {
+    HandMadeModel m;
+    m.belief = {belief, belief};
+    m.cov_with_top = {[](double) { return 0.9; }, [](double) { return 1.0; }};
+    m.costs = {1.0, top_cost};
+    m.noise = {0.0, 0.0};
+    m.observations = {{0.95, 0, 3.0}, {0.5, 0, 2.0}, {0.2, 1, -0.5}};  // two safe probes, then the failure
+    m.confirmed = {0.2};
+    return m;
+  };
+  const nlohmann::json thin = {{"penalty_radius", 0.01}}, share = {{"penalty_radius", 0.01}, {"explore_share", 0.25}};
+  HandMadeModel m = model(10.0);
+  EXPECT_GT(value(m, 0.28, 1, thin), value(m, 0.7, 1, thin));  // the coverage value harvests the found region
+  EXPECT_GT(value(m, 0.28, 1, thin), value(m, 0.7, 0, thin));
+  auto phi = [](double x) { return 1.0 - std::exp(-0.5 * (x - 0.2) * (x - 0.2) / (0.01 * 0.01)); };
+  auto expected = [&](double x, double probe_cost, double top_cost) {
+    const double mid = belief(0.5 * (x + 0.2)).mean, p = normal_cdf(-belief(x).mean);
+    const double log_value = std::log(phi(x) * (1.0 - normal_cdf(-mid))) + std::log(p) - std::log(probe_cost + top_cost * p);
+    return std::exp(log_value / 16.0);
+  };
+  for (double x : {0.28, 0.5, 0.7}) EXPECT_EQ(value(m, x, 1, share), 0.0) << x;
+  EXPECT_NEAR(value(m, 0.28, 0, share), expected(0.28, 1.0, 10.0), 1e-12);
+  EXPECT_NEAR(value(m, 0.7, 0, share), expected(0.7, 1.0, 10.0), 1e-12);
+  EXPECT_GT(value(m, 0.7, 0, share), 1.2 * value(m, 0.28, 0, share));
+  // One top-level run (10) since the failure pays for 2.5 probes: two keep exploring, three do not.
+  auto after = [&](double top_cost, int probes) {
+    HandMadeModel a = model(top_cost);
+    a.observations.push_back({0.9, 1, 1.0});
+    for (int i = 0; i < probes; ++i) a.observations.push_back({0.4 + 0.01 * i, 0, 1.5});
+    return a;
+  };
+  HandMadeModel two = after(10.0, 2), three = after(10.0, 3);
+  EXPECT_EQ(value(two, 0.28, 1, share), 0.0);
+  EXPECT_NEAR(value(two, 0.7, 0, share), expected(0.7, 1.0, 10.0), 1e-12);
+  for (double x : {0.28, 0.7}) {
+    EXPECT_EQ(value(three, x, 1, share), value(three, x, 1, thin)) << x;  // the top level harvests
+    EXPECT_EQ(value(three, x, 0, share), 0.0) << x;                      // and no probe is made
+    EXPECT_GT(value(three, x, 0, thin), 0.0) << x;
+  }
+  // At 1:100 a probe counts 100 / 30: seven keep exploring (23.3 <= 25), eight (26.7) do not.
+  HandMadeModel seven = after(100.0, 7), eight = after(100.0, 8);
+  EXPECT_NEAR(value(seven, 0.7, 0, share), expected(0.7, 100.0 / 30.0, 100.0), 1e-12);
+  EXPECT_EQ(value(seven, 0.7, 1, share), 0.0);
+  EXPECT_EQ(value(eight, 0.7, 0, share), 0.0);
+  EXPECT_EQ(value(eight, 0.28, 1, share), value(eight, 0.28, 1, thin));
+  EXPECT_GT(value(eight, 0.28, 1, share), 0.0);
+  // A failing probe's confirmation that did not fail counts on the probes' side (1 + 10 > 2.5); one that
+  // failed on the top level too counts as a top-level run (1 <= 0.25 x 20).
+  HandMadeModel refuted = after(10.0, 0), agreed = after(10.0, 0);
+  refuted.observations.insert(refuted.observations.end(), {{0.45, 0, -0.3}, {0.45, 1, 0.4}});
+  agreed.observations.insert(agreed.observations.end(), {{0.45, 0, -0.3}, {0.45, 1, -0.2}});
+  EXPECT_EQ(value(refuted, 0.7, 0, share), 0.0);
+  EXPECT_EQ(value(refuted, 0.28, 1, share), value(refuted, 0.28, 1, thin));
+  EXPECT_GT(value(refuted, 0.28, 1, share), 0.0);
+  EXPECT_NEAR(value(agreed, 0.7, 0, share), expected(0.7, 1.0, 10.0), 1e-12);
+  EXPECT_EQ(value(agreed, 0.28, 1, share), 0.0);
+  // Nothing confirmed on the top level yet (a cheap failure only): no exploration.
+  HandMadeModel unconfirmed = model(10.0);
+  unconfirmed.observations = {{0.2, 0, -0.5}};
+  unconfirmed.confirmed.clear();
+  EXPECT_EQ(value(unconfirmed, 0.7, 0, share), value(unconfirmed, 0.7, 0, thin));
+  EXPECT_EQ(value(unconfirmed, 0.28, 1, share), value(unconfirmed, 0.28, 1, thin));
+  // One level: nothing to explore with.
+  HandMadeModel one = single_level(Belief{-0.5, 1.0});
+  one.observations = {{0.2, 0, -0.5}};
+  one.confirmed = {0.2};
+  EXPECT_EQ(value(one, 0.7, 0, share), value(one, 0.7, 0, thin));
+  EXPECT_THROW(bundled().create_acquisition("failure-search", {{"explore_share", -0.1}}), std::exception);
+}

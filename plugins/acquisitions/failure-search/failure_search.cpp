@@ -42,10 +42,12 @@
 // in the search phase), region_discount (0, off;
 // in [0, 1]: region_discount.hpp), probe_cost_floor (1/30: a lower level's
 // cost counts as at least this share of the top level's, probe_cost),
-// skip_refuted (false; the falsify preset's true: refuted.hpp).
+// skip_refuted (false; the falsify preset's true: refuted.hpp), explore_share
+// (0, off; the falsify preset's 0.25: exploration.hpp).
 // A level whose counterexamples the host counts as found (a prefix level)
 // is valued by prefix_levels.hpp's rule once it has one.
 #include <mfal/cpp/config.hpp>
+#include "exploration.hpp"
 #include "level_trust.hpp"
 #include "lookahead.hpp"
 #include "phase.hpp"
@@ -69,7 +71,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
                                               {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals",
                                                "evidence_radius", "evidence_floor", "trust_radius", "trust_prior",
                                                "phase", "search_balance", "region_discount", "probe_cost_floor",
-                                               "skip_refuted"});
+                                               "skip_refuted", "explore_share"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
     radius_ = c.number("penalty_radius", 0.2, 0.0, 10.0);
@@ -84,6 +86,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     region_ = RegionDiscount(c.number("region_discount", 0.0, 0.0, 1.0));
     probe_floor_ = c.number("probe_cost_floor", 1.0 / 30.0, 0.0, 1.0);
     refuted_ = RefutedPoints(c.flag("skip_refuted", false));
+    explore_share_ = c.number("explore_share", 0.0, 0.0, 100.0);
   }
   uint32_t flags() const override { return MFAL_ACQ_COST_AWARE; }
 
@@ -133,12 +136,16 @@ class FailureSearch : public mfal::sdk::Acquisition {
     overspent_.assign(model.num_levels(), false);
     if (phase_ == Phase::search && balance_)
       overspent_ = overspent_levels(model, probe_floor_);
+    exploration_ = phase_ == Phase::coverage && model.num_levels() > 1 && trust_.any_uncut()
+                       ? exploration_due(model, explore_share_, width_, [this](uint32_t level) { return probe_cost(level); })
+                       : Exploration::off;
   }
 
   double evaluate(const double *x, uint32_t level, double * /*no gradient*/) override {
     const double penalty = neighbourhood_penalty(x);
     if (penalty == 0.0) return 0.0;
     if (level != top_) return lower_level_value(x, level, penalty);
+    if (exploration_ == Exploration::due) return 0.0;  // exploration.hpp: this iteration probes
     double mean, var;
     model_.predict(x, top_, mean, var);
     return top_level_value(x, penalty, mean, var);
@@ -159,6 +166,8 @@ class FailureSearch : public mfal::sdk::Acquisition {
       if (values[i] == 0.0) continue;
       if (levels[i] != top_) {
         values[i] = lower_level_value(x, levels[i], values[i]);
+      } else if (exploration_ == Exploration::due) {
+        values[i] = 0.0;
       } else {
         batch_xs_.insert(batch_xs_.end(), x, x + dim);
         batch_index_.push_back(i);
@@ -188,6 +197,8 @@ class FailureSearch : public mfal::sdk::Acquisition {
   // phi R_l / (c_l + c_T G_l), f_l(x) and f_T(x) from one joint posterior.
   double lower_level_value(const double *x, uint32_t level, double penalty) {
     if (trust_.cut(level)) return 0.0;  // level_trust.hpp
+    if (exploration_ != Exploration::off && !prefix_.counts(level))  // exploration.hpp
+      return exploration_ == Exploration::due ? exploration_value(x, level, penalty) : 0.0;
     if (overspent_[level]) return 0.0;  // phase.hpp: the spend balance (search phase only)
     joint_.compute(model_, x, level);
     const double sd = std::sqrt(std::max(joint_.var_top, 0.0));
@@ -208,6 +219,17 @@ class FailureSearch : public mfal::sdk::Acquisition {
     const double plan = probe.reward / (cost + model_.cost(top_) * probe.go);
     const double found = failure_probability(joint_.mean_level, std::sqrt(std::max(joint_.var_level, 0.0))) / cost;
     return penalty * std::max(plan, found);  // prefix_levels.hpp
+  }
+
+  // exploration.hpp: a probe's own failure chance away from the found
+  // regions, in the log domain (never 0 where the penalty is not).
+  double exploration_value(const double *x, uint32_t level, double penalty) {
+    double mean, var;
+    model_.predict(x, level, mean, var);
+    const double observed_var = std::max(var, 0.0) + std::max(model_.noise_variance(level), 0.0);
+    const double away = penalty * unconnected_.factor(model_, top_, x, confirmed_, width_) * trust_.skill(x, level);
+    return search_value(std::log(away) +
+                        search_log_level_failure(mean, observed_var, probe_cost(level), model_.cost(top_)));
   }
 
   // A lower level's cost as the value counts it: at least probe_cost_floor
@@ -265,6 +287,9 @@ class FailureSearch : public mfal::sdk::Acquisition {
   PhaseRule phase_rule_ = PhaseRule::coverage;
   Phase phase_ = Phase::coverage;
   bool balance_ = true;          // phase.hpp's spend balance in the search phase
+  double explore_share_ = 0.0;   // exploration.hpp
+  Exploration exploration_ = Exploration::off;  // exploration.hpp: off, due (this iteration probes) or spent
+  RegionDiscount unconnected_{1.0};  // exploration.hpp's 1 - connected(x)
   std::vector<bool> overspent_;  // per level, in the search phase
   mfal::sdk::ModelView model_;
   uint32_t top_ = 0;
