@@ -1,5 +1,7 @@
 #include "afc.hpp"
 
+#include "lookup.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,49 +17,47 @@ constexpr double kManifold = 0.41328;    // RT / Vm
 constexpr double kPump = 0.9;            // the plant's pumping against the estimator's
 constexpr double kInitialRatio = 14.7;
 
-// A 5 x 4 table over (engine speed in rpm, cylinder air charge in g),
-// interpolated and extrapolated linearly, as the model's Lookup_n-D blocks.
-struct Table {
-  std::array<double, 5> rpm;
-  std::array<double, 4> charge;
-  std::array<std::array<double, 4>, 5> value;  // value[rpm][charge]
-
-  double operator()(double n, double c) const {
-    const auto segment = [](const auto &axis, double x, double &frac) {
-      size_t i = 0;
-      while (i + 2 < axis.size() && x >= axis[i + 1]) ++i;
-      frac = (x - axis[i]) / (axis[i + 1] - axis[i]);
-      return i;
-    };
-    double fn = 0, fc = 0;
-    const size_t i = segment(rpm, n, fn), j = segment(charge, c, fc);
-    const double lo = value[i][j] + fc * (value[i][j + 1] - value[i][j]);
-    const double hi = value[i + 1][j] + fc * (value[i + 1][j + 1] - value[i + 1][j]);
-    return lo + fn * (hi - lo);
+// A 5 x 4 table over (engine speed in rpm, cylinder air charge in g), as
+// the model writes it (value[rpm][charge]), interpolated and extrapolated
+// linearly as its Lookup_n-D blocks do: along the charge first, so it is
+// kept by charge (lookup2 interpolates along its rows first).
+class Table {
+ public:
+  using Values = std::array<std::array<double, 4>, 5>;
+  constexpr Table(const std::array<double, 5> &rpm, const std::array<double, 4> &charge, const Values &value)
+      : rpm_(rpm), charge_(charge) {
+    for (size_t i = 0; i < rpm.size(); ++i)
+      for (size_t j = 0; j < charge.size(); ++j) by_charge_[j][i] = value[i][j];
   }
+  double operator()(double n, double c) const { return lookup2(charge_, rpm_, by_charge_, c, n); }
+
+ private:
+  std::array<double, 5> rpm_;
+  std::array<double, 4> charge_;
+  std::array<std::array<double, 5>, 4> by_charge_{};  // by_charge_[charge][rpm]
 };
 
-const Table kKappa{{1000, 1500, 2000, 2500, 3000},
-                   {0.1, 0.2, 0.3, 0.4},
-                   {{{0.8, 0.7, 0.66, 0.6},
-                     {0.7, 0.66, 0.66, 0.6},
-                     {0.7, 0.65, 0.63, 0.6},
-                     {0.8, 0.73, 0.66, 0.6},
-                     {0.9, 0.85, 0.8, 0.7}}}};
-const Table kTauWw{{1000, 1500, 2000, 2500, 3000},
-                   {0.1, 0.2, 0.3, 0.4},
-                   {{{0.4, 0.22, 0.2, 0.35},
-                     {0.3, 0.22, 0.22, 0.3},
-                     {0.35, 0.4, 0.5, 0.45},
-                     {0.3, 0.35, 0.4, 0.5},
-                     {0.2, 0.5, 0.35, 0.4}}}};
-const Table kDelay{{800, 1000, 1500, 2000, 3000},
-                   {0.05, 0.15, 0.2, 0.25},
-                   {{{0.8, 0.4, 0.3, 0.25},
-                     {0.6, 0.3, 0.25, 0.2},
-                     {0.4, 0.2, 0.2, 0.2},
-                     {0.3, 0.2, 0.2, 0.2},
-                     {0.2, 0.2, 0.2, 0.2}}}};
+constexpr Table kKappa{{1000, 1500, 2000, 2500, 3000},
+                       {0.1, 0.2, 0.3, 0.4},
+                       {{{0.8, 0.7, 0.66, 0.6},
+                         {0.7, 0.66, 0.66, 0.6},
+                         {0.7, 0.65, 0.63, 0.6},
+                         {0.8, 0.73, 0.66, 0.6},
+                         {0.9, 0.85, 0.8, 0.7}}}};
+constexpr Table kTauWw{{1000, 1500, 2000, 2500, 3000},
+                       {0.1, 0.2, 0.3, 0.4},
+                       {{{0.4, 0.22, 0.2, 0.35},
+                         {0.3, 0.22, 0.22, 0.3},
+                         {0.35, 0.4, 0.5, 0.45},
+                         {0.3, 0.35, 0.4, 0.5},
+                         {0.2, 0.5, 0.35, 0.4}}}};
+constexpr Table kDelay{{800, 1000, 1500, 2000, 3000},
+                       {0.05, 0.15, 0.2, 0.25},
+                       {{{0.8, 0.4, 0.3, 0.25},
+                         {0.6, 0.3, 0.25, 0.2},
+                         {0.4, 0.2, 0.2, 0.2},
+                         {0.3, 0.2, 0.2, 0.2},
+                         {0.2, 0.2, 0.2, 0.2}}}};
 
 double throttle_angle(double lag) { return std::clamp(lag + 8.8, 0.0, 90.0); }
 
@@ -127,24 +127,26 @@ void FuelControl::reset(const double *) {
   fuel_ = 0.1726;
   normal_ = power_ = fail_ = false, open_loop_ = true;
   clock_ = 0.0, p_est_ = 0.982, z_ = 0.0, ref_ = kInitialRatio;
-  steps_ = 0, recorded_ = -1, time_ = 0.0, h_ = 0.0;
+  steps_ = 0, h_ = 0.0;
   history_.clear();
 }
 
 void FuelControl::record(double ratio) {
   history_[static_cast<size_t>(steps_ % static_cast<long long>(history_.size()))] = ratio;
-  recorded_ = steps_;
 }
 
 // The undelayed A/F at time t (at most the maximum delay back), linear
 // between the recorded steps; the block's initial output before time 0.
+// Both of a step's rate evaluations see the steps before it recorded (the
+// first before it records its own, the second after it counts itself).
 double FuelControl::delayed(double t) const {
-  t = std::max(t, time_ - kMaxDelay);
+  const long long recorded = steps_ - 1;
+  t = std::max(t, time() - kMaxDelay);
   if (t < 0.0) return kInitialRatio;
   const double at = t / h_;
   auto k = static_cast<long long>(std::floor(at));
   const auto value = [&](long long i) { return history_[static_cast<size_t>(i % static_cast<long long>(history_.size()))]; };
-  if (k >= recorded_) return value(recorded_);  // never past the last recorded step
+  if (k >= recorded) return value(recorded);  // never past the last recorded step
   const double frac = at - static_cast<double>(k);
   return value(k) + frac * (value(k + 1) - value(k));
 }
@@ -167,13 +169,12 @@ FuelControl::Rates FuelControl::rates(const State &x, double pedal, double omega
 // Heun's method, with the stiff p by the trapezoidal rule at the predicted
 // throttle angle: second order, and stable at any step for p.
 void FuelControl::integrate(double pedal, double omega, double rpm, double h) {
-  const Rates r0 = rates(x_, pedal, omega, rpm, time_);
+  const Rates r0 = rates(x_, pedal, omega, rpm, time());
   record(r0.ratio);
   State x1{x_.a + h * r0.a, x_.p, x_.m + h * r0.m, x_.e + h * r0.e, x_.s + h * r0.s};
   x1.p = manifold_step(x_.p, r0.p, opening(throttle_angle(x1.a)), omega, h);
   ++steps_;
-  time_ = static_cast<double>(steps_) * h;
-  const Rates r1 = rates(x1, pedal, omega, rpm, time_);
+  const Rates r1 = rates(x1, pedal, omega, rpm, time());
   x_.a += 0.5 * h * (r0.a + r1.a);
   x_.p = x1.p;
   x_.m += 0.5 * h * (r0.m + r1.m);
@@ -219,11 +220,11 @@ void FuelControl::advance(const double *u, double h, int substeps) {
 }
 
 void FuelControl::read(double *out) const {
-  const bool powered = time_ >= 0.001;  // the power-on trigger at 1 ms sets mode and reference
+  const bool powered = time() >= 0.001;  // the power-on trigger at 1 ms sets mode and reference
   const double ref = powered ? ref_ : 0.0;
   out[0] = x_.s;
   out[1] = ref;
-  out[2] = time_ >= 1.0 - 1e-9 ? x_.s / ref - 1.0 : 0.0;
+  out[2] = time() >= 1.0 - 1e-9 ? x_.s / ref - 1.0 : 0.0;
   out[3] = powered && open_loop_ ? 1.0 : 0.0;
 }
 

@@ -67,15 +67,16 @@ class FuelControl : public Model {
   void control(double omega);
   void record(double ratio);
   double delayed(double t) const;
+  double time() const { return static_cast<double>(steps_) * h_; }
 
   State x_;
   double fuel_ = 0.1726;  // commanded, held between controller samples
   // controller
   bool normal_ = false, power_ = false, fail_ = false, open_loop_ = true;
   double clock_ = 0, p_est_ = 0.982, z_ = 0, ref_ = 14.7;
-  // time and the history of the undelayed A/F, one value per step of h
-  long long steps_ = 0, recorded_ = -1, steps_per_sample_ = 1;
-  double h_ = 0, time_ = 0;
+  // steps of h taken, and the history of the undelayed A/F, one value per step
+  long long steps_ = 0, steps_per_sample_ = 1;
+  double h_ = 0;
   std::vector<double> history_;  // ring buffer of the last max-delay seconds
 };
 

@@ -1,8 +1,9 @@
 #include "transmission.hpp"
 
+#include "lookup.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <string>
 
 namespace mfal::plugins::arch {
@@ -54,32 +55,6 @@ constexpr double kUpSpeed[6][4] = {{10, 30, 50, 1e6}, {10, 30, 50, 1e6}, {15, 30
 constexpr std::array<double, 6> kDownThrottle = {0, 5, 40, 50, 90, 100};
 constexpr double kDownSpeed[6][4] = {{0, 5, 20, 35}, {0, 5, 20, 35}, {0, 5, 25, 40},
                                      {0, 5, 30, 50}, {0, 30, 50, 80}, {0, 30, 50, 80}};
-
-// The segment of a table's breakpoints that interpolates (or, outside,
-// extrapolates) at u, and u's position in it (0 at the left breakpoint).
-template <size_t N>
-std::pair<size_t, double> segment(const std::array<double, N> &x, double u) {
-  const size_t i = static_cast<size_t>(std::clamp<std::ptrdiff_t>(
-      std::upper_bound(x.begin(), x.end(), u) - x.begin() - 1, 0, static_cast<std::ptrdiff_t>(N) - 2));
-  return {i, (u - x[i]) / (x[i + 1] - x[i])};
-}
-
-template <size_t N>
-double lookup(const std::array<double, N> &x, const std::array<double, N> &y, double u) {
-  const auto [i, w] = segment(x, u);
-  return y[i] + w * (y[i + 1] - y[i]);
-}
-
-// Bilinear on rows x, columns c (index 1..C), table t[row][col].
-template <size_t R, size_t C>
-double lookup2(const std::array<double, R> &x, const std::array<double, C> &c, const double (&t)[R][C], double u,
-               double v) {
-  const auto [i, wu] = segment(x, u);
-  const auto [j, wv] = segment(c, v);
-  const double lo = t[i][j] + wu * (t[i + 1][j] - t[i][j]);
-  const double hi = t[i][j + 1] + wu * (t[i + 1][j + 1] - t[i][j + 1]);
-  return lo + wv * (hi - lo);
-}
 
 constexpr std::array<double, 4> kGears = {1, 2, 3, 4};
 
