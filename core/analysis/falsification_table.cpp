@@ -69,32 +69,50 @@ MethodFalsification method_falsification(const std::vector<RunFalsification> &ru
   return m;
 }
 
-std::vector<FalsificationRow> falsification_rows(const std::vector<const CampaignRecord *> &records) {
-  std::vector<std::string> order;
-  std::map<std::string, std::vector<const CampaignRecord *>> by_requirement;
-  for (const CampaignRecord *rec : records) {
-    const std::string &req = rec->campaign.experiment.empty() ? rec->campaign.name : rec->campaign.experiment;
-    if (!by_requirement.count(req)) order.push_back(req);
-    by_requirement[req].push_back(rec);
+const std::string &requirement_of(const Campaign &campaign) {
+  return campaign.experiment.empty() ? campaign.name : campaign.experiment;
+}
+
+std::vector<RequirementGroup> group_by_requirement(const std::vector<const CampaignRecord *> &records) {
+  std::vector<RequirementGroup> groups;
+  std::map<std::string, size_t> group_of;
+  for (size_t i = 0; i < records.size(); ++i) {
+    const std::string &req = requirement_of(records[i]->campaign);
+    const auto [at, added] = group_of.emplace(req, groups.size());
+    if (added) groups.push_back({req, {}});
+    groups[at->second].members.push_back(i);
   }
+  return groups;
+}
+
+std::vector<FalsificationRow> falsification_rows(const std::string &requirement,
+                                                 const std::vector<const CampaignRecord *> &campaigns) {
+  std::map<std::string, size_t> campaigns_with_label;
+  for (const CampaignRecord *rec : campaigns)
+    for (const auto &m : rec->campaign.methods) ++campaigns_with_label[m.label];
   std::vector<FalsificationRow> rows;
-  for (const auto &req : order) {
-    std::map<std::string, size_t> campaigns_with_label;
-    for (const CampaignRecord *rec : by_requirement[req])
-      for (const auto &m : rec->campaign.methods) ++campaigns_with_label[m.label];
-    for (const CampaignRecord *rec : by_requirement[req])
-      for (const auto &m : rec->campaign.methods) {
-        std::vector<RunFalsification> runs;
-        for (const auto &r : rec->runs)
-          if (r.label == m.label) runs.push_back(run_falsification(r, *rec));
-        if (runs.empty()) continue;
-        FalsificationRow row;
-        row.requirement = req;
-        row.method = campaigns_with_label[m.label] > 1 ? m.label + " (" + rec->campaign.name + ")" : m.label;
-        row.uses_levels = rec->system.costs.size() > 1 && m.kind == MethodKind::mfbo;
-        row.figures = method_falsification(runs);
-        rows.push_back(std::move(row));
-      }
+  for (const CampaignRecord *rec : campaigns)
+    for (const auto &m : rec->campaign.methods) {
+      std::vector<RunFalsification> runs;
+      for (const auto &r : rec->runs)
+        if (r.label == m.label) runs.push_back(run_falsification(r, *rec));
+      if (runs.empty()) continue;
+      FalsificationRow row;
+      row.requirement = requirement;
+      row.method = campaigns_with_label[m.label] > 1 ? m.label + " (" + rec->campaign.name + ")" : m.label;
+      row.uses_levels = rec->system.costs.size() > 1 && m.kind == MethodKind::mfbo;
+      row.figures = method_falsification(runs);
+      rows.push_back(std::move(row));
+    }
+  return rows;
+}
+
+std::vector<FalsificationRow> falsification_rows(const std::vector<const CampaignRecord *> &records) {
+  std::vector<FalsificationRow> rows;
+  for (const RequirementGroup &g : group_by_requirement(records)) {
+    std::vector<const CampaignRecord *> campaigns;
+    for (size_t i : g.members) campaigns.push_back(records[i]);
+    for (auto &row : falsification_rows(g.name, campaigns)) rows.push_back(std::move(row));
   }
   return rows;
 }

@@ -33,15 +33,29 @@ struct MethodFalsification {
 };
 MethodFalsification method_falsification(const std::vector<RunFalsification> &runs);
 
+// The requirement a campaign's runs are counted under: its experiment
+// (several campaigns may share one), or its name when the experiment is empty.
+const std::string &requirement_of(const Campaign &campaign);
+
+// Campaigns by requirement, in the order requirements first appear. The
+// report's sections and the table's rows both follow it.
+struct RequirementGroup {
+  std::string name;
+  std::vector<size_t> members;  // indices into the records, in their order
+};
+std::vector<RequirementGroup> group_by_requirement(const std::vector<const CampaignRecord *> &records);
+
 // One row of the table: a method of one campaign, under its requirement.
 struct FalsificationRow {
-  std::string requirement;  // the campaign's experiment (several campaigns may share one)
+  std::string requirement;  // requirement_of its campaign
   std::string method;       // the method's label, with its campaign's name when two campaigns share the label
   bool uses_levels = false;  // a multi-fidelity method on several levels: the cost columns apply
   MethodFalsification figures;
 };
-// Rows grouped by requirement in the order requirements first appear,
-// methods in their campaign's order.
+// The rows of one requirement's campaigns, methods in their campaign's order.
+std::vector<FalsificationRow> falsification_rows(const std::string &requirement,
+                                                 const std::vector<const CampaignRecord *> &campaigns);
+// Every requirement's rows, grouped as group_by_requirement does.
 std::vector<FalsificationRow> falsification_rows(const std::vector<const CampaignRecord *> &records);
 
 // The rows as text; a column pair of total cost for the methods that use

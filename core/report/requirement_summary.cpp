@@ -7,7 +7,6 @@
 #include "report/worst_trace_chart.hpp"
 
 #include <algorithm>
-#include <map>
 #include <optional>
 #include <regex>
 #include <set>
@@ -29,25 +28,23 @@ std::string op_text(const std::string &op) {
 }
 
 std::string table_html(const std::vector<Requirement> &requirements) {
-  std::vector<const CampaignRecord *> records;
-  std::map<std::string, std::string> anchor;
-  for (const auto &r : requirements) {
-    anchor[r.name] = r.anchor;
-    for (const ReportInput *in : r.campaigns) records.push_back(&in->record);
-  }
   std::ostringstream os;
   os << "<table class=\"falsification\">\n<tr><th class=\"l\">requirement</th><th class=\"l\">method</th><th>FR</th>"
         "<th>mean sims</th><th>median sims</th><th>mean cost</th><th>median cost</th></tr>\n";
-  std::string last;
-  for (const auto &row : falsification_rows(records)) {
-    const MethodFalsification &f = row.figures;
-    os << "<tr data-requirement=\"" << xml_escape(row.requirement) << "\"><td class=\"l\">";
-    if (row.requirement != last) os << "<a href=\"#" << anchor[row.requirement] << "\">" << xml_escape(row.requirement) << "</a>";
-    os << "</td><td class=\"l\">" << xml_escape(row.method) << "</td><td>" << f.falsified << "/" << f.runs << "</td><td>"
-       << optional_number(f.mean_simulations) << "</td><td>" << optional_number(f.median_simulations) << "</td><td>"
-       << (row.uses_levels ? optional_number(f.mean_cost) : "") << "</td><td>"
-       << (row.uses_levels ? optional_number(f.median_cost) : "") << "</td></tr>\n";
-    last = row.requirement;
+  for (const auto &r : requirements) {
+    std::vector<const CampaignRecord *> campaigns;
+    for (const ReportInput *in : r.campaigns) campaigns.push_back(&in->record);
+    bool first = true;
+    for (const auto &row : falsification_rows(r.name, campaigns)) {
+      const MethodFalsification &f = row.figures;
+      os << "<tr data-requirement=\"" << xml_escape(row.requirement) << "\"><td class=\"l\">";
+      if (first) os << "<a href=\"#" << r.anchor << "\">" << xml_escape(row.requirement) << "</a>";
+      os << "</td><td class=\"l\">" << xml_escape(row.method) << "</td><td>" << f.falsified << "/" << f.runs << "</td><td>"
+         << optional_number(f.mean_simulations) << "</td><td>" << optional_number(f.median_simulations) << "</td><td>"
+         << (row.uses_levels ? optional_number(f.mean_cost) : "") << "</td><td>"
+         << (row.uses_levels ? optional_number(f.median_cost) : "") << "</td></tr>\n";
+      first = false;
+    }
   }
   os << "</table>\n<p class=\"note\"><b>FR</b>: runs with a top-level violation (robustness &lt; 0) out of all runs; "
         "<b>sims</b>: top-level simulations up to and including the first violation, mean and median over the runs "

@@ -15,7 +15,7 @@ mfal_test_definitions(mfal_report_test_page)
 set(report_page_plugins mfal_plugin_benchmarks mfal_plugin_stl mfal_plugin_ei mfal_plugin_random mfal_plugin_arch)
 mfal_add_test(test_report_page CLI
   SOURCES test_report_page.cpp test_report_requirements.cpp
-  LINK mfal_report_test_page
+  LINK mfal_report_test_page mfal_report
   DEPENDS ${report_page_plugins})
 
 find_program(MFAL_CHROMIUM NAMES chromium chromium-browser google-chrome-stable google-chrome)

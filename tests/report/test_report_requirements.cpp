@@ -10,6 +10,7 @@
 #include "../campaign/helpers.hpp"
 #include "page_fixture.hpp"
 #include "config/json_file.hpp"
+#include "report/report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -251,6 +252,26 @@ TEST(ReportRequirements, ARequirementWithoutAViolationSaysSo) {
             std::string::npos)
       << e;
   EXPECT_EQ(e.find("<svg"), std::string::npos) << "nothing falsified: nothing drawn";
+}
+
+TEST(ReportRequirements, ACampaignWithAnEmptyExperimentIsItsOwnRequirementUnderItsName) {
+  // The suite's results with one CC1 campaign's experiment emptied: it is
+  // counted under its name, in a section of its own that its rows link to.
+  std::vector<ReportInput> inputs = load_report_inputs(requirements_page().dir);
+  bool emptied = false;
+  for (auto &in : inputs)
+    if (in.record.campaign.name == "cc1-random") in.record.campaign.experiment = "", emptied = true;
+  ASSERT_TRUE(emptied);
+  const std::string html = render_report(inputs);
+  std::smatch link;
+  ASSERT_TRUE(std::regex_search(html, link, std::regex("<tr data-requirement=\"cc1-random\"><td class=\"l\"><a href=\"#([^\"]*)\">cc1-random</a>")))
+      << html.substr(html.find("<table class=\"falsification\">"), 2000);
+  ASSERT_FALSE(link[1].str().empty());
+  EXPECT_NE(html.find("<section id=\"" + link[1].str() + "\">\n<h2>cc1-random</h2>"), std::string::npos);
+  EXPECT_EQ(html.find("<h2></h2>"), std::string::npos);
+  // CC1 keeps its other campaign, linked to a section of its own.
+  ASSERT_TRUE(std::regex_search(html, link, std::regex("<tr data-requirement=\"CC1\"><td class=\"l\"><a href=\"#([^\"]*)\">CC1</a>")));
+  EXPECT_NE(html.find("<section id=\"" + link[1].str() + "\">\n<h2>CC1</h2>"), std::string::npos);
 }
 
 TEST(ReportRequirements, ACampaignWithoutInputSignalsHasNoSuchSection) {
