@@ -22,14 +22,28 @@ bool is_logic(const std::string &t) {
   return words.count(word) > 0;
 }
 
-// Names, numbers (with exponents), two-character comparisons, and a
-// temporal operator's bounds kept with it ("always[0,1000]").
+// A quoted name's text, unescaped ("\"leg 0\"" is leg 0).
+std::string unquoted(const std::string &t) {
+  std::string out;
+  for (size_t i = 1; i + 1 < t.size(); ++i) out += t[i] == '\\' ? t[++i] : t[i];
+  return out;
+}
+
+// Names (quoted ones kept with their quotes), numbers (with exponents),
+// two-character comparisons, and a temporal operator's bounds kept with it
+// ("always[0,1000]").
 std::vector<std::string> tokenize(const std::string &s) {
   std::vector<std::string> out;
   for (size_t i = 0; i < s.size();) {
     const char c = s[i];
     if (std::isspace(static_cast<unsigned char>(c))) {
       ++i;
+    } else if (c == '"') {
+      size_t j = i + 1;
+      while (j < s.size() && s[j] != '"') j += s[j] == '\\' && j + 1 < s.size() ? 2 : 1;
+      j = std::min(j + 1, s.size());
+      out.push_back(s.substr(i, j - i));
+      i = j;
     } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       size_t j = i;
       while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_')) ++j;
@@ -147,8 +161,9 @@ class ExpressionParser {
       ++at_;
       return abs ? push({Kind::abs, 0, 0, *a, 0}) : a;
     }
-    const auto s = std::find(signals_.begin(), signals_.end(), tok);
-    if (!is_name(tok) || s == signals_.end()) return std::nullopt;
+    const bool quoted = tok.size() >= 2 && tok.front() == '"' && tok.back() == '"';
+    const auto s = std::find(signals_.begin(), signals_.end(), quoted ? unquoted(tok) : tok);
+    if (!(quoted || is_name(tok)) || s == signals_.end()) return std::nullopt;
     ++at_;
     const size_t index = static_cast<size_t>(s - signals_.begin());
     e_.signals_.push_back(index);
@@ -181,6 +196,13 @@ double Expression::value(const std::vector<double> &row) const {
     }
   }
   return v.back();
+}
+
+std::optional<Expression::LoneSignal> Expression::lone_signal() const {
+  if (nodes_.empty() || nodes_.front().kind != Node::Kind::signal) return std::nullopt;
+  if (nodes_.size() == 1) return LoneSignal{nodes_.front().signal, false};
+  if (nodes_.size() == 2 && nodes_.back().kind == Node::Kind::abs) return LoneSignal{nodes_.front().signal, true};
+  return std::nullopt;
 }
 
 std::vector<Comparison> comparisons(const std::vector<std::string> &predicates, const std::vector<std::string> &signals) {

@@ -15,7 +15,9 @@
 
 namespace mfal::campaign {
 
-// + - * /, unary minus, abs(...) and parentheses over numbers and signals.
+// + - * /, unary minus, abs(...) and parentheses over numbers and signals
+// (a name that is no identifier in double quotes, as the STL plugin writes
+// it: "\"leg 0\"").
 class Expression {
  public:
   // Nothing when `tokens` is not one whole expression over `signals`.
@@ -25,6 +27,13 @@ class Expression {
   const std::vector<size_t> &signals() const { return signals_; }  // indices into the signal names, once each
   // Its value on one row of the trace's signal values.
   double value(const std::vector<double> &row) const;
+  // A lone signal ("x") or its absolute value ("abs(x)"): what a signal's
+  // own chart can mark a constant bound on (both signs under abs).
+  struct LoneSignal {
+    size_t signal;
+    bool absolute;
+  };
+  std::optional<LoneSignal> lone_signal() const;
 
  private:
   struct Node {

@@ -53,24 +53,14 @@ bool mentions(const std::string &predicate, const std::string &signal) {
   return false;
 }
 
-std::vector<double> thresholds(const std::vector<std::string> &predicates, const std::string &signal) {
+std::vector<double> thresholds(const std::vector<Comparison> &compared, size_t signal) {
   std::vector<double> out;
-  const std::regex number(R"((?:[<>]=?)\s*(-?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)|(-?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(?:[<>]=?))");
-  for (const auto &p : predicates) {
-    if (!mentions(p, signal)) continue;
-    const bool absolute = p.find("abs(") != std::string::npos;
-    std::smatch m;
-    for (auto at = p.cbegin(); std::regex_search(at, p.cend(), m, number);) {
-      // A number that ends a name ("x1 <= 0.8") is no constant: look again after its first character.
-      if (!m[1].matched && m[2].first != p.cbegin() && identifier_char(*(m[2].first - 1))) {
-        at = m[0].first + 1;
-        continue;
-      }
-      const double v = std::stod(m[1].matched ? m[1].str() : m[2].str());
-      out.push_back(v);
-      if (absolute && v != 0) out.push_back(-v);
-      at = m[0].second;
-    }
+  for (const Comparison &c : compared) {
+    const auto lone = c.read.lone_signal();
+    if (!lone || lone->signal != signal || !c.bound.constant()) continue;
+    const double v = c.bound.value({});
+    out.push_back(v);
+    if (lone->absolute && v != 0) out.push_back(-v);
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -111,6 +101,7 @@ std::string trace_section(const json &w, const std::vector<std::string> &searche
   const auto names = t.at("signals").get<std::vector<std::string>>();
   const auto rows = t.at("signal_values").get<std::vector<std::vector<double>>>();
   const auto predicates = w.at("predicates").get<std::vector<std::string>>();
+  const std::vector<Comparison> compared = comparisons(predicates, names);
   const double dt = t.value("time_step", 0.0);
   const size_t last_row = rows.empty() ? 0 : rows.size() - 1;
   auto time = [&](size_t row) { return dt > 0 ? static_cast<double>(row) * dt : static_cast<double>(row); };
@@ -151,7 +142,7 @@ std::string trace_section(const json &w, const std::vector<std::string> &searche
       s.y.push_back(rows[k].at(i));
     }
     chart.add(s);
-    for (double th : thresholds(predicates, names[i])) chart.add_rule({th, "threshold " + short_number(th), "#dc2626"});
+    for (double th : thresholds(compared, i)) chart.add_rule({th, "threshold " + short_number(th), "#dc2626"});
     std::set<std::pair<size_t, size_t>> drawn;
     for (const auto &p : predicates) {
       const auto win = mentions(p, names[i]) ? predicate_window(p) : std::nullopt;

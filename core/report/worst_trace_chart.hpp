@@ -2,10 +2,14 @@
 // on any other replayed one: its
 // parameters in the campaign's order, and for each signal the
 // specification's predicates mention, its values over the episode against
-// the constants they compare it with, the windows of their bounded temporal
+// the constants its comparisons bound it by (comparisons.hpp: a bound on an
+// expression over it is drawn in the requirement's summary, not here), the
+// windows of their bounded temporal
 // operators (always[a,b], eventually[a,b]) and, when the episode ended early
 // (terminated), where it ended.
 #pragma once
+
+#include "report/comparisons.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,9 +29,11 @@ std::string trace_section(const nlohmann::json &replayed, const std::vector<std:
 // Whether `predicate` names `signal` as a whole name ("x" is not in "max").
 bool mentions(const std::string &predicate, const std::string &signal);
 
-// Constants a predicate that mentions `signal` compares with ("x < 2.4";
-// "abs(theta) <= 0.2" also gives -0.2), sorted, once each.
-std::vector<double> thresholds(const std::vector<std::string> &predicates, const std::string &signal);
+// The constants the comparisons bound signal `signal` alone by ("x < 2.4";
+// "abs(theta) <= 0.2" gives 0.2 and -0.2), sorted, once each: what its own
+// chart can mark. A constant bounding an expression over it ("y5 - y4 <=
+// 40") is no bound on the signal.
+std::vector<double> thresholds(const std::vector<Comparison> &compared, size_t signal);
 
 // The rows a predicate reads, from its leading temporal operators in the
 // STL plugin's normalised text: "always[20,60] ..." reads rows 20..60, and

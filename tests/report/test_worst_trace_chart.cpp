@@ -4,6 +4,7 @@
 // the trace); an episode that terminated early is marked where it ended
 // and one that ran its course is not; the parameters keep the campaign's
 // order. And the text helpers it rests on.
+#include "report/comparisons.hpp"
 #include "report/svg_plot.hpp"
 #include "report/worst_trace_chart.hpp"
 
@@ -207,9 +208,40 @@ TEST(WorstTraceChart, MentionsWholeNamesOnly) {
   EXPECT_FALSE(mentions("max_x < 1", "x"));
   EXPECT_FALSE(mentions("x2 < 1", "x"));
   EXPECT_TRUE(mentions("\"leg 0\" < 1", "leg 0"));
-  EXPECT_EQ(thresholds({"abs(x) <= 1", "x < 1.02", "x2 > 7"}, "x"), (std::vector<double>{-1, 1, 1.02}));
+}
+
+// Signal `signal`'s thresholds in `predicates` over `signals`.
+std::vector<double> thresholds_of(const std::vector<std::string> &predicates, const std::vector<std::string> &signals,
+                                  size_t signal) {
+  return thresholds(comparisons(predicates, signals), signal);
+}
+
+TEST(WorstTraceChart, ThresholdsAreTheConstantsBoundingTheSignalAlone) {
+  const std::vector<std::string> x_x2 = {"x", "x2"};
+  EXPECT_EQ(thresholds_of({"abs(x) <= 1", "x < 1.02", "x2 > 7"}, x_x2, 0), (std::vector<double>{-1, 1, 1.02}));
+  EXPECT_EQ(thresholds_of({"abs(x) <= 1", "x < 1.02", "x2 > 7"}, x_x2, 1), (std::vector<double>{7}));
   // A digit that ends a name is no constant: "x1 <= 0.8" compares x1 with 0.8 only.
-  EXPECT_EQ(thresholds({"always x1 <= 0.8", "x1 > 0.1 and 2 < x1"}, "x1"), (std::vector<double>{0.1, 0.8, 2}));
+  EXPECT_EQ(thresholds_of({"always x1 <= 0.8", "x1 > 0.1 and 2 < x1"}, {"x1"}, 0), (std::vector<double>{0.1, 0.8, 2}));
+  // A quoted name, as the STL plugin writes one that is no identifier.
+  EXPECT_EQ(thresholds_of({"always \"leg 0\" < 1"}, {"leg 0"}, 0), (std::vector<double>{1}));
+}
+
+// Where reading the numbers beside a comparison in any predicate that
+// mentions the signal (the charts' earlier way) marked what the predicate
+// does not bound the signal by.
+TEST(WorstTraceChart, ThresholdsOfOneComparisonStayOnItsSignal) {
+  const std::vector<std::string> xy = {"x", "y"};
+  // Another signal's constant in the same predicate: that one's, not x's (was 1 and 2 on x).
+  EXPECT_EQ(thresholds_of({"always (x < 1 and y > 2)"}, xy, 0), (std::vector<double>{1}));
+  EXPECT_EQ(thresholds_of({"always (x < 1 and y > 2)"}, xy, 1), (std::vector<double>{2}));
+  // abs() on another signal gives y's bound no second sign (was -3, -1, 1, 3 on y).
+  EXPECT_EQ(thresholds_of({"always (abs(x) <= 1 and y < 3)"}, xy, 1), (std::vector<double>{3}));
+  // A bound on a difference is none on either signal (was 40 on both): the
+  // requirement's summary draws y - x against it.
+  EXPECT_TRUE(thresholds_of({"always y - x <= 4e+01"}, xy, 0).empty());
+  EXPECT_TRUE(thresholds_of({"always y - x <= 4e+01"}, xy, 1).empty());
+  // A constant bound is its whole value (was 0.005, its first number).
+  EXPECT_EQ(thresholds_of({"always x < 5e-03 + 3e-02"}, xy, 0), (std::vector<double>{5e-03 + 3e-02}));
 }
 
 }  // namespace
