@@ -222,8 +222,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
     if (engine.outstanding() == 0) break;  // nothing asked, nothing in flight: complete
     // Every outcome that is back, then one decision round for the free
     // workers: with many workers, results arrive faster than one fsync.
-    std::optional<evaluation::Outcome> waited;
-    while (!(waited = evaluator->wait_for(kStopPoll))) throw_if_stopped(options);
+    std::optional<evaluation::Outcome> waited = evaluator->wait_any(options.stop);
     do {
       evaluation::Outcome o = std::move(*waited);
       const Evaluation e{o.ticket, requests.finished(o.ticket), std::move(o.result)};
@@ -357,9 +356,8 @@ void replay_traces(const CampaignRecord &rec, const plugin::Registry &registry, 
         evaluator->submit(replay_task(*tasks[next], next));
         ++next;
       }
-      std::optional<evaluation::Outcome> o;
-      while (!(o = evaluator->wait_for(kStopPoll))) throw_if_stopped(options);
-      outcomes.at(o->ticket) = std::move(*o);
+      evaluation::Outcome o = evaluator->wait_any(options.stop);
+      outcomes.at(o.ticket) = std::move(o);
       ++done;
     }
   } catch (const Interrupted &) {

@@ -45,7 +45,7 @@ struct RunOptions {
 };
 
 // How often a run waiting for evaluations looks at RunOptions::stop.
-inline constexpr std::chrono::milliseconds kStopPoll{100};
+using evaluation::kStopPoll;
 
 // When RunOptions::stop is set, run_campaign and run_suite throw
 // Interrupted (system.hpp): the runs stopped at their next evaluation

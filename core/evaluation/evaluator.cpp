@@ -4,9 +4,11 @@
 
 namespace mfal::evaluation {
 
-Outcome Evaluator::wait_any() {
-  for (;;)
-    if (auto o = wait_for(std::chrono::hours(1))) return std::move(*o);
+Outcome Evaluator::wait_any(const std::atomic<bool> *stop) {
+  for (;;) {
+    if (auto o = wait_for(kStopPoll)) return std::move(*o);
+    if (stop && stop->load()) throw campaign::Interrupted("interrupted");
+  }
 }
 
 campaign::EvalResult evaluate(Evaluator &evaluator, Task task) {

@@ -15,8 +15,9 @@
 //     Outcome o = ev.wait_any();   // any finished task, by ticket
 //   }
 //
-// A caller that must stay responsive (Ctrl-C) waits in slices instead:
-// wait_for(limit) returns nothing when no task finished within the limit.
+// A caller that must stay responsive (Ctrl-C) hands wait_any its stop flag,
+// or waits in slices of its own: wait_for(limit) returns nothing when no
+// task finished within the limit.
 //
 // A plugin fault is never an exception here: it is an outcome whose
 // result.failure says why (reason, message), with the level's cost charged.
@@ -27,6 +28,7 @@
 
 #include "campaign/system.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -34,6 +36,9 @@
 #include <vector>
 
 namespace mfal::evaluation {
+
+// How often a caller waiting for evaluations looks at its stop flag.
+inline constexpr std::chrono::milliseconds kStopPoll{100};
 
 // One evaluation to run. Plain data, so it can cross a pipe or an MPI link.
 struct Task {
@@ -65,9 +70,11 @@ class Evaluator {
   // evaluation that runs on the calling thread (in-process) finishes first
   // (or stops at a step: System::stop_when).
   virtual std::optional<Outcome> wait_for(std::chrono::milliseconds limit) = 0;
-  // Blocks until one in-flight task is done and returns its outcome.
-  // Requires in_flight() > 0.
-  Outcome wait_any();
+  // Blocks until one in-flight task is done and returns its outcome, in
+  // slices of kStopPoll: after one in which none finished, throws
+  // campaign::Interrupted once `stop` (when given) is true. Requires
+  // in_flight() > 0.
+  Outcome wait_any(const std::atomic<bool> *stop = nullptr);
   // Whether wait_for would return an outcome at once (one is waiting);
   // false when the evaluator cannot tell without blocking. Lets a caller
   // take every finished outcome before it asks for more work.

@@ -4,7 +4,6 @@
 #pragma once
 
 #include "campaign/campaign.hpp"
-#include "campaign/runner.hpp"
 #include "campaign/system.hpp"
 #include "evaluation/evaluator.hpp"
 #include "evaluation/make_evaluator.hpp"
@@ -28,10 +27,7 @@ class CampaignEvaluator {
     if (!evaluator_) evaluator_ = evaluation::make_evaluator(campaign_, registry_, system_);
     evaluator_->submit(task);
     try {
-      std::optional<evaluation::Outcome> outcome;
-      while (!(outcome = evaluator_->wait_for(campaign::kStopPoll)))
-        if (stop && stop->load()) throw campaign::Interrupted("interrupted");
-      return std::move(outcome->result);
+      return evaluator_->wait_any(stop).result;
     } catch (const campaign::Interrupted &) {
       evaluator_.reset();  // ends a worker still busy; the next evaluation starts one anew
       throw;
