@@ -98,17 +98,14 @@ std::vector<double> InputSignal::switching_times(const double *p) const {
   return t;
 }
 
-double InputSignal::searched_value(const double *p, double t) const {
-  // The switches up to t only: a step's value needs no later one.
-  double s = 0.0;
-  size_t j = 0;
-  while (j + 1 < points_ && t + kTimeSlack >= next_switch(p, j + 1, s)) ++j;
-  return p[j];
-}
-
-double InputSignal::value(const double *c, double t) const {
-  if (switch_times_ == SwitchTimes::searched) return searched_value(c, std::max(t, 0.0));
-  const double s = std::max(t, 0.0) / spacing_ + kTimeSlack;
+double InputSignal::value(const double *c, const std::vector<double> &switches, double t) const {
+  t = std::max(t, 0.0);
+  if (switch_times_ == SwitchTimes::searched) {
+    size_t j = 0;
+    while (j + 1 < points_ && t + kTimeSlack >= switches[j]) ++j;
+    return c[j];
+  }
+  const double s = t / spacing_ + kTimeSlack;
   const size_t last = points_ - 1;
   const auto j = static_cast<size_t>(std::min(std::floor(s), static_cast<double>(last)));
   if (shape_ == SignalShape::piecewise_constant || j == last) return c[j];

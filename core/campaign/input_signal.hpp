@@ -100,11 +100,14 @@ class InputSignal {
   // The m switching times t_1..t_m from the input's parameters p
   // (parameters() values): the mapping above, or the grid's j L.
   std::vector<double> switching_times(const double *p) const;
-  // u(t) from the input's parameters p; t < 0 is t = 0.
-  double value(const double *p, double t) const;
+  // u(t) from the input's parameters p and their switching_times(p), which
+  // an evaluation computes once (searched times take a pow each); t < 0 is
+  // t = 0.
+  double value(const double *p, const std::vector<double> &switches, double t) const;
+  // u(t) alone, its switching times computed for it.
+  double value(const double *p, double t) const { return value(p, switching_times(p), t); }
 
  private:
-  double searched_value(const double *p, double t) const;
   double free_time() const;  // F = T - (m - 1) D
   // t_k from s_{k-1} (updated to s_k in place).
   double next_switch(const double *p, size_t k, double &s) const;

@@ -16,8 +16,15 @@ std::vector<double> Space::full(const std::vector<double> &x) const {
   return p;
 }
 
-void Space::input_values(const std::vector<double> &x, double t, double *out) const {
-  for (size_t k = 0; k < inputs.size(); ++k) out[k] = inputs[k].value(x.data() + input_offset[k], t);
+std::vector<std::vector<double>> Space::switching_times(const std::vector<double> &x) const {
+  std::vector<std::vector<double>> out;
+  for (size_t k = 0; k < inputs.size(); ++k) out.push_back(inputs[k].switching_times(x.data() + input_offset[k]));
+  return out;
+}
+
+void Space::input_values(const std::vector<double> &x, const std::vector<std::vector<double>> &switches, double t,
+                         double *out) const {
+  for (size_t k = 0; k < inputs.size(); ++k) out[k] = inputs[k].value(x.data() + input_offset[k], switches[k], t);
 }
 
 void Space::check(const std::vector<double> &x) const {
@@ -260,11 +267,12 @@ EvalResult System::evaluate(const std::vector<double> &x, uint32_t level, uint64
   const std::vector<double> params = space_.full(x);
 
   std::vector<double> obs(obs_dim), action(act_dim, 0.0), rows(num_signals), u(space_.inputs.size());
+  const std::vector<std::vector<double>> switches = space_.switching_times(x);
   // The inputs at the current step's time, before its signals are read
   // (recorded at the last row too, where no step follows to receive them).
   auto apply_inputs = [&](uint64_t step, bool to_simulator) {
     if (u.empty()) return;
-    space_.input_values(x, static_cast<double>(step) * desc.time_step, u.data());
+    space_.input_values(x, switches, static_cast<double>(step) * desc.time_step, u.data());
     if (to_simulator) lv.simulator.set_inputs(u.data());
     if (trace) trace->inputs.push_back(u);
   };

@@ -41,8 +41,12 @@ struct Space {
 
   size_t dim() const { return names.size(); }
   std::vector<double> full(const std::vector<double> &x) const;
+  // Each input's switching times at x (InputSignal::switching_times), which
+  // an evaluation computes once, for input_values.
+  std::vector<std::vector<double>> switching_times(const std::vector<double> &x) const;
   // Every input's value at time t (one per input, declared order) into out.
-  void input_values(const std::vector<double> &x, double t, double *out) const;
+  void input_values(const std::vector<double> &x, const std::vector<std::vector<double>> &switches, double t,
+                    double *out) const;
   // Checks x has dim() values inside the box (InputError naming the param).
   void check(const std::vector<double> &x) const;
 };

@@ -113,10 +113,10 @@ TEST(InputSignalCampaign, ControlPointsBecomeTheBoxAfterTheParameters) {
   // u(t) from x: throttle's 20 s segments over the 100 s episode.
   const std::vector<double> x{0.1, 0.2, 0.3, 0.4, 0.5, 0.05, 0.45};
   double u[2];
-  sp.input_values(x, 39.9, u);
+  sp.input_values(x, sp.switching_times(x), 39.9, u);
   EXPECT_EQ(u[0], 0.2);
   EXPECT_EQ(u[1], 0.05);
-  sp.input_values(x, 60.0, u);
+  sp.input_values(x, sp.switching_times(x), 60.0, u);
   EXPECT_EQ(u[0], 0.4);
   EXPECT_EQ(u[1], 0.45);
   // The trace records the inputs the simulator received, one row per signal row.
