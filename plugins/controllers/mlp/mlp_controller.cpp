@@ -5,29 +5,27 @@
 
 #include <mfal/plugin.hpp>
 
-#include <nlohmann/json.hpp>
-
 #include <memory>
+#include <string>
 
 namespace mfal::plugins::mlp {
 
 class MlpController : public mfal::sdk::Controller {
  public:
   MlpController(const mfal::sdk::CreateContext &ctx, const mfal::sdk::Layout &layout) {
-    nlohmann::json config;
+    const mfal::sdk::Config config(ctx.config_json(), {"policy"});  // a misspelt key would leave the policy unread
+    std::string file;
     try {
-      config = nlohmann::json::parse(ctx.config_json());
-    } catch (const nlohmann::json::parse_error &e) {
-      throw mfal::sdk::InvalidArgument(std::string("config is not valid JSON: ") + e.what());
+      file = config.text("policy", "");
+    } catch (const mfal::sdk::InvalidArgument &) {
+      // not a string: the message below says what to give
     }
-    mfal::sdk::Config(ctx.config_json(), {"policy"});  // a misspelt key would leave the policy unread
-    auto it = config.find("policy");
-    if (!config.is_object() || it == config.end() || !it->is_string() || it->get<std::string>().empty())
+    if (file.empty())
       throw mfal::sdk::InvalidArgument(
           "config: /policy: expected the policy file's path, e.g. {\"id\": \"mlp\", \"config\": {\"policy\": "
           "\"my_policy.json\"}} (in a campaign relative to the campaign file, in a manifest to " +
           ctx.resource_dir() + ")");
-    const std::string path = ctx.resource_path(it->get<std::string>());
+    const std::string path = ctx.resource_path(file);
     Policy policy;
     try {
       policy = load_policy(path);
