@@ -35,7 +35,7 @@ mfal_add_test(test_campaign_cheap_levels CLI
   LINK mfal_campaign_test_helpers
   DEPENDS mfal_plugin_stl mfal_plugin_cartpole mfal_plugin_mountaincar mfal_plugin_lunarlander mfal_plugin_mlp)
 mfal_add_test(test_failure_search_campaign
-  SOURCES test_failure_search_campaign.cpp
+  SOURCES test_failure_search_campaign.cpp test_sparse_level_cut.cpp
   LINK mfal_campaign_test_helpers
   DEPENDS mfal_plugin_benchmarks mfal_plugin_family mfal_plugin_stl mfal_plugin_failure-search)
 mfal_add_test(test_sparse_campaign CLI
