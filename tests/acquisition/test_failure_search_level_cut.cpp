@@ -118,3 +118,27 @@ TEST(FailureSearchLevelCut, CalibratedRuleCutsOnTheThirdRefutedCounterexample) {
 
 }  // namespace
 }  // namespace mfal::acquisition::test
+
+namespace mfal::acquisition::test {
+namespace {
+
+// With phase "auto" a failure ends the search phase only on a level that is
+// not cut: the cut level's failing probes (0.3 and 0.9 fail on it) leave the
+// values the pinned search phase gives, the same data on a kept level those
+// of the coverage phase.
+TEST(FailureSearchLevelCut, ACutLevelsFailuresLeaveTheSearchPhaseOn) {
+  const std::vector<std::pair<double, double>> refuted = {{0.0417, 0.2}, {0.25, 0.3}, {0.5417, 0.4}};
+  const nlohmann::json automatic = {{"phase", "auto"}}, search = {{"phase", "search"}},
+                       coverage = {{"phase", "coverage"}};
+  const Model cut(refuted, 0.0), kept(refuted, 1.0);
+  int differ = 0;
+  for (double x = 0.0; x <= 1.0; x += 0.05) {
+    EXPECT_EQ(cut.value(x, 1, automatic), cut.value(x, 1, search)) << x;
+    EXPECT_EQ(kept.value(x, 1, automatic), kept.value(x, 1, coverage)) << x;
+    differ += cut.value(x, 1, search) != cut.value(x, 1, coverage);
+  }
+  EXPECT_GT(differ, 10);  // the two phases tell apart
+}
+
+}  // namespace
+}  // namespace mfal::acquisition::test

@@ -127,7 +127,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     for (size_t i = 0; i < model.num_observations() && !failure_seen; ++i) {
       uint32_t level;
       model.observation(i, x, level, y);
-      failure_seen = y < 0.0;
+      failure_seen = y < 0.0 && !trust_.cut(level);  // a cut level's failures are absent too
     }
     phase_ = phase_of(phase_rule_, failure_seen);
     overspent_.assign(model.num_levels(), false);
