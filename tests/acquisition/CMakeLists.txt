@@ -51,10 +51,12 @@ mfal_add_test(acquisition_failure_search_test
 target_include_directories(acquisition_failure_search_test PRIVATE
   ${PROJECT_SOURCE_DIR}/plugins/acquisitions/failure-search)
 mfal_add_test(acquisition_failure_search_level_cut_test
-  SOURCES test_failure_search_level_cut.cpp
+  SOURCES test_failure_search_level_cut.cpp test_failure_search_level_share.cpp
   LINK mfal_model mfal_plugin_host
   DEPENDS mfal_plugin_failure-search
   LABELS acquisition)
+target_include_directories(acquisition_failure_search_level_cut_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/plugins/acquisitions/failure-search)
 mfal_add_test(acquisition_gaussian_test
   SOURCES test_gaussian.cpp
   LINK mfal_acquisition_common

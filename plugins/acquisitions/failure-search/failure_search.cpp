@@ -42,7 +42,8 @@
 // in the search phase), region_discount (0, off;
 // in [0, 1]: region_discount.hpp), probe_cost_floor (1/30: a lower level's
 // cost counts as at least this share of the top level's, probe_cost),
-// skip_refuted (false; the falsify preset's true: refuted.hpp).
+// skip_refuted (false; the falsify preset's true: refuted.hpp), trust_share
+// (0, no cap: level_share.hpp).
 // A level whose counterexamples the host counts as found (a prefix level)
 // is valued by prefix_levels.hpp's rule once it has one.
 #include <mfal/cpp/config.hpp>
@@ -69,7 +70,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
                                               {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals",
                                                "evidence_radius", "evidence_floor", "trust_radius", "trust_prior",
                                                "phase", "search_balance", "region_discount", "probe_cost_floor",
-                                               "skip_refuted"});
+                                               "skip_refuted", "trust_share"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
     radius_ = c.number("penalty_radius", 0.2, 0.0, 10.0);
@@ -84,6 +85,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     region_ = RegionDiscount(c.number("region_discount", 0.0, 0.0, 1.0));
     probe_floor_ = c.number("probe_cost_floor", 1.0 / 30.0, 0.0, 1.0);
     refuted_ = RefutedPoints(c.flag("skip_refuted", false));
+    share_ = LevelShare(c.number("trust_share", 0.0, 0.0, 1.0));
   }
   uint32_t flags() const override { return MFAL_ACQ_COST_AWARE; }
 
@@ -93,6 +95,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     model.bounds(lower_, width_);
     for (size_t k = 0; k < width_.size(); ++k) width_[k] -= lower_[k];
     trust_.prepare(model, width_);
+    share_.prepare(model, trust_.decisive());
     refuted_.prepare(model, width_);
     prefix_.prepare(model);
     confirmed_.clear();
@@ -189,6 +192,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
   double lower_level_value(const double *x, uint32_t level, double penalty) {
     if (trust_.cut(level)) return 0.0;  // level_trust.hpp
     if (overspent_[level]) return 0.0;  // phase.hpp: the spend balance (search phase only)
+    if (!share_.allows(level)) return 0.0;  // level_share.hpp
     joint_.compute(model_, x, level);
     const double sd = std::sqrt(std::max(joint_.var_top, 0.0));
     const double observed_var = std::max(joint_.var_level, 0.0) + std::max(model_.noise_variance(level), 0.0);
@@ -276,6 +280,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
   PrefixLevels prefix_;
   RegionDiscount region_{0.0};
   RefutedPoints refuted_{false};
+  LevelShare share_{0.0};
   double probe_floor_ = 1.0 / 30.0;
   acquisition::LevelAndTop joint_;
   std::vector<double> batch_xs_, batch_mean_, batch_var_;  // evaluate_batch's top-level points

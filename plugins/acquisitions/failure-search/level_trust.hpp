@@ -25,8 +25,8 @@
 
 #include <mfal/cpp/model_view.hpp>
 
+#include "level_share.hpp"
 #include "predictive.hpp"
-
 #include "within_tolerance.hpp"
 
 #include <algorithm>
@@ -45,7 +45,7 @@ class LevelTrust {
     width_ = width;
     pairs_.assign(model.num_levels(), {});
     find_cut_levels(model);
-    if (!(radius_ > 0.0) || model.num_levels() < 2) return;
+    if (model.num_levels() < 2) return;
     const uint32_t top = model.top_level();
     const double tolerance = model.distinct_tolerance();
     struct Obs {
@@ -59,13 +59,13 @@ class LevelTrust {
       if (low.level == top) continue;
       for (const Obs &high : obs)
         if (high.level == top && close(low.x, high.x, tolerance))
-          pairs_[low.level].push_back({low.x, (low.y < 0.0) == (high.y < 0.0)});
+          pairs_[low.level].push_back({low.x, (low.y < 0.0) == (high.y < 0.0), low.y < 0.0 || high.y < 0.0});
     }
   }
 
   // s_l(x) in [0, 1].
   double skill(const double *x, uint32_t level) const {
-    if (level >= pairs_.size() || pairs_[level].empty()) return 1.0;
+    if (!(radius_ > 0.0) || level >= pairs_.size() || pairs_[level].empty()) return 1.0;
     const double scale = 2.0 * static_cast<double>(width_.size()) * radius_ * radius_;
     double agree = prior_, total = prior_;
     for (const Pair &p : pairs_[level]) {
@@ -79,6 +79,18 @@ class LevelTrust {
       if (p.agree) agree += w;
     }
     return total > 0.0 ? std::max(0.0, 2.0 * agree / total - 1.0) : 1.0;
+  }
+
+  // Per lower level, its decisive pairs: those where either side fails (level_share.hpp).
+  std::vector<SignEvidence> decisive() const {
+    std::vector<SignEvidence> out(pairs_.size());
+    for (size_t l = 0; l < pairs_.size(); ++l)
+      for (const Pair &p : pairs_[l])
+        if (p.decisive) {
+          ++out[l].total;
+          out[l].agree += p.agree;
+        }
+    return out;
   }
 
   // Whether the model has cut `level` from the top level (above).
@@ -103,6 +115,7 @@ class LevelTrust {
   struct Pair {
     std::vector<double> x;
     bool agree;
+    bool decisive;  // either side fails
   };
   bool close(const std::vector<double> &a, const std::vector<double> &b, double tolerance) const {
     return within_tolerance(a.data(), b.data(), width_, tolerance);
