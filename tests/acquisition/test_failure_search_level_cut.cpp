@@ -7,10 +7,10 @@
 // level's value is the ungated one (with every lower level cut the search
 // is the top level's alone). The hyperparameters are set by hand (a fit to
 // two or three top-level points is too sure of itself to leave anything to
-// probe); the rule's own fits decide the cut. The calibrated rule
+// probe: sine_level.hpp); the rule's own fits decide the cut. The calibrated rule
 // (model.level_cut "calibrated") cuts the same level one refuted
 // counterexample later.
-#include "fixture.hpp"
+#include "sine_level.hpp"
 
 #include "model/level_cut.hpp"
 
@@ -19,43 +19,14 @@
 namespace mfal::acquisition::test {
 namespace {
 
-using mfal::plugin::AcquisitionInstance;
-
-// Twelve cheap points (i + 0.5) / 12 with robustness sin(6 pi x) / 2 and the
-// top-level runs (x, y), with hand-set hyperparameters and eta = `eta`.
-struct Model {
-  std::shared_ptr<mfal::model::MultiFidelityGp> gp = std::make_shared<mfal::model::MultiFidelityGp>(1, 2);
-  std::unique_ptr<mfal::model::HostModel> host;
-  Model(const std::vector<std::pair<double, double>> &top, double eta) {
-    mfal::model::RowMatrix x(static_cast<long>(12 + top.size()), 1);
-    std::vector<uint32_t> lv;
-    Eigen::VectorXd y(x.rows());
-    for (long i = 0; i < x.rows(); ++i) {
-      const bool at_top = i >= 12;
-      x(i, 0) = at_top ? top[static_cast<size_t>(i - 12)].first : (i + 0.5) / 12.0;
-      lv.push_back(at_top ? 1 : 0);
-      y[i] = at_top ? top[static_cast<size_t>(i - 12)].second : 0.5 * std::sin(6.0 * M_PI * x(i, 0));
-    }
-    gp->set_data(x, lv, y);
-    mfal::model::Ar1Hyperparameters h(mfal::model::KernelType::Rbf, 1, 2);
-    h.kernels[0].set_variance(1.0);
-    h.kernels[1].set_variance(0.1);
-    for (auto &k : h.kernels) k.set_lengthscales(Eigen::VectorXd::Constant(1, 0.1));
-    h.noise = {1e-8, 1e-8};
-    h.eta[1] = eta;
-    gp->set_hyperparameters(h);
-    host = std::make_unique<mfal::model::HostModel>(gp, std::vector<double>{1.0, 5.0}, std::vector<double>{0.0},
-                                                    std::vector<double>{1.0});
-  }
+// The sine level with the top-level runs (x, y) and eta = `eta`; cut():
+// which levels the rule cuts from its held-out predictions.
+struct Model : SineLevel {
+  Model(const std::vector<std::pair<double, double>> &top, double eta) : SineLevel(top, eta) {}
   std::vector<bool> cut(mfal::model::LevelCut rule = mfal::model::LevelCut::sign) const {
     mfal::model::FitOptions o;
     o.seed = 3;
     return mfal::model::levels_to_cut(*gp, {}, Eigen::VectorXd::Ones(1), o, rule);
-  }
-  double value(double x, uint32_t level, const nlohmann::json &config = {}) const {
-    AcquisitionInstance acq = bundled().create_acquisition("failure-search", config);
-    acq.prepare(*host->api(), 1);
-    return acq.evaluate(&x, 1, level, nullptr);
   }
 };
 

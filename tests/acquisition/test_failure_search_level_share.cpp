@@ -1,58 +1,31 @@
 // Failure search's share cap (config trust_share, level_share.hpp) through
-// the real plugin on hand-made AR1 models: a cheap level sin(6 pi x) / 2
-// seen at twelve points (cost 1 each), failing on (1/6, 1/3), (1/2, 2/3)
-// and (5/6, 1), and three top-level runs at its failures, all refuted or all
-// confirmed. The cap is s0 + (1 - s0) k with k = max(0, 2 t - 1), t = (a + 1)
+// the real plugin on hand-made AR1 models: the sine level of
+// sine_level.hpp (twelve points at cost 1) and three top-level runs at its
+// failures, refuted or confirmed. The cap is s0 + (1 - s0) k with k = max(0, 2 t - 1), t = (a + 1)
 // / (n + 2) for a agreeing of n decisive pairs; a probe is worth something
 // only while the level's share of the spend, that probe included, is
 // within it.
-#include "fixture.hpp"
+#include "sine_level.hpp"
 
 #include "level_share.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace mfal::acquisition::test {
 namespace {
 
-using mfal::plugin::AcquisitionInstance;
-
-struct SharedLevel {
-  std::shared_ptr<mfal::model::MultiFidelityGp> gp = std::make_shared<mfal::model::MultiFidelityGp>(1, 2);
-  std::unique_ptr<mfal::model::HostModel> host;
-  // The top-level runs at the cheap failures 3.5/12, 6.5/12 and 10.5/12 have robustness `top_y`
-  // each (of the sign that refutes or confirms), the top level costs `top_cost`.
-  SharedLevel(const std::vector<double> &top_y, double top_cost) {
-    const std::vector<double> top_x = {3.5 / 12.0, 6.5 / 12.0, 10.5 / 12.0};  // at cheap points
-    mfal::model::RowMatrix x(static_cast<long>(12 + top_y.size()), 1);
-    std::vector<uint32_t> lv;
-    Eigen::VectorXd y(x.rows());
-    for (long i = 0; i < x.rows(); ++i) {
-      const bool at_top = i >= 12;
-      x(i, 0) = at_top ? top_x[static_cast<size_t>(i - 12)] : (i + 0.5) / 12.0;
-      lv.push_back(at_top ? 1 : 0);
-      y[i] = at_top ? top_y[static_cast<size_t>(i - 12)] : 0.5 * std::sin(6.0 * M_PI * x(i, 0));
-    }
-    gp->set_data(x, lv, y);
-    mfal::model::Ar1Hyperparameters h(mfal::model::KernelType::Rbf, 1, 2);
-    h.kernels[0].set_variance(1.0);
-    h.kernels[1].set_variance(0.1);
-    for (auto &k : h.kernels) k.set_lengthscales(Eigen::VectorXd::Constant(1, 0.1));
-    h.noise = {1e-8, 1e-8};
-    h.eta[1] = 1.0;
-    gp->set_hyperparameters(h);
-    host = std::make_unique<mfal::model::HostModel>(gp, std::vector<double>{1.0, top_cost}, std::vector<double>{0.0},
-                                                    std::vector<double>{1.0});
-  }
+// The sine level (sine_level.hpp) with top-level runs at three of its
+// failing points, 3.5/12, 6.5/12 and 10.5/12, of robustness `top_y` (of the
+// sign that refutes or confirms), the top level at cost `top_cost`.
+struct SharedLevel : SineLevel {
+  SharedLevel(const std::vector<double> &top_y, double top_cost)
+      : SineLevel({{3.5 / 12.0, top_y[0]}, {6.5 / 12.0, top_y[1]}, {10.5 / 12.0, top_y[2]}}, 1.0, top_cost) {}
   // The cheap level's value on a grid of 21 points with trust_share s0.
   std::vector<double> probes(double s0) const {
-    AcquisitionInstance acq = bundled().create_acquisition("failure-search", {{"trust_share", s0}});
-    acq.prepare(*host->api(), 1);
     std::vector<double> v;
-    for (int i = 0; i <= 20; ++i) {
-      const double x = i / 20.0;
-      v.push_back(acq.evaluate(&x, 1, 0, nullptr));
-    }
+    for (int i = 0; i <= 20; ++i) v.push_back(value(i / 20.0, 0, {{"trust_share", s0}}));
     return v;
   }
 };
