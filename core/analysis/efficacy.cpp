@@ -1,4 +1,5 @@
 #include "analysis/efficacy.hpp"
+#include "analysis/falsification_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -177,7 +178,7 @@ std::string efficacy_table(const std::vector<CampaignRecord> &records) {
       found << f.at("found").get<size_t>() << "/" << f.at("runs").get<size_t>();
       if (f.at("median_cost").is_null()) median << "not reached";
       else median << std::fixed << std::setprecision(1) << f.at("median_cost").get<double>();
-      const std::string bench = rec.campaign.experiment.empty() ? rec.campaign.name : rec.campaign.experiment;
+      const std::string &bench = requirement_of(rec.campaign);
       os << std::left << std::setw(22) << (bench == last ? "" : bench) << std::setw(14) << m.label << std::right
          << pad(ci_text(e.at("total_cost"), 1), 15) << pad(found.str(), 12) << pad(median.str(), 13)
          << pad(ci_text(e.at("confirmed"), 1), 16) << pad(ci_text(e.at("confirmed_per_cost"), 4), 20)

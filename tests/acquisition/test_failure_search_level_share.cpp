@@ -19,9 +19,11 @@ namespace {
 // The sine level (sine_level.hpp) with top-level runs at three of its
 // failing points, 3.5/12, 6.5/12 and 10.5/12, of robustness `top_y` (of the
 // sign that refutes or confirms), the top level at cost `top_cost`.
+// `at` moves the three runs elsewhere (e.g. to safe cheap points).
 struct SharedLevel : SineLevel {
-  SharedLevel(const std::vector<double> &top_y, double top_cost)
-      : SineLevel({{3.5 / 12.0, top_y[0]}, {6.5 / 12.0, top_y[1]}, {10.5 / 12.0, top_y[2]}}, 1.0, top_cost) {}
+  SharedLevel(const std::vector<double> &top_y, double top_cost,
+              const std::vector<double> &at = {3.5 / 12.0, 6.5 / 12.0, 10.5 / 12.0})
+      : SineLevel({{at[0], top_y[0]}, {at[1], top_y[1]}, {at[2], top_y[2]}}, 1.0, top_cost) {}
   // The cheap level's value on a grid of 21 points with trust_share s0.
   std::vector<double> probes(double s0) const {
     std::vector<double> v;
@@ -55,8 +57,21 @@ TEST(FailureSearchLevelShare, ALevelConfirmedEverywhereIsProbedFreely) {
   const std::vector<double> free = level.probes(0.0);
   EXPECT_FALSE(all_zero(free));
   for (double s0 : {0.01, 0.1, 0.3}) EXPECT_EQ(level.probes(s0), free) << s0;
-  // One refuted of the three: t = 3/5, cap = s0 + 0.2 (1 - s0): 0.28 for s0 = 0.1, below 0.464.
-  EXPECT_TRUE(all_zero(SharedLevel({-0.3, 0.4, -0.2}, 5.0).probes(0.1)));
+  // One refuted of the three: t = 3/5, cap = s0 + 0.2 (1 - s0): 0.28 for s0 = 0.1, below 0.464; 0.48 for
+  // s0 = 0.35, above it, where 0 of 3 (cap 0.35) would block.
+  const SharedLevel one_refuted({-0.3, 0.4, -0.2}, 5.0);
+  EXPECT_TRUE(all_zero(one_refuted.probes(0.1)));
+  EXPECT_EQ(one_refuted.probes(0.35), one_refuted.probes(0.0));
+}
+
+// Top-level runs where both levels are safe (0.5/12, 4.5/12, 8.5/12) decide
+// nothing: no decisive pair, the cap stays s0 (were they counted as agreeing,
+// 3 of 3 would lift it to s0 + 0.6 (1 - s0) and free the probes at 0.3).
+TEST(FailureSearchLevelShare, PairsSafeOnBothLevelsAreNoEvidence) {
+  const SharedLevel level({0.3, 0.4, 0.2}, 5.0, {0.5 / 12.0, 4.5 / 12.0, 8.5 / 12.0});
+  EXPECT_FALSE(all_zero(level.probes(0.0)));
+  EXPECT_TRUE(all_zero(level.probes(0.3)));
+  EXPECT_EQ(level.probes(0.47), level.probes(0.0));
 }
 
 // An untrusted level is still probed at s0: with the top level at cost 50

@@ -6,7 +6,7 @@
 // beside the failing probe, not on it. Confirmed where it failed, the first
 // real counterexample comes sooner (docs/benchmarks-family.md).
 //
-// search    no observation of any level below 0 and no confirmed
+// search    no observation below 0 on a level the model has not cut, no confirmed
 //           counterexample. With rare failures P(f_T(x) < 0) is then tiny
 //           everywhere: the coverage values underflow to 0 or differ by
 //           less than the optimiser's flatness tolerance, and the optimiser
@@ -44,7 +44,7 @@
 //           more than f c_T (cost ratios up to 1 / f) its simulation, not
 //           the fit, is what it costs, and 1 / f probes per top run rarely
 //           bind there. f = 0: no balance.
-// coverage  the first failure seen (on any level) or confirmed: the value of
+// coverage  the first failure seen (on a level not cut) or confirmed: the value of
 //           failure_search.cpp (gate, lookahead, penalised neighbourhoods),
 //           bit for bit.
 //
