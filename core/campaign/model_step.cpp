@@ -167,19 +167,14 @@ class BoProposer final : public Proposer {
     // The fit of iteration `at`: the data it saw, seeded by it; from the
     // previous optimum alone when `previous` is given (model/fit.hpp:
     // from_previous_optimum), with the full start set should that fail.
-    // Both paths fit with the level cut when one is set (level_cut.hpp), so
-    // a warm refit decides the cut again rather than freeing a cut scale.
-    auto fit_with_cut = [&](model::MultiFidelityGp &fit_gp, const model::FitOptions &options) {
-      if (level_cut_ != model::LevelCut::none)
-        model::fit_cutting_levels(fit_gp, width_, options, distinct_rule_.prefix_levels, level_cut_);
-      else
-        model::fit_hyperparameters(fit_gp, width_, options);
-    };
+    // Both paths fit with the level cut (level_cut.hpp; none: a plain fit),
+    // so a warm refit decides the cut again rather than freeing a cut scale.
     auto fit_at = [&](int at, size_t comp, const model::Ar1Hyperparameters *previous) {
       if (previous) {
         try {
           model::MultiFidelityGp fit_gp = model_of(comp, rows_seen_at(at), previous);
-          fit_with_cut(fit_gp, model::from_previous_optimum(fit_options(at, comp)));
+          model::fit_cutting_levels(fit_gp, width_, model::from_previous_optimum(fit_options(at, comp)),
+                                    distinct_rule_.prefix_levels, level_cut_);
           return fit_gp;
         } catch (const sdk::NumericalError &) {
         }
@@ -190,7 +185,7 @@ class BoProposer final : public Proposer {
         linear.kind = model::LevelScale::linear;
         return model::fit_either_level_scale(fit_gp, linear, width_, fit_options(at, comp));
       }
-      fit_with_cut(fit_gp, fit_options(at, comp));
+      model::fit_cutting_levels(fit_gp, width_, fit_options(at, comp), distinct_rule_.prefix_levels, level_cut_);
       return fit_gp;
     };
     // Whether the scheduled refit of iteration `at` starts from the

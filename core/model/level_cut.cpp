@@ -107,6 +107,7 @@ bool cuts(LevelCut rule, const std::vector<HeldOutSign> &signs) {
 
 std::vector<bool> levels_to_cut(const MultiFidelityGp &gp, const std::vector<bool> &exempt, const Eigen::VectorXd &box_width,
                                 const FitOptions &options, LevelCut rule) {
+  if (rule == LevelCut::none) return {};  // no held-out fits for a rule that cuts nothing
   std::vector<bool> cut(gp.num_levels(), false);
   bool any = false;
   for (uint32_t l = 0; l + 1 < gp.num_levels(); ++l) {

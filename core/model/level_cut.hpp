@@ -93,7 +93,8 @@ double log_evidence_against(const std::vector<HeldOutSign> &signs);
 bool cuts(LevelCut rule, const std::vector<HeldOutSign> &signs);
 
 // Which scales to fix at 0 (FitOptions::cut_scale): entry l + 1 is set for
-// every level l below the top that is not exempt and that `rule` cuts.
+// every level l below the top that is not exempt and that `rule` cuts
+// (LevelCut::none: none, and no held-out fit).
 std::vector<bool> levels_to_cut(const MultiFidelityGp &gp, const std::vector<bool> &exempt, const Eigen::VectorXd &box_width,
                                 const FitOptions &options, LevelCut rule);
 
