@@ -129,8 +129,9 @@ class FailureSearch : public mfal::sdk::Acquisition {
         if (level == top_ && y < 0.0) confirmed_.push_back(x);
       }
     }
+    // Gated, failures_ holds every failure of a level not cut already.
     bool failure_seen = !confirmed_.empty() || !failures_.empty();
-    for (size_t i = 0; i < model.num_observations() && !failure_seen; ++i) {
+    for (size_t i = 0; i < model.num_observations() && !failure_seen && !gated_; ++i) {
       uint32_t level;
       model.observation(i, x, level, y);
       failure_seen = y < 0.0 && !trust_.cut(level);  // a cut level's failures are absent too

@@ -22,6 +22,8 @@
 
 #include <mfal/cpp/model_view.hpp>
 
+#include "spend.hpp"
+
 #include <cstdint>
 #include <vector>
 
@@ -55,16 +57,9 @@ class LevelShare {
   void prepare(const mfal::sdk::ModelView &model, const std::vector<SignEvidence> &evidence) {
     allowed_.assign(model.num_levels(), true);
     if (!on() || model.num_levels() < 2) return;
-    std::vector<double> spent(model.num_levels(), 0.0), x;
-    double all = 0.0, y;
-    uint32_t level;
-    for (size_t i = 0; i < model.num_observations(); ++i) {
-      model.observation(i, x, level, y);
-      spent[level] += model.cost(level);
-      all += model.cost(level);
-    }
+    const Spend spent = spend_of(model, [&](uint32_t level) { return model.cost(level); });
     for (uint32_t l = 0; l < model.top_level() && l < evidence.size(); ++l)
-      allowed_[l] = within_share(spent[l], all, model.cost(l), share_cap(floor_, evidence[l]));
+      allowed_[l] = within_share(spent.per_level[l], spent.all, model.cost(l), share_cap(floor_, evidence[l]));
   }
 
   // Whether the cap lets `level` be probed now.

@@ -53,6 +53,7 @@
 
 #include "gaussian.hpp"
 #include "lookahead.hpp"
+#include "spend.hpp"
 
 #include <mfal/cpp/errors.hpp>
 #include <mfal/cpp/model_view.hpp>
@@ -94,14 +95,9 @@ inline bool probes_overspent(double spent_level, double spent_top, double c_top)
 // observations; a probe costs the fit probe_floor c_T.
 inline std::vector<bool> overspent_levels(const mfal::sdk::ModelView &model, double probe_floor) {
   const uint32_t top = model.top_level();
-  std::vector<double> spent(model.num_levels(), 0.0);
-  std::vector<double> x;
-  uint32_t level;
-  double y;
-  for (size_t i = 0; i < model.num_observations(); ++i) {
-    model.observation(i, x, level, y);
-    spent[level] += level == top ? model.cost(top) : probe_floor * model.cost(top);
-  }
+  const std::vector<double> spent =
+      spend_of(model, [&](uint32_t level) { return level == top ? model.cost(top) : probe_floor * model.cost(top); })
+          .per_level;
   std::vector<bool> over(model.num_levels(), false);
   for (uint32_t l = 0; l < top; ++l) over[l] = probes_overspent(spent[l], spent[top], model.cost(top));
   return over;
