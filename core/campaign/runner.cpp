@@ -228,7 +228,7 @@ void run_job(const Job &job, const plugin::Registry &registry, const RunOptions 
       const Evaluation e{o.ticket, requests.finished(o.ticket), std::move(o.result)};
       writer->append(e, JournalWriter::Sync::deferred);
       told(e);
-    } while (evaluator->in_flight() > 0 && evaluator->has_ready() && (waited = evaluator->wait_for(kStopPoll)));
+    } while (evaluator->in_flight() > 0 && evaluator->has_ready() && (waited = evaluator->wait_for(evaluation::kStopPoll)));
   }
   writer->sync();
   u.finished = true;

@@ -36,16 +36,13 @@ struct RunOptions {
   // (evaluation/worker_hub.hpp); nothing: one hub for the whole call, so
   // a suite starts each worker of a system once, not once per run.
   evaluation::WorkerHub *hub = nullptr;
-  // When set, checked between evaluations and every kStopPoll while they
+  // When set, checked between evaluations and every evaluation::kStopPoll while they
   // run: once true, every run stops (Ctrl-C) and Interrupted is thrown.
   const std::atomic<bool> *stop = nullptr;
   // Where the campaigns' warnings go (campaign_warnings), from the thread
   // that runs them; without one, stderr unless quiet.
   std::function<void(const std::string &)> warn;
 };
-
-// How often a run waiting for evaluations looks at RunOptions::stop.
-using evaluation::kStopPoll;
 
 // When RunOptions::stop is set, run_campaign and run_suite throw
 // Interrupted (system.hpp): the runs stopped at their next evaluation

@@ -9,7 +9,7 @@
 // is what the caller sees.
 #pragma once
 
-#include "campaign/runner.hpp"
+#include "evaluation/evaluator.hpp"
 
 #include <pybind11/pybind11.h>
 
@@ -45,7 +45,7 @@ bool run_until_signalled(std::atomic<bool> &stop, Body &&body, Pending &&pending
         finished.set_exception(std::current_exception());
       }
     });
-    while (done.wait_for(campaign::kStopPoll) != std::future_status::ready) {
+    while (done.wait_for(evaluation::kStopPoll) != std::future_status::ready) {
       if (signalled) continue;
       py::gil_scoped_acquire gil;
       if (!pending() || PyErr_CheckSignals() != 0) signalled = true, stop = true;

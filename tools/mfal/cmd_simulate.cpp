@@ -201,12 +201,14 @@ int simulate(const SimulateOptions &o) {
   std::vector<size_t> offsets;
   const auto inputs = input_signals(d, o.inputs, static_cast<double>(limit) * d.time_step, points, offsets);
   std::vector<double> u(inputs.size());
+  std::vector<std::vector<double>> switches;  // each input's switching times, once
+  for (size_t i = 0; i < inputs.size(); ++i) switches.push_back(inputs[i].switching_times(points.data() + offsets[i]));
   // The inputs at step k's time, handed to the simulator before the step
   // and recorded beside that step's signals.
   auto apply_inputs = [&](uint64_t k, bool to_simulator) {
     if (u.empty()) return;
     for (size_t i = 0; i < inputs.size(); ++i)
-      u[i] = inputs[i].value(points.data() + offsets[i], static_cast<double>(k) * d.time_step);
+      u[i] = inputs[i].value(points.data() + offsets[i], switches[i], static_cast<double>(k) * d.time_step);
     if (to_simulator) sim.set_inputs(u.data());
     t.inputs.push_back(u);
   };
