@@ -43,6 +43,7 @@ METHODS = [
 # Written only when --methods names them: falsify without a rule, to pair against.
 VARIANTS = [
     {"name": "falsify", "label": "falsify without spend balance", "acquisition_config": {"search_balance": False}},
+    {"name": "falsify", "label": "falsify without probe lead", "acquisition_config": {"probe_lead": False}},
 ]
 
 def label(method):

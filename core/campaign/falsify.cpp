@@ -8,7 +8,8 @@ MethodSpec falsify_method(size_t levels) {
   m.kind = levels > 1 ? MethodKind::mfbo : MethodKind::bo;
   m.label = "falsify";
   m.acquisition = "failure-search";
-  m.acquisition_config = {{"skip_refuted", true}, {"phase", "auto"}, {"explore_share", kFalsifyExploreShare}};
+  m.acquisition_config = {
+      {"skip_refuted", true}, {"phase", "auto"}, {"probe_lead", true}, {"explore_share", kFalsifyExploreShare}};
   m.optimizer = {2, 128, 60};
   std::vector<int> points(levels, 0);
   if (levels > 1) points[0] = kFalsifyCheapPoints;

@@ -1,7 +1,9 @@
 // The recommended configuration, `"method": "falsify"`: the failure-search
 // acquisition with its phase rule (phase "auto": a search for any failure
 // until one is seen, its probes balanced against top-level runs by the
-// plugin's search_balance, then its coverage value) and no top-level run where one
+// plugin's search_balance, and no top-level run while the top level has
+// cost more than the probes minus one top-level run, probe_lead, then its
+// coverage value) and no top-level run where one
 // already did not fail (skip_refuted), after the first confirmed
 // counterexample a share of the cost for cheap probes that look for other
 // regions and none past it (explore_share), a design of a few cheap points and no

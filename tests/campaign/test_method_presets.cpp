@@ -100,7 +100,7 @@ TEST(MethodPresets, FalsifyInOneLine) {
   json other = doc;
   other["method"] = "falsify";
   EXPECT_EQ(parse_campaign(other, "f.json").methods[0].acquisition_config,
-            (json{{"skip_refuted", true}, {"phase", "auto"}, {"explore_share", 0.25}}));
+            (json{{"skip_refuted", true}, {"phase", "auto"}, {"probe_lead", true}, {"explore_share", 0.25}}));
   other["method"] = {{"name", "falsify"}, {"acquisition", "ei"}};  // another acquisition: none of the preset's keys
   EXPECT_TRUE(parse_campaign(other, "f.json").methods[0].acquisition_config.empty());
   other["method"] = {{"name", "falsify"}, {"acquisition_config", {{"skip_refuted", false}}}};

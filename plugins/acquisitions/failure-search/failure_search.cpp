@@ -39,7 +39,8 @@
 // default: this value throughout; "auto": phase.hpp's rule, a search for any
 // failure before the first one is seen, the falsify preset's; "search": the
 // search value throughout; search_balance, true: phase.hpp's spend balance
-// in the search phase), region_discount (0, off;
+// in the search phase; probe_lead, false: its other side, the falsify
+// preset's), region_discount (0, off;
 // in [0, 1]: region_discount.hpp), probe_cost_floor (1/30: a lower level's
 // cost counts as at least this share of the top level's, probe_cost),
 // skip_refuted (false; the falsify preset's true: refuted.hpp), trust_share
@@ -71,7 +72,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     const mfal::sdk::Config c(ctx.config_json(),
                                               {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals",
                                                "evidence_radius", "evidence_floor", "trust_radius", "trust_prior",
-                                               "phase", "search_balance", "region_discount", "probe_cost_floor",
+                                               "phase", "search_balance", "probe_lead", "region_discount", "probe_cost_floor",
                                                "skip_refuted", "trust_share", "explore_share"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
@@ -84,6 +85,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     if (intervals_ % 2) throw mfal::sdk::InvalidArgument("config: /quadrature_intervals must be even");
     phase_rule_ = parse_phase_rule(c.text("phase", "coverage"));
     balance_ = c.flag("search_balance", true);
+    lead_ = c.flag("probe_lead", false);
     region_ = RegionDiscount(c.number("region_discount", 0.0, 0.0, 1.0));
     probe_floor_ = c.number("probe_cost_floor", 1.0 / 30.0, 0.0, 1.0);
     refuted_ = RefutedPoints(c.flag("skip_refuted", false));
@@ -140,6 +142,10 @@ class FailureSearch : public mfal::sdk::Acquisition {
     overspent_.assign(model.num_levels(), false);
     if (phase_ == Phase::search && balance_)
       overspent_ = overspent_levels(model, probe_floor_);
+    top_waits_ = phase_ == Phase::search && lead_ && model.num_levels() > 1 &&
+                 top_waits_for_probes(model, probe_floor_, [this](uint32_t l) {
+                   return !trust_.cut(l) && !overspent_[l] && share_.allows(l);
+                 });
     exploration_ = phase_ == Phase::coverage && model.num_levels() > 1 && trust_.any_uncut()
                        ? exploration_due(model, explore_share_, width_, [this](uint32_t level) { return probe_cost(level); })
                        : Exploration::off;
@@ -149,7 +155,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     const double penalty = neighbourhood_penalty(x);
     if (penalty == 0.0) return 0.0;
     if (level != top_) return lower_level_value(x, level, penalty);
-    if (exploration_ == Exploration::due) return 0.0;  // exploration.hpp: this iteration probes
+    if (exploration_ == Exploration::due || top_waits_) return 0.0;  // exploration.hpp; phase.hpp's probe lead
     double mean, var;
     model_.predict(x, top_, mean, var);
     return top_level_value(x, penalty, mean, var);
@@ -170,7 +176,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
       if (values[i] == 0.0) continue;
       if (levels[i] != top_) {
         values[i] = lower_level_value(x, levels[i], values[i]);
-      } else if (exploration_ == Exploration::due) {
+      } else if (exploration_ == Exploration::due || top_waits_) {
         values[i] = 0.0;
       } else {
         batch_xs_.insert(batch_xs_.end(), x, x + dim);
@@ -292,6 +298,8 @@ class FailureSearch : public mfal::sdk::Acquisition {
   PhaseRule phase_rule_ = PhaseRule::coverage;
   Phase phase_ = Phase::coverage;
   bool balance_ = true;          // phase.hpp's spend balance in the search phase
+  bool lead_ = false;            // phase.hpp's probe lead (config probe_lead)
+  bool top_waits_ = false;       // this iteration, by the probe lead
   double explore_share_ = 0.0;   // exploration.hpp
   Exploration exploration_ = Exploration::off;  // exploration.hpp: off, due (this iteration probes) or spent
   RegionDiscount unconnected_{1.0};  // exploration.hpp's 1 - connected(x)

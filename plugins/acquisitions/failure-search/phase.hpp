@@ -44,6 +44,20 @@
 //           more than f c_T (cost ratios up to 1 / f) its simulation, not
 //           the fit, is what it costs, and 1 / f probes per top run rarely
 //           bind there. f = 0: no balance.
+//           The probes' lead (config `probe_lead`, off; the falsify
+//           preset's on): the other side of the balance. A top-level run is
+//           worth 0 while the top level has cost more than the probes, each
+//           at probe_cost (max(c_l, f c_T)), minus one top-level run,
+//           S_T + c_T > S_P, unless no lower level may be probed (all cut or
+//           past their balance). Before any failure the top level's value
+//           is an extrapolation from a few cheap points (its P_T near 1/2
+//           where nothing has run on it), and the search ran it two to four
+//           times in a row straight after the design, each run as dear as
+//           the 10-100 probes that found the first cheap failure in most
+//           runs; with the lead the probes spend one top-level run's worth
+//           first and again before each further top-level run, so the top
+//           level never costs more than the probes, and the balance's bound
+//           holds from both sides.
 // coverage  the first failure seen (on a level not cut) or confirmed: the value of
 //           failure_search.cpp (gate, lookahead, penalised neighbourhoods),
 //           bit for bit.
@@ -58,6 +72,7 @@
 #include <mfal/cpp/errors.hpp>
 #include <mfal/cpp/model_view.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -101,6 +116,26 @@ inline std::vector<bool> overspent_levels(const mfal::sdk::ModelView &model, dou
   std::vector<bool> over(model.num_levels(), false);
   for (uint32_t l = 0; l < top; ++l) over[l] = probes_overspent(spent[l], spent[top], model.cost(top));
   return over;
+}
+
+// The probes' lead: whether the top level waits, having cost more than the
+// probes minus one top-level run (spent_top + c_top > spent_probes).
+inline bool top_waits(double spent_probes, double spent_top, double c_top) {
+  return spent_top + c_top > spent_probes;
+}
+
+// The probes' lead from the model's observations, a probe at probe_cost
+// (at least probe_floor c_T); probe_allowed(l): level l may be probed now.
+template <class ProbeAllowed>
+bool top_waits_for_probes(const mfal::sdk::ModelView &model, double probe_floor, ProbeAllowed probe_allowed) {
+  const uint32_t top = model.top_level();
+  bool any = false;
+  for (uint32_t l = 0; l < top && !any; ++l) any = probe_allowed(l);
+  if (!any) return false;
+  const double c_top = model.cost(top);
+  const Spend s = spend_of(
+      model, [&](uint32_t level) { return level == top ? c_top : std::max(model.cost(level), probe_floor * c_top); });
+  return top_waits(s.all - s.per_level[top], s.per_level[top], c_top);
 }
 
 // exp(L / kSearchCompression) for a log value L (0 for L = -inf).
