@@ -3,8 +3,9 @@
 # (pair_plot.hpp), the worst counterexample's signals (worst_trace_chart.hpp)
 # the failed evaluations (failures_html.hpp), the progress curves
 # (progress_curves.hpp), the counterexample tables (counterexample_table.hpp),
-# the per-requirement summary (requirement_summary.hpp) and the comparisons
-# it reads from a specification's text (comparisons.hpp).
+# the per-requirement summary (requirement_summary.hpp), the comparisons
+# it reads from a specification's text (comparisons.hpp) and the replayed
+# episodes those charts draw (episode.hpp).
 add_library(mfal_report STATIC
   svg_plot.cpp
   failures_html.cpp
@@ -14,6 +15,7 @@ add_library(mfal_report STATIC
   confirmation_rates.cpp
   counterexample_table.cpp
   comparisons.cpp
+  episode.cpp
   requirement_summary.cpp
   report_script.cpp
   report.cpp)

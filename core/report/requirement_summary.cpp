@@ -2,9 +2,7 @@
 
 #include "analysis/falsification_table.hpp"
 #include "campaign/counterexample_traces.hpp"
-#include "report/comparisons.hpp"
 #include "report/svg_plot.hpp"
-#include "report/worst_trace_chart.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -53,7 +51,7 @@ std::string table_html(const std::vector<Requirement> &requirements) {
   return os.str();
 }
 
-std::string requirement_html(const Requirement &r) {
+std::string requirement_html(const Requirement &r, Episodes &episodes) {
   size_t runs = 0, methods = 0;
   for (const ReportInput *in : r.campaigns) {
     runs += in->record.runs.size();
@@ -98,7 +96,7 @@ std::string requirement_html(const Requirement &r) {
   }
   os << "<p class=\"sys\">specification: <code>" << xml_escape(worst->at("formula").get<std::string>()) << "</code></p>\n";
   if (violated) {
-    if (worst->contains("trace")) os << falsifying_input_charts(*worst);
+    if (worst->contains("trace")) os << falsifying_input_charts(episodes.of(*worst));
     else os << "<p class=\"note\">" << xml_escape(replay_failure_line(*worst)) << ".</p>\n";
   }
   os << "</div>\n";
@@ -122,52 +120,49 @@ std::optional<size_t> rows_read(const std::vector<std::string> &predicates) {
   return most;
 }
 
-std::vector<double> column(const std::vector<std::vector<double>> &rows, size_t i) {
-  std::vector<double> out;
-  for (const auto &row : rows) out.push_back(i < row.size() ? row[i] : 0.0);
-  return out;
-}
-
 }  // namespace
 
 bool searches_inputs(const std::vector<ReportInput> &inputs) {
   return std::any_of(inputs.begin(), inputs.end(), [](const ReportInput &in) { return !in.record.campaign.inputs.empty(); });
 }
 
-std::string falsifying_input_charts(const json &w) {
-  const json &t = w.at("trace");
-  const auto names = t.at("signals").get<std::vector<std::string>>();
-  auto rows = t.at("signal_values").get<std::vector<std::vector<double>>>();
-  const auto predicates = w.at("predicates").get<std::vector<std::string>>();
-  const auto input_names = t.value("input_names", std::vector<std::string>());
-  const double dt = t.value("time_step", 0.0);
-  const size_t last_row = rows.empty() ? 0 : rows.size() - 1;
+std::string falsifying_input_charts(const json &replayed) { return falsifying_input_charts(Episode(replayed)); }
+
+std::string falsifying_input_charts(const Episode &e) {
+  const auto &names = e.names;
+  const auto &predicates = e.predicates;
+  const size_t last_row = e.last_row();
   // Drawn as far as the specification reads (NNx reads 3 s of a 40 s run).
   const auto read = rows_read(predicates);
   const bool cut = read && *read > 0 && *read < last_row;
-  if (cut) rows.resize(*read + 1);
-  auto at_row = [&](size_t row) { return dt > 0 ? static_cast<double>(row) * dt : static_cast<double>(row); };
+  const size_t drawn = cut ? *read + 1 : e.rows.size();
   std::vector<double> time;
-  for (size_t k = 0; k < rows.size(); ++k) time.push_back(at_row(k));
-  const std::string x_label = dt > 0 ? "time (s)" : "step";
+  for (size_t k = 0; k < drawn; ++k) time.push_back(e.time(k));
+  // f(row) over the drawn rows.
+  auto over_rows = [&](const auto &f) {
+    std::vector<double> y;
+    for (size_t k = 0; k < drawn; ++k) y.push_back(f(e.rows[k]));
+    return y;
+  };
+  auto column = [&](size_t i) { return over_rows([&](const std::vector<double> &row) { return i < row.size() ? row[i] : 0.0; }); };
 
   // What each distinct expression is compared with, in text order.
   std::vector<std::pair<std::string, std::vector<Comparison>>> compared;
-  for (auto &c : comparisons(predicates, names)) {
-    auto at = std::find_if(compared.begin(), compared.end(), [&](const auto &e) { return e.first == c.read.text(); });
+  for (const auto &c : e.compared) {
+    auto at = std::find_if(compared.begin(), compared.end(), [&](const auto &x) { return x.first == c.read.text(); });
     if (at == compared.end()) compared.push_back({c.read.text(), {c}});
     else at->second.push_back(c);
   }
   auto chart_of = [&](const std::string &title, const std::vector<double> &y, const std::vector<Comparison> &against,
                       size_t colour) {
-    LineChart chart(title, x_label, title, 370, 220);
+    LineChart chart(title, e.x_label(), title, 370, 220);
     Series s;
     s.colour = palette(colour < 1 ? colour : colour + 1);  // red (palette 1) marks the thresholds
     s.x = time;
     s.y = y;
     chart.add(s);
     std::set<std::string> bounds;
-    std::set<std::pair<size_t, size_t>> windows;
+    std::vector<size_t> windows;
     for (const auto &c : against) {
       if (c.bound.constant()) {
         const double v = c.bound.value({});
@@ -179,45 +174,40 @@ std::string falsifying_input_charts(const json &w) {
         b.colour = "#dc2626";
         b.dashed = true;
         b.x = time;
-        for (const auto &row : rows) b.y.push_back(c.bound.value(row));
+        b.y = over_rows([&](const std::vector<double> &row) { return c.bound.value(row); });
         chart.add(b);
       }
-      if (const auto win = predicate_window(predicates[c.predicate])) {
-        const size_t to = win->to ? *win->to : std::max(last_row, win->from);
-        if (windows.insert({win->from, to}).second) chart.add_span({at_row(win->from), at_row(to), window_label(*win, dt, last_row), "#7c3aed"});
-      }
+      windows.push_back(c.predicate);
     }
+    shade_windows(chart, e, windows);
     return chart.svg();
   };
 
   std::ostringstream os;
   os << "<div class=\"grid falsifying\">\n";
   size_t colour = 0;
-  std::set<std::string> drawn;
-  for (const auto &input : input_names) {
-    const auto at = std::find(names.begin(), names.end(), input);
-    if (at == names.end()) continue;
-    const size_t i = static_cast<size_t>(at - names.begin());
+  std::set<std::string> inputs;
+  for (size_t i : e.input_columns()) {
+    const std::string &input = names[i];
     std::vector<Comparison> against;
     for (const auto &[text, cs] : compared)
       if (text == input) against = cs;
-    drawn.insert(input);
-    os << "<div class=\"input\">" << chart_of("input: " + input, column(rows, i), against, colour++) << "</div>\n";
+    inputs.insert(input);
+    os << "<div class=\"input\">" << chart_of("input: " + input, column(i), against, colour++) << "</div>\n";
   }
   for (const auto &[text, cs] : compared) {
-    if (drawn.count(text)) continue;
-    std::vector<double> y;
-    for (const auto &row : rows) y.push_back(cs.front().read.value(row));
-    os << "<div class=\"output\">" << chart_of(text, y, cs, colour++) << "</div>\n";
+    if (inputs.count(text)) continue;
+    const Expression &read = cs.front().read;
+    os << "<div class=\"output\">"
+       << chart_of(text, over_rows([&](const std::vector<double> &row) { return read.value(row); }), cs, colour++)
+       << "</div>\n";
   }
   bool none_read = compared.empty();
   if (none_read)  // nothing the report could read: the signals the predicates name, without thresholds
-    for (size_t i = 0; i < names.size(); ++i)
-      if (!drawn.count(names[i]) &&
-          std::any_of(predicates.begin(), predicates.end(), [&](const std::string &p) { return mentions(p, names[i]); }))
-        os << "<div class=\"output\">" << chart_of(names[i], column(rows, i), {}, colour++) << "</div>\n";
+    for (size_t i : e.mentioned_outputs())
+      os << "<div class=\"output\">" << chart_of(names[i], column(i), {}, colour++) << "</div>\n";
   os << "</div>\n<p class=\"note\">";
-  if (!input_names.empty()) os << "The input signals the search chose (first), then ";
+  if (!e.input_names.empty()) os << "The input signals the search chose (first), then ";
   else os << "No input signals (the searched parameters are in the requirement's section); ";
   os << "what the specification's predicates compare, over time. Dashed red: the threshold or bound each is compared "
         "with, read from the specification's text";
@@ -225,17 +215,17 @@ std::string falsifying_input_charts(const json &w) {
                        "robustness and the formula above are the requirement)";
   os << ". Shaded: the rows a bounded temporal operator reads (in steps).";
   if (cut)
-    os << " Drawn to row " << *read << (dt > 0 ? " (" + short_number(static_cast<double>(*read) * dt) + " s)" : "")
+    os << " Drawn to row " << *read << (e.dt > 0 ? " (" + short_number(e.time(*read)) + " s)" : "")
        << " of " << last_row << ": the specification reads no further.";
   os << "</p>\n";
   return os.str();
 }
 
-std::string requirement_summary(const std::vector<Requirement> &requirements) {
+std::string requirement_summary(const std::vector<Requirement> &requirements, Episodes &episodes) {
   std::ostringstream os;
   os << "<section class=\"requirements\">\n<h2>Per requirement: falsification and the best falsifying input</h2>\n"
      << table_html(requirements);
-  for (const auto &r : requirements) os << requirement_html(r);
+  for (const auto &r : requirements) os << requirement_html(r, episodes);
   os << "</section>\n";
   return os.str();
 }

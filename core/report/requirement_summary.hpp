@@ -10,6 +10,7 @@
 // A requirement without a violation says so.
 #pragma once
 
+#include "report/episode.hpp"
 #include "report/report.hpp"
 
 #include <string>
@@ -19,19 +20,21 @@ namespace mfal::campaign {
 
 struct Requirement {
   std::string name;    // the experiment
-  std::string anchor;  // id of its section further down
+  std::string anchor;  // id of its section further down (empty: no summary links to it)
   std::vector<const ReportInput *> campaigns;
 };
 
 // Whether any campaign declares input signals (the section is drawn then).
 bool searches_inputs(const std::vector<ReportInput> &inputs);
 
-std::string requirement_summary(const std::vector<Requirement> &requirements);
+// episodes: where the campaigns' worst traces are read (once for the whole report).
+std::string requirement_summary(const std::vector<Requirement> &requirements, Episodes &episodes);
 
 // The charts of one replayed episode: each input signal, then each
 // expression the predicates compare (a lone signal, "y5 - y4", "abs(mu)"),
 // with constant bounds as threshold rules and other bounds as dashed lines,
 // over the rows a bounded temporal operator reads.
-std::string falsifying_input_charts(const nlohmann::json &replayed);
+std::string falsifying_input_charts(const Episode &replayed);
+std::string falsifying_input_charts(const nlohmann::json &replayed);  // read for the call
 
 }  // namespace mfal::campaign

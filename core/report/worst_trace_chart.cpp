@@ -6,7 +6,6 @@
 #include <cctype>
 #include <cmath>
 #include <regex>
-#include <set>
 #include <sstream>
 
 namespace mfal::campaign {
@@ -91,20 +90,24 @@ std::optional<Window> predicate_window(const std::string &predicate) {
   return w;
 }
 
+std::string worst_trace_section(const json &w, const Episode &e, const std::vector<std::string> &searched) {
+  return trace_section(w, e, searched, "The worst counterexample (lowest top-level robustness)");
+}
+
 std::string worst_trace_section(const json &w, const std::vector<std::string> &searched) {
-  return trace_section(w, searched, "The worst counterexample (lowest top-level robustness)");
+  return worst_trace_section(w, Episode(w), searched);
 }
 
 std::string trace_section(const json &w, const std::vector<std::string> &searched, const std::string &heading) {
+  return trace_section(w, Episode(w), searched, heading);
+}
+
+std::string trace_section(const json &w, const Episode &e, const std::vector<std::string> &searched,
+                          const std::string &heading) {
   std::ostringstream os;
   const json &t = w.at("trace");
-  const auto names = t.at("signals").get<std::vector<std::string>>();
-  const auto rows = t.at("signal_values").get<std::vector<std::vector<double>>>();
-  const auto predicates = w.at("predicates").get<std::vector<std::string>>();
-  const std::vector<Comparison> compared = comparisons(predicates, names);
-  const double dt = t.value("time_step", 0.0);
-  const size_t last_row = rows.empty() ? 0 : rows.size() - 1;
-  auto time = [&](size_t row) { return dt > 0 ? static_cast<double>(row) * dt : static_cast<double>(row); };
+  const auto &names = e.names;
+  const auto &rows = e.rows;
   os << "<h3>" << xml_escape(heading) << "</h3>\n";
   os << "<p class=\"sys\">" << xml_escape(w.at("label").get<std::string>()) << ", seed " << w.at("seed")
      << ", evaluation " << w.at("evaluation") << ": robustness <b>" << fixed_number(w.at("robustness").get<double>(), 4)
@@ -114,62 +117,48 @@ std::string trace_section(const json &w, const std::vector<std::string> &searche
     os << (i ? ", " : "") << "<code>" << xml_escape(order[i]) << " = " << fixed_number(t.at("params").at(order[i]).get<double>(), 4)
        << "</code>";
   os << "</p>\n<div class=\"grid\">\n";
-  // The input signals the search chose (a simulator with inputs publishes
-  // them among its signals) get a chart of their own, after the outputs.
-  std::vector<size_t> inputs;
-  for (const auto &input : t.value("input_names", std::vector<std::string>())) {
-    const auto at = std::find(names.begin(), names.end(), input);
-    if (at != names.end()) inputs.push_back(static_cast<size_t>(at - names.begin()));
-  }
-  auto is_input = [&](size_t i) { return std::find(inputs.begin(), inputs.end(), i) != inputs.end(); };
-  std::vector<size_t> shown;
-  for (size_t i = 0; i < names.size(); ++i)
-    if (!is_input(i) &&
-        std::any_of(predicates.begin(), predicates.end(), [&](const std::string &p) { return mentions(p, names[i]); }))
-      shown.push_back(i);
+  // The input signals the search chose get a chart of their own, after the outputs.
+  const std::vector<size_t> inputs = e.input_columns();
+  std::vector<size_t> shown = e.mentioned_outputs();
   if (shown.empty())
     for (size_t i = 0; i < names.size() && shown.size() < 4; ++i)
-      if (!is_input(i)) shown.push_back(i);
+      if (std::find(inputs.begin(), inputs.end(), i) == inputs.end()) shown.push_back(i);
   // Terminated before its step limit (a truncated episode ran its course).
   const bool ended_early = t.contains("terminated_at") && !t.at("terminated_at").is_null() && !t.value("truncated", false);
   size_t colour = 0;
   for (size_t i : shown) {
-    LineChart chart(names[i], dt > 0 ? "time (s)" : "step", names[i], 370, 220);
+    LineChart chart(names[i], e.x_label(), names[i], 370, 220);
     Series s;
     s.colour = palette(colour++);
     for (size_t k = 0; k < rows.size(); ++k) {
-      s.x.push_back(time(k));
+      s.x.push_back(e.time(k));
       s.y.push_back(rows[k].at(i));
     }
     chart.add(s);
-    for (double th : thresholds(compared, i)) chart.add_rule({th, "threshold " + short_number(th), "#dc2626"});
-    std::set<std::pair<size_t, size_t>> drawn;
-    for (const auto &p : predicates) {
-      const auto win = mentions(p, names[i]) ? predicate_window(p) : std::nullopt;
-      if (!win) continue;
-      const size_t to = win->to ? *win->to : std::max(last_row, win->from);
-      if (!drawn.insert({win->from, to}).second) continue;
-      chart.add_span({time(win->from), time(to), window_label(*win, dt, last_row), "#7c3aed"});
-    }
+    for (double th : thresholds(e.compared, i)) chart.add_rule({th, "threshold " + short_number(th), "#dc2626"});
+    std::vector<size_t> reading;  // the predicates that mention it
+    for (size_t p = 0; p < e.predicates.size(); ++p)
+      if (mentions(e.predicates[p], names[i])) reading.push_back(p);
+    shade_windows(chart, e, reading);
     if (ended_early) {
       const size_t end = t.at("terminated_at").get<size_t>(), limit = t.value("step_limit", size_t{0});
       std::string label = "episode ended at step " + std::to_string(end);
-      if (dt > 0) label += " (" + short_number(time(end)) + " s)";
+      if (e.dt > 0) label += " (" + short_number(e.time(end)) + " s)";
       if (limit > end) label += " of " + std::to_string(limit);
-      chart.add_marker({time(end), label, "#111827"});
-      chart.include_x(time(limit));  // the steps it did not run
+      chart.add_marker({e.time(end), label, "#111827"});
+      chart.include_x(e.time(limit));  // the steps it did not run
     }
     os << chart.svg();
   }
   if (!inputs.empty()) {
     os << "</div>\n<h4>Input signals</h4>\n<div class=\"grid\">\n";
-    LineChart chart("input signals", dt > 0 ? "time (s)" : "step", "value", 370, 220);
+    LineChart chart("input signals", e.x_label(), "value", 370, 220);
     for (size_t i : inputs) {
       Series s;
       s.name = names[i];
       s.colour = palette(colour++);
       for (size_t k = 0; k < rows.size(); ++k) {
-        s.x.push_back(time(k));
+        s.x.push_back(e.time(k));
         s.y.push_back(rows[k].at(i));
       }
       chart.add(s);
