@@ -34,13 +34,19 @@ class Model {
   virtual void read(double *out) const = 0;
 };
 
-// For check_step: an integration step `h` must divide a sampled part's
-// `period` (the controller, the shift logic, the autopilot) to a relative
-// 1e-9; `what` names that part in the message.
-inline void require_step_divides(double period, double h, const std::string &what) {
-  const double ratio = period / h;
+// Throws InvalidArgument(`message`) unless `step` divides `period` (a
+// whole number of times, at least once) to a relative 1e-9.
+inline void require_divides(double period, double step, const std::string &message) {
+  const double ratio = period / step;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
-    throw sdk::InvalidArgument("/substeps: the integration step must divide " + what);
+    throw sdk::InvalidArgument(message);
+}
+
+// For check_step: an integration step `h` must divide a sampled part's
+// `period` (the controller, the shift logic, the autopilot); `what` names
+// that part in the message.
+inline void require_step_divides(double period, double h, const std::string &what) {
+  require_divides(period, h, "/substeps: the integration step must divide " + what);
 }
 
 }  // namespace mfal::plugins::arch
