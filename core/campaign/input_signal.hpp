@@ -104,8 +104,6 @@ class InputSignal {
   // an evaluation computes once (searched times take a pow each); t < 0 is
   // t = 0.
   double value(const double *p, const std::vector<double> &switches, double t) const;
-  // u(t) alone, its switching times computed for it.
-  double value(const double *p, double t) const { return value(p, switching_times(p), t); }
 
  private:
   double free_time() const;  // F = T - (m - 1) D

@@ -25,29 +25,31 @@ InputSpec spec(SignalShape shape, std::optional<size_t> points, std::optional<do
 TEST(InputSignal, PiecewiseConstantHoldsEachPointOverItsSegment) {
   const InputSignal u(spec(SignalShape::piecewise_constant, 4), 0.0, 1.0, 20.0);  // segments of 5 s
   const double c[] = {0.1, 0.7, 0.3, 0.9};
+  const auto s = u.switching_times(c);
   EXPECT_DOUBLE_EQ(u.spacing(), 5.0);
-  EXPECT_EQ(u.value(c, 0.0), 0.1);
-  EXPECT_EQ(u.value(c, 4.9), 0.1);
-  EXPECT_EQ(u.value(c, 5.0), 0.7);
-  EXPECT_EQ(u.value(c, 50 * 0.1), 0.7);  // 5.000000000000001 or 4.999...: a multiple of the spacing up to rounding
-  EXPECT_EQ(u.value(c, 14.999), 0.3);
-  EXPECT_EQ(u.value(c, 15.0), 0.9);
-  EXPECT_EQ(u.value(c, 20.0), 0.9);   // the horizon itself
-  EXPECT_EQ(u.value(c, 35.0), 0.9);   // past it: the last value holds
-  EXPECT_EQ(u.value(c, -1.0), 0.1);
+  EXPECT_EQ(u.value(c, s, 0.0), 0.1);
+  EXPECT_EQ(u.value(c, s, 4.9), 0.1);
+  EXPECT_EQ(u.value(c, s, 5.0), 0.7);
+  EXPECT_EQ(u.value(c, s, 50 * 0.1), 0.7);  // 5.000000000000001 or 4.999...: a multiple of the spacing up to rounding
+  EXPECT_EQ(u.value(c, s, 14.999), 0.3);
+  EXPECT_EQ(u.value(c, s, 15.0), 0.9);
+  EXPECT_EQ(u.value(c, s, 20.0), 0.9);   // the horizon itself
+  EXPECT_EQ(u.value(c, s, 35.0), 0.9);   // past it: the last value holds
+  EXPECT_EQ(u.value(c, s, -1.0), 0.1);
   EXPECT_EQ(u.parameter_names(), (std::vector<std::string>{"u[0]", "u[1]", "u[2]", "u[3]"}));
 }
 
 TEST(InputSignal, PiecewiseLinearInterpolatesBetweenPointsAtBothEnds) {
   const InputSignal u(spec(SignalShape::piecewise_linear, 3), 0.0, 10.0, 40.0);  // points at 0, 20, 40
   const double c[] = {2.0, 6.0, 1.0};
+  const auto s = u.switching_times(c);
   EXPECT_DOUBLE_EQ(u.spacing(), 20.0);
-  EXPECT_DOUBLE_EQ(u.value(c, 0.0), 2.0);
-  EXPECT_DOUBLE_EQ(u.value(c, 5.0), 3.0);
-  EXPECT_DOUBLE_EQ(u.value(c, 20.0), 6.0);
-  EXPECT_DOUBLE_EQ(u.value(c, 30.0), 3.5);
-  EXPECT_DOUBLE_EQ(u.value(c, 40.0), 1.0);
-  EXPECT_DOUBLE_EQ(u.value(c, 45.0), 1.0);
+  EXPECT_DOUBLE_EQ(u.value(c, s, 0.0), 2.0);
+  EXPECT_DOUBLE_EQ(u.value(c, s, 5.0), 3.0);
+  EXPECT_DOUBLE_EQ(u.value(c, s, 20.0), 6.0);
+  EXPECT_DOUBLE_EQ(u.value(c, s, 30.0), 3.5);
+  EXPECT_DOUBLE_EQ(u.value(c, s, 40.0), 1.0);
+  EXPECT_DOUBLE_EQ(u.value(c, s, 45.0), 1.0);
 }
 
 TEST(InputSignal, SegmentLengthGivesThePointCount) {
@@ -59,8 +61,9 @@ TEST(InputSignal, SegmentLengthGivesThePointCount) {
   EXPECT_EQ(u.points(), 14u);
   std::vector<double> c(14);
   for (size_t j = 0; j < c.size(); ++j) c[j] = static_cast<double>(j);
-  EXPECT_EQ(u.value(c.data(), 38.9), 12.0);
-  EXPECT_EQ(u.value(c.data(), 39.0), 13.0);
+  const auto s = u.switching_times(c.data());
+  EXPECT_EQ(u.value(c.data(), s, 38.9), 12.0);
+  EXPECT_EQ(u.value(c.data(), s, 39.0), 13.0);
 }
 
 TEST(InputSignal, DwellIsCheckedAgainstTheSegments) {

@@ -95,12 +95,12 @@ TEST(InputSwitchTimes, ValuesHoldBetweenTheSwitches) {
   for (size_t j = 0; j < 4; ++j) {
     const double from = j == 0 ? 0.0 : t[j - 1], to = j == 3 ? 40.0 : t[j];
     for (const double f : {0.0, 0.25, 0.5, 0.999})
-      EXPECT_EQ(u.value(p.data(), from + f * (to - from)), 10.0 + static_cast<double>(j)) << "piece " << j << " at " << f;
+      EXPECT_EQ(u.value(p.data(), t, from + f * (to - from)), 10.0 + static_cast<double>(j)) << "piece " << j << " at " << f;
   }
-  EXPECT_EQ(u.value(p.data(), t[1]), 12.0);          // a switch's own time takes the new value
-  EXPECT_EQ(u.value(p.data(), t[1] - 1e-6), 11.0);
-  EXPECT_EQ(u.value(p.data(), -3.0), 10.0);
-  EXPECT_EQ(u.value(p.data(), 100.0), 13.0);          // past the horizon the last value holds
+  EXPECT_EQ(u.value(p.data(), t, t[1]), 12.0);          // a switch's own time takes the new value
+  EXPECT_EQ(u.value(p.data(), t, t[1] - 1e-6), 11.0);
+  EXPECT_EQ(u.value(p.data(), t, -3.0), 10.0);
+  EXPECT_EQ(u.value(p.data(), t, 100.0), 13.0);          // past the horizon the last value holds
 }
 
 TEST(InputSwitchTimes, UniformParametersGiveUniformlyDrawnSchedules) {
