@@ -8,6 +8,7 @@
 #include "common/errors.hpp"
 #include "config/json_file.hpp"
 #include "helpers.hpp"
+#include "../foundation/csv.hpp"
 
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
@@ -39,19 +40,6 @@ const Results &forrester() {
   return r;
 }
 
-std::vector<std::vector<std::string>> read_csv(const std::filesystem::path &file) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(test::read_text(file));
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 TEST(CampaignResults, FilesAgreeWithTheJournals) {
   const auto &r = forrester();
   ASSERT_EQ(r.record.runs.size(), 6u);  // 3 methods x 2 seeds
@@ -64,14 +52,10 @@ TEST(CampaignResults, FilesAgreeWithTheJournals) {
       EXPECT_EQ(reloaded.runs[i].evaluations[k].result.robustness, r.record.runs[i].evaluations[k].result.robustness);
     total += reloaded.runs[i].evaluations.size();
   }
-  const auto csv = read_csv(r.dir / "evaluations.csv");
-  ASSERT_EQ(csv.size(), total + 1);
-  const auto &header = csv.front();
-  const auto col = [&](const std::string &name) {
-    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  ASSERT_LT(col("robustness"), header.size());
-  ASSERT_LT(col("x"), header.size());
+  const auto csv = mfal::test::read_csv(r.dir / "evaluations.csv");
+  ASSERT_EQ(csv.rows.size(), total);
+  ASSERT_TRUE(csv.has("robustness"));
+  ASSERT_TRUE(csv.has("x"));
 
   const json summary = config::load_json_file(r.dir / "summary.json");
   const json cx = config::load_json_file(r.dir / "counterexamples.json").at("counterexamples");
@@ -82,16 +66,16 @@ TEST(CampaignResults, FilesAgreeWithTheJournals) {
     // Recount from the CSV: the paper count is the negative non-confirmation rows.
     int paper = 0, rows = 0, top = 0;
     double cost = 0, min_top = 1e300;
-    for (size_t i = 1; i < csv.size(); ++i) {
-      if (csv[i][col("label")] != label || std::stoull(csv[i][col("seed")]) != seed) continue;
+    for (size_t i = 0; i < csv.rows.size(); ++i) {
+      if (csv.at(i, "label") != label || std::stoull(csv.at(i, "seed")) != seed) continue;
       ++rows;
-      const double rho = std::stod(csv[i][col("robustness")]);
-      const bool confirm = csv[i][col("phase")] == "confirm";
-      if (csv[i][col("level")] == "1") min_top = std::min(min_top, rho);
+      const double rho = std::stod(csv.at(i, "robustness"));
+      const bool confirm = csv.at(i, "phase") == "confirm";
+      if (csv.at(i, "level") == "1") min_top = std::min(min_top, rho);
       if (confirm) continue;
       paper += rho < 0;
-      top += csv[i][col("level")] == "1";
-      cost += std::stod(csv[i][col("cost")]);
+      top += csv.at(i, "level") == "1";
+      cost += std::stod(csv.at(i, "cost"));
     }
     EXPECT_EQ(run.at("evaluations").get<int>(), rows);
     EXPECT_EQ(run.at("paper_count").get<int>(), paper) << label << " seed " << seed;
@@ -139,11 +123,7 @@ TEST(CampaignResults, FilesAgreeWithTheJournals) {
 // of the total cost (every row of evaluations.csv, confirmations included).
 TEST(CampaignResults, SummaryNamesTheRealFailuresOfEveryMethodAndTheirCost) {
   const auto &r = forrester();
-  const auto csv = read_csv(r.dir / "evaluations.csv");
-  const auto &header = csv.front();
-  const auto col = [&](const std::string &name) {
-    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
+  const auto csv = mfal::test::read_csv(r.dir / "evaluations.csv");
   const json cx = config::load_json_file(r.dir / "counterexamples.json").at("counterexamples");
   std::vector<std::string> labels;
   std::map<std::string, double> confirmed, cost, seeds;
@@ -151,7 +131,7 @@ TEST(CampaignResults, SummaryNamesTheRealFailuresOfEveryMethodAndTheirCost) {
     if (!seeds.count(run.label)) labels.push_back(run.label);
     seeds[run.label] += 1;
   }
-  for (size_t i = 1; i < csv.size(); ++i) cost[csv[i][col("label")]] += std::stod(csv[i][col("cost")]);
+  for (size_t i = 0; i < csv.rows.size(); ++i) cost[csv.at(i, "label")] += std::stod(csv.at(i, "cost"));
   for (const auto &c : cx) confirmed[c.at("label").get<std::string>()] += c.at("distinct_top_level").get<bool>();
   std::ostringstream expected;
   expected << std::fixed << std::setprecision(1) << "  real failures on " << r.record.system.simulators.back() << ":";

@@ -3,6 +3,7 @@
 // hangs in doStep costs one evaluation each (worker processes, the
 // campaign's timeout) and the campaign runs to its end; the example
 // campaign falsifies the plant FMU under an MLP controller on two levels.
+#include "csv.hpp"
 #include "process.hpp"
 #include "scratch.hpp"
 
@@ -190,21 +191,6 @@ TEST(FmuFaultsInCampaigns, ACrashOrAHangInDoStepCostsOneEvaluation) {
   fs::remove_all(dir);
 }
 
-// Rows of a CSV file without its header (no quoted fields in these).
-std::vector<std::vector<std::string>> csv_rows(const fs::path &file) {
-  std::ifstream in(file);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::vector<std::string> fields;
-    std::stringstream s(line);
-    for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
-    rows.push_back(fields);
-  }
-  return rows;
-}
-
 // always[2s,5s] (abs(x) <= 0.4) on the plant (tau 1) under u = clamp(-2 x, -1, 1) held for h.
 double closed_loop_robustness(double x, double d, double k, double h) {
   double rho = INFINITY;
@@ -230,7 +216,7 @@ TEST(FmuCampaign, FalsifiesThePlantUnderAnMlpControllerOnTwoLevels) {
   EXPECT_GT(run.at("cost_per_level").at(1).get<double>(), 0);
   // Every evaluation's robustness against the closed loop written out here:
   // the plant's exact step under the held input u = clamp(-2 x, -1, 1).
-  const auto a = csv_rows(dir / "a" / "evaluations.csv"), b = csv_rows(dir / "b" / "evaluations.csv");
+  const auto a = read_csv(dir / "a" / "evaluations.csv").rows, b = read_csv(dir / "b" / "evaluations.csv").rows;
   ASSERT_GT(a.size(), 10u);
   int top_level = 0;
   for (const auto &row : a) {

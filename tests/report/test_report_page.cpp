@@ -5,16 +5,15 @@
 // independently of the report's code; the replayed episodes behind the
 // rows' "signals" buttons are the first distinct confirmed ones.
 #include "../campaign/helpers.hpp"
+#include "../foundation/csv.hpp"
 #include "page_fixture.hpp"
 #include "campaign/counterexample_traces.hpp"
 #include "config/json_file.hpp"
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <map>
 #include <regex>
-#include <sstream>
 #include <tuple>
 
 namespace mfal::campaign {
@@ -47,24 +46,13 @@ TEST(ReportPage, LeadsWithTheFailuresThenWhereTheyAreAndEndsWithTheTable) {
 
 // (label, seed, index) -> predicate values, from evaluations.csv.
 std::map<std::tuple<std::string, uint64_t, size_t>, std::vector<double>> csv_predicates(const std::filesystem::path &f) {
-  std::ifstream in(f);
-  std::string line;
-  std::getline(in, line);
-  auto split = [](const std::string &s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-    return out;
-  };
-  const auto header = split(line);
-  std::map<std::string, size_t> col;
-  for (size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  const mfal::test::Csv csv = mfal::test::read_csv(f);
   std::map<std::tuple<std::string, uint64_t, size_t>, std::vector<double>> out;
-  while (std::getline(in, line)) {
-    const auto c = split(line);
+  for (size_t i = 0; i < csv.rows.size(); ++i) {
     std::vector<double> p;
-    for (size_t k = 0; col.count("predicate_" + std::to_string(k)); ++k) p.push_back(std::stod(c[col["predicate_" + std::to_string(k)]]));
-    out[{c[col["label"]], std::stoull(c[col["seed"]]), std::stoul(c[col["index"]])}] = p;
+    for (size_t k = 0; csv.has("predicate_" + std::to_string(k)); ++k)
+      p.push_back(std::stod(csv.at(i, "predicate_" + std::to_string(k))));
+    out[{csv.at(i, "label"), std::stoull(csv.at(i, "seed")), std::stoul(csv.at(i, "index"))}] = p;
   }
   return out;
 }

@@ -8,6 +8,7 @@
 // requirement without a violation says so and draws nothing. A campaign
 // without input signals gets no such section.
 #include "../campaign/helpers.hpp"
+#include "../foundation/csv.hpp"
 #include "page_fixture.hpp"
 #include "config/json_file.hpp"
 #include "report/report.hpp"
@@ -16,10 +17,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <regex>
-#include <sstream>
 
 namespace mfal::campaign {
 namespace {
@@ -38,31 +37,18 @@ struct Row {
   bool ok = false;
 };
 
-std::vector<Row> read_csv(const std::filesystem::path &file) {
-  std::ifstream in(file);
-  auto split = [](const std::string &s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-    if (!s.empty() && s.back() == ',') out.emplace_back();
-    return out;
-  };
-  std::string line;
-  std::getline(in, line);
-  std::map<std::string, size_t> col;
-  const auto header = split(line);
-  for (size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+std::vector<Row> evaluation_rows(const std::filesystem::path &file) {
+  const mfal::test::Csv csv = mfal::test::read_csv(file);
   std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    const auto c = split(line);
+  for (size_t i = 0; i < csv.rows.size(); ++i) {
     Row r;
-    r.label = c.at(col.at("label"));
-    r.seed = std::stoull(c.at(col.at("seed")));
-    r.index = std::stoul(c.at(col.at("index")));
-    r.level = static_cast<uint32_t>(std::stoul(c.at(col.at("level"))));
-    r.ok = c.at(col.at("status")) == "ok";
-    r.robustness = r.ok ? std::stod(c.at(col.at("robustness"))) : 0.0;
-    r.cost = std::stod(c.at(col.at("cost")));
+    r.label = csv.at(i, "label");
+    r.seed = std::stoull(csv.at(i, "seed"));
+    r.index = std::stoul(csv.at(i, "index"));
+    r.level = static_cast<uint32_t>(std::stoul(csv.at(i, "level")));
+    r.ok = csv.at(i, "status") == "ok";
+    r.robustness = r.ok ? std::stod(csv.at(i, "robustness")) : 0.0;
+    r.cost = std::stod(csv.at(i, "cost"));
     rows.push_back(r);
   }
   return rows;
@@ -83,7 +69,7 @@ std::vector<Campaign> campaigns() {
     Campaign c{doc.at("name"), doc.at("experiment"), static_cast<uint32_t>(doc.at("system").at("levels").size() - 1),
                false, {}};
     for (const auto &m : doc.at("methods")) c.multi_fidelity_methods = c.multi_fidelity_methods || m.at("name") == "mfbo";
-    c.rows = read_csv(requirements_page().dir / c.name / "evaluations.csv");
+    c.rows = evaluation_rows(requirements_page().dir / c.name / "evaluations.csv");
     EXPECT_FALSE(c.rows.empty()) << c.name;
     out.push_back(std::move(c));
   }
