@@ -6,14 +6,25 @@
 #include <gtest/gtest.h>
 
 namespace mfal::campaign::test {
+namespace {
+
+// `mfal run CAMPAIGN --out <scratch>/results` plus `options`, and the report it wrote.
+Page run_page(const std::string &scratch, const std::string &campaign, const std::vector<std::string> &options) {
+  Page p;
+  p.dir = scratch_dir(scratch) / "results";
+  std::vector<std::string> args{"run", MFAL_SOURCE_DIR "/tests/report/data/" + campaign, "--out", p.dir.string()};
+  args.insert(args.end(), options.begin(), options.end());
+  const auto run = run_mfal(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  p.html = read_text(p.dir / "report.html");
+  return p;
+}
+
+}  // namespace
 
 const Page &report_page() {
   static const Page page = [] {
-    Page p;
-    p.dir = scratch_dir("report-page") / "results";
-    const auto run = run_mfal({"run", MFAL_SOURCE_DIR "/tests/report/data/report-page.json", "--out", p.dir.string()});
-    EXPECT_EQ(run.exit_code, 0) << run.err;
-    p.html = read_text(p.dir / "report.html");
+    Page p = run_page("report-page", "report-page.json", {});
     p.counterexamples = config::load_json_file(p.dir / "counterexamples.json");
     return p;
   }();
@@ -21,15 +32,7 @@ const Page &report_page() {
 }
 
 const Page &requirements_page() {
-  static const Page page = [] {
-    Page p;
-    p.dir = scratch_dir("report-requirements") / "results";
-    const auto run = run_mfal(
-        {"run", MFAL_SOURCE_DIR "/tests/report/data/requirements", "--out", p.dir.string(), "--jobs", "2", "--quiet"});
-    EXPECT_EQ(run.exit_code, 0) << run.err;
-    p.html = read_text(p.dir / "report.html");
-    return p;
-  }();
+  static const Page page = run_page("report-requirements", "requirements", {"--jobs", "2", "--quiet"});
   return page;
 }
 
