@@ -6,17 +6,15 @@
 #include "report/comparisons.hpp"
 #include "report/requirement_summary.hpp"
 
-#include <boost/property_tree/ptree.hpp>
-#include <boost/property_tree/xml_parser.hpp>
+#include "svg_elements.hpp"
+
 #include <gtest/gtest.h>
 
 #include <regex>
-#include <sstream>
 
 namespace mfal::campaign::comparisons_test {
 
 using nlohmann::json;
-using boost::property_tree::ptree;
 
 TEST(Comparisons, ReadsEachSideAsAnExpressionOverTheSignals) {
   const std::vector<std::string> signals = {"y4", "y5", "mu"};
@@ -78,33 +76,8 @@ TEST(Comparisons, LeavesOutWhatItCannotRead) {
   EXPECT_EQ(named[0].read.text(), "x1");
 }
 
-// The elements of every <svg> in `html`, in document order.
-struct Element {
-  std::string name;
-  ptree node;
-  std::string attr(const std::string &a) const { return node.get<std::string>("<xmlattr>." + a, ""); }
-};
-void flatten(const ptree &tree, std::vector<Element> &out) {
-  for (const auto &[name, child] : tree) {
-    if (name == "<xmlattr>" || name == "<xmlcomment>") continue;
-    out.push_back({name, child});
-    flatten(child, out);
-  }
-}
-std::vector<std::vector<Element>> svgs_of(const std::string &html) {
-  std::istringstream in("<root>" + html + "</root>");
-  ptree tree;
-  boost::property_tree::read_xml(in, tree);
-  std::vector<Element> all;
-  flatten(tree, all);
-  std::vector<std::vector<Element>> out;
-  for (const auto &e : all)
-    if (e.name == "svg") {
-      out.emplace_back();
-      flatten(e.node, out.back());
-    }
-  return out;
-}
+using Element = test::SvgElement;
+using test::svgs_of;
 std::string title_of(const std::vector<Element> &svg) {
   for (const auto &e : svg)
     if (e.attr("class") == "title") return e.node.data();

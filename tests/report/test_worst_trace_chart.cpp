@@ -8,18 +8,16 @@
 #include "report/svg_plot.hpp"
 #include "report/worst_trace_chart.hpp"
 
-#include <boost/property_tree/ptree.hpp>
-#include <boost/property_tree/xml_parser.hpp>
+#include "svg_elements.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 
 namespace mfal::campaign {
 namespace {
 
 using nlohmann::json;
-using boost::property_tree::ptree;
 
 // 100 rows at 0.02 s of at most 150 steps (3 s): x from -1.5 to 1.5, theta
 // from 0 to 0.99. The predicates put thresholds 1 and 1.02 on x a hair
@@ -46,36 +44,9 @@ json worst(bool truncated) {
             {"param_names", {"fixed", "a", "b"}}}}};
 }
 
-struct ChartElement {
-  std::string name;
-  ptree node;
-  std::string attr(const std::string &a) const { return node.get<std::string>("<xmlattr>." + a, ""); }
-  double num(const std::string &a) const { return std::stod(attr(a)); }
-};
-
-void collect(const ptree &tree, std::vector<ChartElement> &out) {
-  for (const auto &[name, child] : tree) {
-    if (name == "<xmlattr>" || name == "<xmlcomment>") continue;
-    out.push_back({name, child});
-    collect(child, out);
-  }
-}
-
+using ChartElement = test::SvgElement;
 // Every <svg> of the section, each as its elements in document order.
-std::vector<std::vector<ChartElement>> charts(const std::string &html) {
-  std::istringstream in("<root>" + html + "</root>");
-  ptree tree;
-  boost::property_tree::read_xml(in, tree);
-  std::vector<ChartElement> all;
-  collect(tree, all);
-  std::vector<std::vector<ChartElement>> out;
-  for (const auto &e : all)
-    if (e.name == "svg") {
-      out.emplace_back();
-      collect(e.node, out.back());
-    }
-  return out;
-}
+std::vector<std::vector<ChartElement>> charts(const std::string &html) { return test::svgs_of(html); }
 
 std::vector<ChartElement> of_class(const std::vector<ChartElement> &chart, const std::string &cls) {
   std::vector<ChartElement> out;
