@@ -85,6 +85,8 @@ struct Group {
   const CampaignRecord *record;
   std::vector<const RunRecord *> runs;
   std::string colour;
+  json efficacy;               // method_efficacy over the runs, for the cards and the table
+  bool regions_exact = false;  // some run's regions are the benchmark's known ones
 };
 
 // Mean &#177; the half-width of its 95 % interval over seeds.
@@ -180,12 +182,8 @@ std::string efficacy_html(const std::vector<Group> &groups) {
         "<th>confirmed / cost</th><th>regions found</th></tr>\n";
   bool exact = false;
   for (const auto &g : groups) {
-    std::vector<RunEfficacy> runs;
-    for (const RunRecord *r : g.runs) {
-      runs.push_back(run_efficacy(*r, *g.record));
-      exact = exact || runs.back().regions_exact;
-    }
-    const json e = method_efficacy(runs);
+    exact = exact || g.regions_exact;
+    const json &e = g.efficacy;
     const json &f = e.at("first_confirmed");
     os << "<tr><td class=\"l\"><span class=\"swatch\" style=\"background:" << g.colour << "\"></span>"
        << xml_escape(g.label) << "</td><td>" << ci_html(e.at("total_cost"), 1) << "</td><td>" << f.at("found").get<size_t>()
@@ -211,9 +209,7 @@ std::string failure_cards(const std::vector<Group> &groups) {
   std::ostringstream os;
   os << "<div class=\"cards\">\n";
   for (const auto &g : groups) {
-    std::vector<RunEfficacy> runs;
-    for (const RunRecord *r : g.runs) runs.push_back(run_efficacy(*r, *g.record));
-    const json e = method_efficacy(runs);
+    const json &e = g.efficacy;
     const json &f = e.at("first_confirmed");
     os << "<div class=\"card\"><div class=\"name\"><span class=\"swatch\" style=\"background:" << g.colour
        << "\"></span>" << xml_escape(g.label) << "</div><div class=\"big\">"
@@ -295,10 +291,17 @@ std::string experiment_section(const Requirement &requirement, size_t number, Ep
   std::vector<Group> groups;
   for (const ReportInput *in : inputs)
     for (const auto &m : in->record.campaign.methods) {
-      Group g{m.label, m.kind, &in->record, {}, palette(groups.size())};
+      Group g{m.label, m.kind, &in->record, {}, palette(groups.size()), json(), false};
       for (const auto &r : in->record.runs)
         if (r.label == m.label) g.runs.push_back(&r);
-      if (!g.runs.empty()) groups.push_back(std::move(g));
+      if (g.runs.empty()) continue;
+      std::vector<RunEfficacy> runs;
+      for (const RunRecord *r : g.runs) {
+        runs.push_back(run_efficacy(*r, *g.record));
+        g.regions_exact = g.regions_exact || runs.back().regions_exact;
+      }
+      g.efficacy = method_efficacy(runs);
+      groups.push_back(std::move(g));
     }
   const CampaignRecord &first = inputs.front()->record;
   std::ostringstream os;
