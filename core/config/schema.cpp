@@ -57,6 +57,20 @@ size_t code_points(const std::string &s) {
   return n;
 }
 
+// A count's bounds (minItems/maxItems, minProperties/maxProperties,
+// minLength/maxLength on `counted`): a violation for each it breaks;
+// whether it is over the maximum.
+bool check_count(const json &s, size_t n, const char *min_key, const char *max_key, const char *counted,
+                 const std::string &at, std::vector<SchemaViolation> &out) {
+  if (auto m = s.find(min_key); m != s.end() && n < m->get<double>())
+    out.push_back({at, "must have at least " + m->dump() + " " + counted});
+  if (auto m = s.find(max_key); m != s.end() && n > m->get<double>()) {
+    out.push_back({at, "must have at most " + m->dump() + " " + counted});
+    return true;
+  }
+  return false;
+}
+
 std::string short_dump(const json &v) {
   std::string s = v.dump();
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
@@ -229,13 +243,7 @@ class Validator {
 
   void strings(const json &s, const std::string &str, const std::string &at, std::vector<SchemaViolation> &out) const {
     const size_t n = code_points(str);
-    if (auto m = s.find("minLength"); m != s.end() && n < m->get<double>())
-      out.push_back({at, "must have at least " + m->dump() + " characters"});
-    bool too_long = false;
-    if (auto m = s.find("maxLength"); m != s.end() && n > m->get<double>()) {
-      out.push_back({at, "must have at most " + m->dump() + " characters"});
-      too_long = true;
-    }
+    const bool too_long = check_count(s, n, "minLength", "maxLength", "characters", at, out);
     if (auto p = s.find("pattern"); p != s.end() && !too_long) {
       // std::regex's matcher recurses once per character: a long enough
       // string overflows the stack, so none reaches it.
@@ -279,10 +287,7 @@ class Validator {
         }
       }
     }
-    if (auto m = s.find("minProperties"); m != s.end() && doc.size() < m->get<double>())
-      out.push_back({at, "must have at least " + m->dump() + " properties"});
-    if (auto m = s.find("maxProperties"); m != s.end() && doc.size() > m->get<double>())
-      out.push_back({at, "must have at most " + m->dump() + " properties"});
+    check_count(s, doc.size(), "minProperties", "maxProperties", "properties", at, out);
   }
 
   void arrays(const json &s, const json &doc, const std::string &at, std::vector<SchemaViolation> &out,
@@ -292,10 +297,7 @@ class Validator {
       for (size_t i = 0; i < n; ++i)
         validate(items->is_array() ? (*items)[i] : *items, doc[i], child(at, i), out, depth + 1);
     }
-    if (auto m = s.find("minItems"); m != s.end() && doc.size() < m->get<double>())
-      out.push_back({at, "must have at least " + m->dump() + " items"});
-    if (auto m = s.find("maxItems"); m != s.end() && doc.size() > m->get<double>())
-      out.push_back({at, "must have at most " + m->dump() + " items"});
+    check_count(s, doc.size(), "minItems", "maxItems", "items", at, out);
   }
 
   void combinators(const json &s, const json &doc, const std::string &at, std::vector<SchemaViolation> &out,
