@@ -7,6 +7,7 @@
 #include <cmath>
 #include <regex>
 #include <sstream>
+#include <utility>
 
 namespace mfal::campaign {
 
@@ -126,15 +127,19 @@ std::string trace_section(const json &w, const Episode &e, const std::vector<std
   // Terminated before its step limit (a truncated episode ran its course).
   const bool ended_early = t.contains("terminated_at") && !t.at("terminated_at").is_null() && !t.value("truncated", false);
   size_t colour = 0;
-  for (size_t i : shown) {
-    LineChart chart(names[i], e.x_label(), names[i], 370, 220);
+  // Signal column i over the episode, in the next colour.
+  auto series_of = [&](size_t i) {
     Series s;
     s.colour = palette(colour++);
     for (size_t k = 0; k < rows.size(); ++k) {
       s.x.push_back(e.time(k));
       s.y.push_back(rows[k].at(i));
     }
-    chart.add(s);
+    return s;
+  };
+  for (size_t i : shown) {
+    LineChart chart(names[i], e.x_label(), names[i], 370, 220);
+    chart.add(series_of(i));
     for (double th : thresholds(e.compared, i)) chart.add_rule({th, "threshold " + short_number(th), "#dc2626"});
     std::vector<size_t> reading;  // the predicates that mention it
     for (size_t p = 0; p < e.predicates.size(); ++p)
@@ -154,14 +159,9 @@ std::string trace_section(const json &w, const Episode &e, const std::vector<std
     os << "</div>\n<h4>Input signals</h4>\n<div class=\"grid\">\n";
     LineChart chart("input signals", e.x_label(), "value", 370, 220);
     for (size_t i : inputs) {
-      Series s;
+      Series s = series_of(i);
       s.name = names[i];
-      s.colour = palette(colour++);
-      for (size_t k = 0; k < rows.size(); ++k) {
-        s.x.push_back(e.time(k));
-        s.y.push_back(rows[k].at(i));
-      }
-      chart.add(s);
+      chart.add(std::move(s));
     }
     os << chart.svg();
   }
