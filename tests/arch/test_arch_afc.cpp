@@ -142,5 +142,23 @@ TEST(ArchAfc, RejectsAStepThatDoesNotDivideTheControllerSample) {
   }
 }
 
+TEST(ArchAfc, RejectsATimeStepThatDoesNotDivideTheHorizon) {
+  // 0.3 s steps (a multiple of the controller's 0.01 s sample) do not divide the 55 s horizon.
+  for (const double step : {0.3, 100.0}) {
+    const json doc = {{"system",
+                       {{"levels", {{{"simulator", "arch-afc-high"}, {"config", {{"time_step", step}}}}}},
+                        {"specification", kSpecs.front()}}},
+                      {"space", {{"inputs", {{"throttle", {{"control_points", 1}}}, {"engine", {{"control_points", 1}}}}}}}};
+    try {
+      System sys(parse_campaign(doc, "afc.json"), test::registry());
+      ADD_FAILURE() << "accepted " << step;
+    } catch (const std::exception &e) {
+      EXPECT_NE(std::string(e.what()).find("afc.json: /system/levels/0/config"), std::string::npos) << "message: " << e.what();
+      EXPECT_NE(std::string(e.what()).find("/time_step: must divide the horizon of 55"), std::string::npos)
+          << "message: " << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mfal::campaign
