@@ -197,9 +197,9 @@ std::string falsifying_input_charts(const Episode &e) {
   }
   for (const auto &[text, cs] : compared) {
     if (inputs.count(text)) continue;
-    const Expression &read = cs.front().read;
+    const Expression &compared_side = cs.front().read;
     os << "<div class=\"output\">"
-       << chart_of(text, over_rows([&](const std::vector<double> &row) { return read.value(row); }), cs, colour++)
+       << chart_of(text, over_rows([&](const std::vector<double> &row) { return compared_side.value(row); }), cs, colour++)
        << "</div>\n";
   }
   bool none_read = compared.empty();
