@@ -89,6 +89,11 @@ struct Group {
   bool regions_exact = false;  // some run's regions are the benchmark's known ones
 };
 
+// The method's name after a square of its colour (tables, cards).
+std::string swatch_label(const Group &g) {
+  return "<span class=\"swatch\" style=\"background:" + g.colour + "\"></span>" + xml_escape(g.label);
+}
+
 // Mean &#177; the half-width of its 95 % interval over seeds.
 std::string fmt_ci(const MeanCi &m, int prec) {
   if (std::isnan(m.mean)) return "-";
@@ -185,8 +190,7 @@ std::string efficacy_html(const std::vector<Group> &groups) {
     exact = exact || g.regions_exact;
     const json &e = g.efficacy;
     const json &f = e.at("first_confirmed");
-    os << "<tr><td class=\"l\"><span class=\"swatch\" style=\"background:" << g.colour << "\"></span>"
-       << xml_escape(g.label) << "</td><td>" << ci_html(e.at("total_cost"), 1) << "</td><td>" << f.at("found").get<size_t>()
+    os << "<tr><td class=\"l\">" << swatch_label(g) << "</td><td>" << ci_html(e.at("total_cost"), 1) << "</td><td>" << f.at("found").get<size_t>()
        << " of " << f.at("runs").get<size_t>() << "</td><td>"
        << (f.at("median_cost").is_null() ? std::string("not reached") : fixed_number(f.at("median_cost").get<double>(), 1))
        << "</td><td>" << ci_html(e.at("confirmed"), 1) << "</td><td>" << ci_html(e.at("confirmed_per_cost"), 4)
@@ -211,8 +215,7 @@ std::string failure_cards(const std::vector<Group> &groups) {
   for (const auto &g : groups) {
     const json &e = g.efficacy;
     const json &f = e.at("first_confirmed");
-    os << "<div class=\"card\"><div class=\"name\"><span class=\"swatch\" style=\"background:" << g.colour
-       << "\"></span>" << xml_escape(g.label) << "</div><div class=\"big\">"
+    os << "<div class=\"card\"><div class=\"name\">" << swatch_label(g) << "</div><div class=\"big\">"
        << fixed_number(e.at("confirmed").at("mean").get<double>(), 1)
        << "</div><div class=\"small\">real failures per seed (distinct confirmed counterexamples)<br/>for a total cost of "
        << ci_html(e.at("total_cost"), 1) << "; regions " << ci_html(e.at("regions_found"), 1) << "<br/>first one: "
@@ -236,8 +239,7 @@ std::string confirmation_html(const std::vector<Group> &groups) {
               "<tr><th class=\"l\">method</th><th class=\"l\">level</th><th>found</th><th>confirmed</th>"
               "<th>refuted</th><th>confirmed rate</th><th>duplicate</th><th>not run on the top level</th></tr>\n";
       const Interval ci = j.confirmed_rate95();
-      os << "<tr><td class=\"l\"><span class=\"swatch\" style=\"background:" << g.colour << "\"></span>"
-         << xml_escape(g.label) << "</td><td class=\"l\">" << j.level << ": <code>"
+      os << "<tr><td class=\"l\">" << swatch_label(g) << "</td><td class=\"l\">" << j.level << ": <code>"
          << xml_escape(g.record->system.simulators[j.level]) << "</code></td><td>" << j.found << "</td><td>"
          << j.confirmed << "</td><td>" << j.refuted << "</td><td>";
       if (std::isnan(j.confirmed_rate())) os << "-";
@@ -273,8 +275,7 @@ std::string counts_table(const std::vector<Group> &groups) {
       ccost.push_back(s.at("confirmation").at("cost"));
       if (!s.at("min_top_robustness").is_null()) rho.push_back(s.at("min_top_robustness"));
     }
-    os << "<tr><td class=\"l\"><span class=\"swatch\" style=\"background:" << g.colour << "\"></span>"
-       << xml_escape(g.label) << "</td><td>" << g.runs.size() << "</td><td>" << fmt_ci(mean_ci(paper), 1) << "</td><td>"
+    os << "<tr><td class=\"l\">" << swatch_label(g) << "</td><td>" << g.runs.size() << "</td><td>" << fmt_ci(mean_ci(paper), 1) << "</td><td>"
        << fmt_ci(mean_ci(conf), 1) << "</td><td>" << fmt_ci(mean_ci(top), 1) << "</td><td>" << fmt_ci(mean_ci(cost), 1)
        << "</td><td>" << fmt_ci(mean_ci(ccost), 1) << "</td><td>" << fmt_ci(mean_ci(rho), 3) << "</td></tr>\n";
   }
