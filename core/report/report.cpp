@@ -85,7 +85,14 @@ struct Group {
   const CampaignRecord *record;
   std::vector<const RunRecord *> runs;
   std::string colour;
+  json efficacy;               // method_efficacy over the runs, for the cards and the table
+  bool regions_exact = false;  // some run's regions are the benchmark's known ones
 };
+
+// The method's name after a square of its colour (tables, cards).
+std::string swatch_label(const Group &g) {
+  return "<span class=\"swatch\" style=\"background:" + g.colour + "\"></span>" + xml_escape(g.label);
+}
 
 // Mean &#177; the half-width of its 95 % interval over seeds.
 std::string fmt_ci(const MeanCi &m, int prec) {
@@ -180,15 +187,10 @@ std::string efficacy_html(const std::vector<Group> &groups) {
         "<th>confirmed / cost</th><th>regions found</th></tr>\n";
   bool exact = false;
   for (const auto &g : groups) {
-    std::vector<RunEfficacy> runs;
-    for (const RunRecord *r : g.runs) {
-      runs.push_back(run_efficacy(*r, *g.record));
-      exact = exact || runs.back().regions_exact;
-    }
-    const json e = method_efficacy(runs);
+    exact = exact || g.regions_exact;
+    const json &e = g.efficacy;
     const json &f = e.at("first_confirmed");
-    os << "<tr><td class=\"l\"><span class=\"swatch\" style=\"background:" << g.colour << "\"></span>"
-       << xml_escape(g.label) << "</td><td>" << ci_html(e.at("total_cost"), 1) << "</td><td>" << f.at("found").get<size_t>()
+    os << "<tr><td class=\"l\">" << swatch_label(g) << "</td><td>" << ci_html(e.at("total_cost"), 1) << "</td><td>" << f.at("found").get<size_t>()
        << " of " << f.at("runs").get<size_t>() << "</td><td>"
        << (f.at("median_cost").is_null() ? std::string("not reached") : fixed_number(f.at("median_cost").get<double>(), 1))
        << "</td><td>" << ci_html(e.at("confirmed"), 1) << "</td><td>" << ci_html(e.at("confirmed_per_cost"), 4)
@@ -211,12 +213,9 @@ std::string failure_cards(const std::vector<Group> &groups) {
   std::ostringstream os;
   os << "<div class=\"cards\">\n";
   for (const auto &g : groups) {
-    std::vector<RunEfficacy> runs;
-    for (const RunRecord *r : g.runs) runs.push_back(run_efficacy(*r, *g.record));
-    const json e = method_efficacy(runs);
+    const json &e = g.efficacy;
     const json &f = e.at("first_confirmed");
-    os << "<div class=\"card\"><div class=\"name\"><span class=\"swatch\" style=\"background:" << g.colour
-       << "\"></span>" << xml_escape(g.label) << "</div><div class=\"big\">"
+    os << "<div class=\"card\"><div class=\"name\">" << swatch_label(g) << "</div><div class=\"big\">"
        << fixed_number(e.at("confirmed").at("mean").get<double>(), 1)
        << "</div><div class=\"small\">real failures per seed (distinct confirmed counterexamples)<br/>for a total cost of "
        << ci_html(e.at("total_cost"), 1) << "; regions " << ci_html(e.at("regions_found"), 1) << "<br/>first one: "
@@ -240,8 +239,7 @@ std::string confirmation_html(const std::vector<Group> &groups) {
               "<tr><th class=\"l\">method</th><th class=\"l\">level</th><th>found</th><th>confirmed</th>"
               "<th>refuted</th><th>confirmed rate</th><th>duplicate</th><th>not run on the top level</th></tr>\n";
       const Interval ci = j.confirmed_rate95();
-      os << "<tr><td class=\"l\"><span class=\"swatch\" style=\"background:" << g.colour << "\"></span>"
-         << xml_escape(g.label) << "</td><td class=\"l\">" << j.level << ": <code>"
+      os << "<tr><td class=\"l\">" << swatch_label(g) << "</td><td class=\"l\">" << j.level << ": <code>"
          << xml_escape(g.record->system.simulators[j.level]) << "</code></td><td>" << j.found << "</td><td>"
          << j.confirmed << "</td><td>" << j.refuted << "</td><td>";
       if (std::isnan(j.confirmed_rate())) os << "-";
@@ -277,8 +275,7 @@ std::string counts_table(const std::vector<Group> &groups) {
       ccost.push_back(s.at("confirmation").at("cost"));
       if (!s.at("min_top_robustness").is_null()) rho.push_back(s.at("min_top_robustness"));
     }
-    os << "<tr><td class=\"l\"><span class=\"swatch\" style=\"background:" << g.colour << "\"></span>"
-       << xml_escape(g.label) << "</td><td>" << g.runs.size() << "</td><td>" << fmt_ci(mean_ci(paper), 1) << "</td><td>"
+    os << "<tr><td class=\"l\">" << swatch_label(g) << "</td><td>" << g.runs.size() << "</td><td>" << fmt_ci(mean_ci(paper), 1) << "</td><td>"
        << fmt_ci(mean_ci(conf), 1) << "</td><td>" << fmt_ci(mean_ci(top), 1) << "</td><td>" << fmt_ci(mean_ci(cost), 1)
        << "</td><td>" << fmt_ci(mean_ci(ccost), 1) << "</td><td>" << fmt_ci(mean_ci(rho), 3) << "</td></tr>\n";
   }
@@ -288,21 +285,29 @@ std::string counts_table(const std::vector<Group> &groups) {
   return os.str();
 }
 
-// anchor: the section's id, when a summary above links to it.
-std::string experiment_section(const std::string &experiment, const std::vector<const ReportInput *> &inputs,
-                               size_t number, const std::string &anchor) {
+// The section of requirement `number`; its anchor is the section's id, when a summary above links to it.
+std::string experiment_section(const Requirement &requirement, size_t number, Episodes &episodes) {
+  const std::vector<const ReportInput *> &inputs = requirement.campaigns;
+  const std::string &anchor = requirement.anchor;
   std::vector<Group> groups;
   for (const ReportInput *in : inputs)
     for (const auto &m : in->record.campaign.methods) {
-      Group g{m.label, m.kind, &in->record, {}, palette(groups.size())};
+      Group g{m.label, m.kind, &in->record, {}, palette(groups.size()), json(), false};
       for (const auto &r : in->record.runs)
         if (r.label == m.label) g.runs.push_back(&r);
-      if (!g.runs.empty()) groups.push_back(std::move(g));
+      if (g.runs.empty()) continue;
+      std::vector<RunEfficacy> runs;
+      for (const RunRecord *r : g.runs) {
+        runs.push_back(run_efficacy(*r, *g.record));
+        g.regions_exact = g.regions_exact || runs.back().regions_exact;
+      }
+      g.efficacy = method_efficacy(runs);
+      groups.push_back(std::move(g));
     }
   const CampaignRecord &first = inputs.front()->record;
   std::ostringstream os;
   os << (anchor.empty() ? std::string("<section>") : "<section id=\"" + anchor + "\">") << "\n<h2>"
-     << xml_escape(experiment) << "</h2>\n";
+     << xml_escape(requirement.name) << "</h2>\n";
   for (const ReportInput *in : inputs) {
     const auto &rec = in->record;
     os << "<p class=\"sys\"><b>" << xml_escape(rec.campaign.name) << "</b>";
@@ -389,7 +394,8 @@ std::string experiment_section(const std::string &experiment, const std::vector<
 
   // The worst counterexample across the experiment's campaigns.
   const ReportInput *worst = lowest_worst_trace(inputs, "trace");
-  if (worst) os << worst_trace_section(worst->worst_trace, worst->record.system.param_names);
+  if (worst)
+    os << worst_trace_section(worst->worst_trace, episodes.of(worst->worst_trace), worst->record.system.param_names);
   for (const ReportInput *in : inputs)
     if (in->worst_trace.is_object() && in->worst_trace.contains("replay_failure"))
       os << "<p class=\"note\">" << xml_escape(in->record.campaign.name) << ": "
@@ -413,34 +419,31 @@ const ReportInput *lowest_worst_trace(const std::vector<const ReportInput *> &in
 }
 
 std::string render_report(const std::vector<ReportInput> &inputs) {
+  // Campaigns that search input signals (the falsification competitions'
+  // problems) lead with each requirement's table row and best falsifying
+  // input, linked to its section.
+  const bool summary = searches_inputs(inputs);
   // One section per requirement (a campaign's experiment), grouped as its table rows are.
   std::vector<const CampaignRecord *> records;
   for (const auto &in : inputs) records.push_back(&in.record);
-  const std::vector<RequirementGroup> order = group_by_requirement(records);
-  std::vector<std::vector<const ReportInput *>> members;
-  for (const RequirementGroup &g : order) {
-    members.emplace_back();
-    for (size_t i : g.members) members.back().push_back(&inputs[i]);
+  std::vector<Requirement> requirements;
+  for (const RequirementGroup &g : group_by_requirement(records)) {
+    Requirement r{g.name, summary ? "experiment-" + std::to_string(requirements.size()) : std::string(), {}};
+    for (size_t i : g.members) r.campaigns.push_back(&inputs[i]);
+    requirements.push_back(std::move(r));
   }
   std::ostringstream os;
   os << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
      << "<title>mfal falsification report</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
   size_t runs = 0;
   for (const auto &in : inputs) runs += in.record.runs.size();
-  os << "<header><h1>Falsification report</h1><p>" << order.size() << " experiment(s), " << inputs.size()
+  os << "<header><h1>Falsification report</h1><p>" << requirements.size() << " experiment(s), " << inputs.size()
      << " campaign(s), " << runs
      << " run(s). A counterexample is an environment configuration whose closed-loop trajectory violates the "
         "specification (robustness &lt; 0).</p></header>\n<main>\n";
-  // Campaigns that search input signals (the falsification competitions'
-  // problems) lead with each requirement's table row and best falsifying input.
-  const bool summary = searches_inputs(inputs);
-  auto anchor = [&](size_t i) { return summary ? "experiment-" + std::to_string(i) : std::string(); };
-  if (summary) {
-    std::vector<Requirement> requirements;
-    for (size_t i = 0; i < order.size(); ++i) requirements.push_back({order[i].name, anchor(i), members[i]});
-    os << requirement_summary(requirements);
-  }
-  for (size_t i = 0; i < order.size(); ++i) os << experiment_section(order[i].name, members[i], i, anchor(i));
+  Episodes episodes;  // a worst trace the summary and its section both draw is read once
+  if (summary) os << requirement_summary(requirements, episodes);
+  for (size_t i = 0; i < requirements.size(); ++i) os << experiment_section(requirements[i], i, episodes);
   os << "</main>\n<footer>Generated by mfal from the run journals. Confirmation runs re-evaluate lower-level "
         "counterexamples on the top level; they are costed separately in the tables and included in the cost axes.</footer>\n"
      << "<script>" << report_script() << "</script>\n</body>\n</html>\n";
