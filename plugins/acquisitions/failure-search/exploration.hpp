@@ -35,6 +35,7 @@
 // count as found (prefix_levels.hpp) keeps its own value throughout.
 #pragma once
 
+#include "level_evidence.hpp"
 #include "within_tolerance.hpp"
 
 #include <mfal/cpp/model_view.hpp>
@@ -86,6 +87,15 @@ Exploration exploration_due(const mfal::sdk::ModelView &model, double share, con
   }
   if (!after) return Exploration::off;
   return exploring <= share * harvesting ? Exploration::due : Exploration::spent;
+}
+
+// Per lower level, whether the share may spend on it: while the chance
+// that its failures are more often refuted than confirmed
+// (level_evidence.hpp) stays below `doubt`. failures[l]: level l's.
+inline std::vector<bool> explorable_levels(const std::vector<FailureEvidence> &failures, double doubt) {
+  std::vector<bool> out(failures.size());
+  for (size_t l = 0; l < failures.size(); ++l) out[l] = chance_misleading(failures[l]) < doubt;
+  return out;
 }
 
 }  // namespace mfal::plugins::failure_search

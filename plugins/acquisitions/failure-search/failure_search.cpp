@@ -49,6 +49,7 @@
 // is valued by prefix_levels.hpp's rule once it has one.
 #include <mfal/cpp/config.hpp>
 #include "exploration.hpp"
+#include "level_share.hpp"
 #include "level_trust.hpp"
 #include "lookahead.hpp"
 #include "phase.hpp"
@@ -72,7 +73,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
                                               {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals",
                                                "evidence_radius", "evidence_floor", "trust_radius", "trust_prior",
                                                "phase", "search_balance", "region_discount", "probe_cost_floor",
-                                               "skip_refuted", "trust_share", "explore_share"});
+                                               "skip_refuted", "trust_share", "explore_share", "explore_doubt"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
     radius_ = c.number("penalty_radius", 0.2, 0.0, 10.0);
@@ -89,6 +90,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     refuted_ = RefutedPoints(c.flag("skip_refuted", false));
     share_ = LevelShare(c.number("trust_share", 0.0, 0.0, 1.0));
     explore_share_ = c.number("explore_share", 0.0, 0.0, 100.0);
+    explore_doubt_ = c.number("explore_doubt", 0.8, 0.5, 1.0);
   }
   uint32_t flags() const override { return MFAL_ACQ_COST_AWARE; }
 
@@ -98,6 +100,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     model.bounds(lower_, width_);
     for (size_t k = 0; k < width_.size(); ++k) width_[k] -= lower_[k];
     trust_.prepare(model, width_);
+    explorable_ = explorable_levels(trust_.failures(), explore_doubt_);
     share_.prepare(model, trust_.decisive());
     refuted_.prepare(model, width_);
     prefix_.prepare(model);
@@ -143,6 +146,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     exploration_ = phase_ == Phase::coverage && model.num_levels() > 1 && trust_.any_uncut()
                        ? exploration_due(model, explore_share_, width_, [this](uint32_t level) { return probe_cost(level); })
                        : Exploration::off;
+    if (exploration_ == Exploration::due && !any_explorable()) exploration_ = Exploration::spent;
   }
 
   double evaluate(const double *x, uint32_t level, double * /*no gradient*/) override {
@@ -204,7 +208,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     if (overspent_[level]) return 0.0;  // phase.hpp: the spend balance (search phase only)
     if (!share_.allows(level)) return 0.0;  // level_share.hpp
     if (exploration_ != Exploration::off && !prefix_.counts(level))  // exploration.hpp
-      return exploration_ == Exploration::due ? exploration_value(x, level, penalty) : 0.0;
+      return exploration_ == Exploration::due && explorable(level) ? exploration_value(x, level, penalty) : 0.0;
     joint_.compute(model_, x, level);
     const double sd = std::sqrt(std::max(joint_.var_top, 0.0));
     const double observed_var = std::max(joint_.var_level, 0.0) + std::max(model_.noise_variance(level), 0.0);
@@ -224,6 +228,14 @@ class FailureSearch : public mfal::sdk::Acquisition {
     const double plan = probe.reward / (cost + model_.cost(top_) * probe.go);
     const double found = failure_probability(joint_.mean_level, std::sqrt(std::max(joint_.var_level, 0.0))) / cost;
     return penalty * std::max(plan, found);  // prefix_levels.hpp
+  }
+
+  // exploration.hpp: whether the share may spend on `level`, and on some level.
+  bool explorable(uint32_t level) const { return level >= explorable_.size() || explorable_[level]; }
+  bool any_explorable() const {
+    for (uint32_t l = 0; l < top_; ++l)
+      if (!trust_.cut(l) && explorable(l)) return true;
+    return false;
   }
 
   // exploration.hpp: a probe's own failure chance away from the found
@@ -293,6 +305,8 @@ class FailureSearch : public mfal::sdk::Acquisition {
   Phase phase_ = Phase::coverage;
   bool balance_ = true;          // phase.hpp's spend balance in the search phase
   double explore_share_ = 0.0;   // exploration.hpp
+  double explore_doubt_ = 0.8;   // exploration.hpp: explorable_levels
+  std::vector<bool> explorable_;  // per lower level
   Exploration exploration_ = Exploration::off;  // exploration.hpp: off, due (this iteration probes) or spent
   RegionDiscount unconnected_{1.0};  // exploration.hpp's 1 - connected(x)
   std::vector<bool> overspent_;  // per level, in the search phase

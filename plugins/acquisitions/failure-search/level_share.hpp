@@ -22,17 +22,13 @@
 
 #include <mfal/cpp/model_view.hpp>
 
+#include "level_evidence.hpp"
 #include "spend.hpp"
 
 #include <cstdint>
 #include <vector>
 
 namespace mfal::plugins::failure_search {
-
-// A level's decisive pairs (above): agree of total.
-struct SignEvidence {
-  int agree = 0, total = 0;
-};
 
 // cap_l of the rule above.
 inline double share_cap(double floor, const SignEvidence &e) {

@@ -25,12 +25,13 @@
 
 #include <mfal/cpp/model_view.hpp>
 
-#include "level_share.hpp"
+#include "level_evidence.hpp"
 #include "predictive.hpp"
 #include "within_tolerance.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace mfal::plugins::failure_search {
@@ -59,7 +60,7 @@ class LevelTrust {
       if (low.level == top) continue;
       for (const Obs &high : obs)
         if (high.level == top && close(low.x, high.x, tolerance))
-          pairs_[low.level].push_back({low.x, (low.y < 0.0) == (high.y < 0.0), low.y < 0.0 || high.y < 0.0});
+          pairs_[low.level].push_back({low.x, (low.y < 0.0) == (high.y < 0.0), low.y < 0.0 || high.y < 0.0, low.y < 0.0});
     }
   }
 
@@ -81,7 +82,16 @@ class LevelTrust {
     return total > 0.0 ? std::max(0.0, 2.0 * agree / total - 1.0) : 1.0;
   }
 
-  // Per lower level, its decisive pairs: those where either side fails (level_share.hpp).
+  // Per lower level, its failures the top level confirmed or refuted (level_evidence.hpp).
+  std::vector<FailureEvidence> failures() const {
+    std::vector<FailureEvidence> out(pairs_.size());
+    for (size_t l = 0; l < pairs_.size(); ++l)
+      for (const Pair &p : pairs_[l])
+        if (p.level_fails) (p.agree ? out[l].confirmed : out[l].refuted) += 1;
+    return out;
+  }
+
+  // Per lower level, its decisive pairs: those where either side fails (level_evidence.hpp).
   std::vector<SignEvidence> decisive() const {
     std::vector<SignEvidence> out(pairs_.size());
     for (size_t l = 0; l < pairs_.size(); ++l)
@@ -115,7 +125,8 @@ class LevelTrust {
   struct Pair {
     std::vector<double> x;
     bool agree;
-    bool decisive;  // either side fails
+    bool decisive;     // either side fails
+    bool level_fails;  // the lower level's observation fails
   };
   bool close(const std::vector<double> &a, const std::vector<double> &b, double tolerance) const {
     return within_tolerance(a.data(), b.data(), width_, tolerance);
