@@ -44,7 +44,7 @@ mfal_add_test(acquisition_mes_information_test
   LINK mfal_acquisition_common
   LABELS acquisition)
 mfal_add_test(acquisition_failure_search_test
-  SOURCES test_failure_search.cpp test_failure_search_refuted.cpp test_failure_search_explore_doubt.cpp
+  SOURCES test_failure_search.cpp test_failure_search_refuted.cpp test_failure_search_level_evidence.cpp
   LINK mfal_model mfal_plugin_host mfal_acquisition_common
   DEPENDS mfal_plugin_failure-search
   LABELS acquisition)

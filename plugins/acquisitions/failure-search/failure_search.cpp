@@ -44,7 +44,9 @@
 // cost counts as at least this share of the top level's, probe_cost),
 // skip_refuted (false; the falsify preset's true: refuted.hpp), trust_share
 // (0, no cap: level_share.hpp), explore_share (0, off; the falsify preset's
-// 0.25: exploration.hpp).
+// 0.25: exploration.hpp), explore_doubt (0.8: exploration.hpp's level rule),
+// evidence_trust (false; true: a lower level's failures weigh on the gate
+// by its confirmed and refuted counterexamples, level_evidence.hpp).
 // A level whose counterexamples the host counts as found (a prefix level)
 // is valued by prefix_levels.hpp's rule once it has one.
 #include <mfal/cpp/config.hpp>
@@ -73,7 +75,8 @@ class FailureSearch : public mfal::sdk::Acquisition {
                                               {"confirm_threshold", "penalty_radius", "penalty_depth", "quadrature_intervals",
                                                "evidence_radius", "evidence_floor", "trust_radius", "trust_prior",
                                                "phase", "search_balance", "region_discount", "probe_cost_floor",
-                                               "skip_refuted", "trust_share", "explore_share", "explore_doubt"});
+                                               "skip_refuted", "trust_share", "explore_share", "explore_doubt",
+                                               "evidence_trust"});
     threshold_ = c.number("confirm_threshold", 0.5, 0.5, 0.99);
     quantile_ = normal_quantile(threshold_);
     radius_ = c.number("penalty_radius", 0.2, 0.0, 10.0);
@@ -91,6 +94,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
     share_ = LevelShare(c.number("trust_share", 0.0, 0.0, 1.0));
     explore_share_ = c.number("explore_share", 0.0, 0.0, 100.0);
     explore_doubt_ = c.number("explore_doubt", 0.8, 0.5, 1.0);
+    evidence_trust_ = c.flag("evidence_trust", false);
   }
   uint32_t flags() const override { return MFAL_ACQ_COST_AWARE; }
 
@@ -106,16 +110,21 @@ class FailureSearch : public mfal::sdk::Acquisition {
     prefix_.prepare(model);
     confirmed_.clear();
     failures_.clear();
+    failure_weight_.clear();
     gated_ = model.num_levels() > 1 && evidence_radius_ > 0.0 && trust_.any_uncut();
     std::vector<double> x;
     double y;
     probed_.clear();
     if (gated_) {
+      const std::vector<FailureEvidence> failures = trust_.failures();
       uint32_t level;
       for (size_t i = 0; i < model.num_observations(); ++i) {
         model.observation(i, x, level, y);
         if (level != top_ && trust_.cut(level)) continue;  // level_trust.hpp: a level cut by the model is absent
-        if (y < 0.0) failures_.push_back(x);
+        if (y < 0.0) {
+          failures_.push_back(x);
+          failure_weight_.push_back(evidence_trust_ && level != top_ ? failure_evidence_weight(failures[level]) : 1.0);
+        }
         else if (level != top_) probed_.push_back(x);
       }
       tolerance_ = model.distinct_tolerance();
@@ -273,9 +282,16 @@ class FailureSearch : public mfal::sdk::Acquisition {
     if (!gated_) return 1.0;
     for (const auto &p : probed_)  // the probe-then-confirm plan's confirmation
       if (within_tolerance(x, p)) return 1.0;
-    double nearest = INFINITY;
-    for (const auto &f : failures_) nearest = std::min(nearest, box_distance2(x, f, 1.0));
-    const double e = std::exp(-nearest / (2.0 * static_cast<double>(width_.size()) * evidence_radius_ * evidence_radius_));
+    const double spread = 2.0 * static_cast<double>(width_.size()) * evidence_radius_ * evidence_radius_;
+    double e = 0.0;
+    if (!evidence_trust_) {
+      double nearest = INFINITY;
+      for (const auto &f : failures_) nearest = std::min(nearest, box_distance2(x, f, 1.0));
+      e = std::exp(-nearest / spread);
+    } else {  // level_evidence.hpp: each failure at its level's weight
+      for (size_t i = 0; i < failures_.size(); ++i)
+        e = std::max(e, failure_weight_[i] * std::exp(-box_distance2(x, failures_[i], 1.0) / spread));
+    }
     return evidence_floor_ + (1.0 - evidence_floor_) * e;
   }
 
@@ -315,6 +331,8 @@ class FailureSearch : public mfal::sdk::Acquisition {
   std::vector<double> lower_, width_;
   std::vector<std::vector<double>> confirmed_;
   std::vector<std::vector<double>> failures_;  // failing observations of any level, when gated
+  std::vector<double> failure_weight_;         // each one's weight for the gate (evidence_trust)
+  bool evidence_trust_ = false;                // level_evidence.hpp's weights on the gate
   std::vector<std::vector<double>> probed_;    // the other lower-level observations, when gated
   LevelTrust trust_{0.0, 1.0};  // the constructor sets the configured one
   PrefixLevels prefix_;

@@ -17,6 +17,16 @@
 // (the Beta-binomial identity): 1/2 with no evidence, 3/4 after one
 // refutation, 7/8 after two, 11/16 after one confirmation and two
 // refutations.
+//
+// The evidence gate's weight of one of the level's failures (config
+// evidence_trust): twice the posterior mean precision, at most 1,
+//
+//   w = min(1, 2 (1 + c) / (2 + c + r)),
+//
+// 1 while the level is confirmed at least as often as refuted, 2/3 after
+// one refutation, 1/2 after two, towards 0 for a level the top level
+// refutes every time: a failure of a level that is wrong more often than
+// right is weaker evidence that the top level fails near it.
 #pragma once
 
 #include <algorithm>
@@ -39,6 +49,10 @@ inline double chance_misleading(const FailureEvidence &e) {
   for (int k = e.confirmed + 1; k <= n; ++k)
     tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) - n * std::log(2.0));
   return std::min(1.0, tail);
+}
+
+inline double failure_evidence_weight(const FailureEvidence &e) {
+  return std::min(1.0, 2.0 * (1.0 + e.confirmed) / (2.0 + e.confirmed + e.refuted));
 }
 
 }  // namespace mfal::plugins::failure_search

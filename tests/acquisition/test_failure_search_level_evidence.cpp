@@ -8,7 +8,11 @@
 // failure, and the share unspent, leave no probe worth anything and the
 // top level its coverage value; the same two confirmed (P = 1/8) and one
 // refuted (3/4, below the default 0.8) leave the probe its exploring value,
-// as does explore_doubt 1 (the rule off) with two refuted.
+// as does explore_doubt 1 (the rule off) with two refuted. The evidence
+// gate's weights (config evidence_trust): a top-level run beside a failure
+// of a level refuted twice is worth f + (1 - f) / 2 of its value without
+// them (weight 1/2, f the gate's floor), beside one of a level confirmed
+// twice the same bit for bit.
 #include "fixture.hpp"
 #include "hand_made_model.hpp"
 #include "level_evidence.hpp"
@@ -105,4 +109,35 @@ TEST(FailureSearchExploreDoubt, ARefutedLevelIsNoLongerProbedAConfirmedOneIs) {
     }
   }
   EXPECT_THROW(bundled().create_acquisition("failure-search", {{"explore_doubt", 0.4}}), std::exception);
+}
+
+// Two levels, costs 1 and 5, the gate on (radius 1, floor 0.05): the cheap
+// level failed at 0.35 and 0.45, the top level answered there with
+// `top_answer`, and the cheap level failed at 0.9, unanswered.
+TEST(FailureSearchEvidenceTrust, ARefutedLevelsFailuresWeighLessOnTheGate) {
+  auto model = [](double top_answer, double scale) {
+    HandMadeModel m;
+    m.belief = {[](double) { return Belief{-0.2, 1.0}; }, [](double) { return Belief{0.3, 1.0}; }};
+    m.cov_with_top = {[](double) { return 0.5; }, [](double) { return 1.0; }};
+    m.costs = {1.0, 5.0};
+    m.noise = {0.0, 0.0};
+    m.observations = {{0.35, 0, -0.3}, {0.35, 1, top_answer}, {0.45, 0, -0.3}, {0.45, 1, top_answer}, {0.9, 0, -0.1}};
+    if (top_answer < 0.0) m.confirmed = {0.35, 0.45};
+    m.scale = scale;
+    return m;
+  };
+  const nlohmann::json weighed = {{"evidence_trust", true}}, plain = {{"evidence_trust", false}};
+  for (double scale : {1e-3, 1.0, 1e3}) {
+    HandMadeModel refuted = model(0.4, scale), confirmed = model(-0.4, scale);
+    const double without = explore_rule_value(refuted, 0.9, 1, plain);
+    EXPECT_GT(without, 0.0) << scale;
+    EXPECT_NEAR(explore_rule_value(refuted, 0.9, 1, weighed) / without, 0.05 + 0.95 * 0.5, 1e-12) << scale;
+    EXPECT_EQ(explore_rule_value(confirmed, 0.9, 1, weighed), explore_rule_value(confirmed, 0.9, 1, plain)) << scale;
+    // The probe of the cheap level is not gated: the same with and without the weights.
+    EXPECT_EQ(explore_rule_value(refuted, 0.6, 0, weighed), explore_rule_value(refuted, 0.6, 0, plain)) << scale;
+  }
+  EXPECT_DOUBLE_EQ(fs::failure_evidence_weight({0, 2}), 0.5);
+  EXPECT_DOUBLE_EQ(fs::failure_evidence_weight({0, 1}), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(fs::failure_evidence_weight({3, 3}), 1.0);
+  EXPECT_DOUBLE_EQ(fs::failure_evidence_weight({0, 0}), 1.0);
 }
