@@ -176,7 +176,7 @@ TEST(Journal, ALineChangedInPlaceIsCorruptByItsChecksum) {
     const size_t digit = edited[line].find(key) + key.size() + 3;
     ASSERT_TRUE(std::isdigit(static_cast<unsigned char>(edited[line][digit]))) << edited[line];
     edited[line][digit] = edited[line][digit] == '7' ? '8' : '7';
-    ASSERT_NO_THROW(static_cast<void>(nlohmann::json::parse(edited[line])));
+    EXPECT_TRUE(nlohmann::json::parse(edited[line]).is_object());
     test::write_text(dir / "f.jsonl", joined(edited));
     try {
       read_journal(dir / "f.jsonl");
@@ -191,7 +191,7 @@ TEST(Journal, ALineChangedInPlaceIsCorruptByItsChecksum) {
   // A line of a checksummed journal whose checksum was cut off is corrupt too.
   auto cut = lines;
   cut[1] = cut[1].substr(0, cut[1].rfind(",\"crc\":")) + "}";
-  ASSERT_NO_THROW(static_cast<void>(nlohmann::json::parse(cut[1])));
+  EXPECT_TRUE(nlohmann::json::parse(cut[1]).is_object());
   test::write_text(dir / "c.jsonl", joined(cut));
   try {
     read_journal(dir / "c.jsonl");
