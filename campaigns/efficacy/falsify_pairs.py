@@ -12,7 +12,7 @@ import json
 import os
 
 # The falsify preset's failure-search settings (core/campaign/falsify.cpp).
-PRESET = {"skip_refuted": True, "phase": "auto", "explore_share": 0.25}
+PRESET = {"skip_refuted": True, "phase": "auto", "explore_share": 0.25, "probe_lead": True}
 OPTIMIZER = {"candidates": 128, "starts": 2, "max_evals": 60}
 
 

@@ -108,7 +108,14 @@ TEST(FailureSearchExploreDoubt, ARefutedLevelIsNoLongerProbedAConfirmedOneIs) {
       EXPECT_EQ(explore_rule_value(*m, 0.28, 1, share), 0.0) << scale;
     }
   }
+  // The rule stops a level once the chance reaches the doubt: one refutation (3/4) at doubt 3/4.
+  const nlohmann::json at_once = {{"penalty_radius", 0.01}, {"explore_share", 0.25}, {"explore_doubt", 0.75}};
+  HandMadeModel once = answered({0.4});
+  EXPECT_EQ(explore_rule_value(once, 0.7, 0, at_once), 0.0);
+  EXPECT_GT(explore_rule_value(once, 0.7, 1, at_once), 0.0);
   EXPECT_THROW(bundled().create_acquisition("failure-search", {{"explore_doubt", 0.4}}), std::exception);
+  // 1/2 is the chance with no evidence: a doubt there would stop every level at once.
+  EXPECT_THROW(bundled().create_acquisition("failure-search", {{"explore_doubt", 0.5}}), std::exception);
 }
 
 // Two levels, costs 1 and 5, the gate on (radius 1, floor 0.05): the cheap

@@ -91,10 +91,11 @@ Exploration exploration_due(const mfal::sdk::ModelView &model, double share, con
 
 // Per lower level, whether the share may spend on it: while the chance
 // that its failures are more often refuted than confirmed
-// (level_evidence.hpp) stays below `doubt`. failures[l]: level l's.
+// (level_evidence.hpp) stays below `doubt`; doubt 1 never stops a level
+// (the tail rounds to 1 after some fifty refutations). failures[l]: level l's.
 inline std::vector<bool> explorable_levels(const std::vector<FailureEvidence> &failures, double doubt) {
   std::vector<bool> out(failures.size());
-  for (size_t l = 0; l < failures.size(); ++l) out[l] = chance_misleading(failures[l]) < doubt;
+  for (size_t l = 0; l < failures.size(); ++l) out[l] = doubt >= 1.0 || chance_misleading(failures[l]) < doubt;
   return out;
 }
 

@@ -96,6 +96,8 @@ class FailureSearch : public mfal::sdk::Acquisition {
     share_ = LevelShare(c.number("trust_share", 0.0, 0.0, 1.0));
     explore_share_ = c.number("explore_share", 0.0, 0.0, 100.0);
     explore_doubt_ = c.number("explore_doubt", 0.8, 0.5, 1.0);
+    if (explore_doubt_ <= 0.5)  // 1/2 is the chance with no evidence: every level would stop at once
+      throw mfal::sdk::InvalidArgument("config: /explore_doubt must be above 0.5");
     evidence_trust_ = c.flag("evidence_trust", false);
   }
   uint32_t flags() const override { return MFAL_ACQ_COST_AWARE; }
@@ -106,7 +108,8 @@ class FailureSearch : public mfal::sdk::Acquisition {
     model.bounds(lower_, width_);
     for (size_t k = 0; k < width_.size(); ++k) width_[k] -= lower_[k];
     trust_.prepare(model, width_);
-    explorable_ = explorable_levels(trust_.failures(), explore_doubt_);
+    const std::vector<FailureEvidence> answered = trust_.failures();  // per level, level_evidence.hpp
+    explorable_ = explorable_levels(answered, explore_doubt_);
     share_.prepare(model, trust_.decisive());
     refuted_.prepare(model, width_);
     prefix_.prepare(model);
@@ -118,14 +121,13 @@ class FailureSearch : public mfal::sdk::Acquisition {
     double y;
     probed_.clear();
     if (gated_) {
-      const std::vector<FailureEvidence> failures = trust_.failures();
       uint32_t level;
       for (size_t i = 0; i < model.num_observations(); ++i) {
         model.observation(i, x, level, y);
         if (level != top_ && trust_.cut(level)) continue;  // level_trust.hpp: a level cut by the model is absent
         if (y < 0.0) {
           failures_.push_back(x);
-          failure_weight_.push_back(evidence_trust_ && level != top_ ? failure_evidence_weight(failures[level]) : 1.0);
+          failure_weight_.push_back(evidence_trust_ && level != top_ ? failure_evidence_weight(answered[level]) : 1.0);
         }
         else if (level != top_) probed_.push_back(x);
       }
@@ -156,7 +158,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
       overspent_ = overspent_levels(model, probe_floor_);
     top_waits_ = phase_ == Phase::search && lead_ && model.num_levels() > 1 &&
                  top_waits_for_probes(model, probe_floor_, [this](uint32_t l) {
-                   return !trust_.cut(l) && !overspent_[l] && share_.allows(l);
+                   return !trust_.cut(l) && share_.allows(l);
                  });
     exploration_ = phase_ == Phase::coverage && model.num_levels() > 1 && trust_.any_uncut()
                        ? exploration_due(model, explore_share_, width_, [this](uint32_t level) { return probe_cost(level); })
@@ -249,7 +251,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
   bool explorable(uint32_t level) const { return level >= explorable_.size() || explorable_[level]; }
   bool any_explorable() const {
     for (uint32_t l = 0; l < top_; ++l)
-      if (!trust_.cut(l) && explorable(l)) return true;
+      if (!trust_.cut(l) && share_.allows(l) && explorable(l)) return true;
     return false;
   }
 

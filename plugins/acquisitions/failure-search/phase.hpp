@@ -45,19 +45,14 @@
 //           the fit, is what it costs, and 1 / f probes per top run rarely
 //           bind there. f = 0: no balance.
 //           The probes' lead (config `probe_lead`, off; the falsify
-//           preset's on): the other side of the balance. A top-level run is
-//           worth 0 while the top level has cost more than the probes, each
-//           at probe_cost (max(c_l, f c_T)), minus one top-level run,
-//           S_T + c_T > S_P, unless no lower level may be probed (all cut or
-//           past their balance). Before any failure the top level's value
-//           is an extrapolation from a few cheap points (its P_T near 1/2
-//           where nothing has run on it), and the search ran it two to four
-//           times in a row straight after the design, each run as dear as
-//           the 10-100 probes that found the first cheap failure in most
-//           runs; with the lead the probes spend one top-level run's worth
-//           first and again before each further top-level run, so the top
-//           level never costs more than the probes, and the balance's bound
-//           holds from both sides.
+//           preset's on): a top-level run is worth 0 while the top level
+//           has cost more than the probes, each at probe_cost (max(c_l,
+//           f c_T)), minus one top-level run (S_T + c_T > S_P), unless no
+//           lower level may be probed (all cut or capped by their share).
+//           Before any failure the top level's value is an extrapolation
+//           from a few cheap points, and probes at a tenth of its cost or
+//           less usually find the first cheap failure for less than one
+//           top-level run (docs/benchmarks-family.md).
 // coverage  the first failure seen (on a level not cut) or confirmed: the value of
 //           failure_search.cpp (gate, lookahead, penalised neighbourhoods),
 //           bit for bit.
