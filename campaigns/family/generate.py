@@ -15,9 +15,9 @@ so those two strata cross evenly over 30 instances; volume stratum i mod 3
 and cost ratio i mod 4 cycle on their own.
 
 The tuning sample is instances 0-29 (this folder); the held-out samples,
-instances 30-59 (holdout/) and 60-89 (holdout2/, drawn after the first had
-been looked at), were drawn by the same rule and run only to report final
-figures (docs/benchmarks-family.md). --methods picks methods by label (the
+instances 30-59 (holdout/), 60-89 (holdout2/) and 90-119 (holdout3/), each
+drawn after the one before had been looked at, were drawn by the same rule
+and run only to report figures (docs/benchmarks-family.md). --methods picks methods by label (the
 baselines, falsify, a variant; VARIANTS only when named).
 
 usage: generate.py [--first I] [--instances N] [--seeds S] [--out DIR]
