@@ -14,6 +14,7 @@
 #include <boost/property_tree/xml_parser.hpp>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -142,6 +143,17 @@ TEST(CampaignResults, SummaryNamesTheRealFailuresOfEveryMethodAndTheirCost) {
   const std::string text = summary_text(r.record, campaign_summary(r.record), r.dir);
   EXPECT_NE(text.find(expected.str()), std::string::npos) << "expected\n" << expected.str() << "in\n" << text;
   EXPECT_GT(labels.size(), 1u);
+}
+
+// The tests' reader of evaluations.csv reads back what results.cpp quotes: a
+// label with a comma, a doubled quote, a line break, an empty last field.
+TEST(CampaignResults, CsvReaderReadsQuotedFields) {
+  const auto file = test::scratch_dir("results-csv") / "quoted.csv";
+  std::ofstream(file) << "label,x,failure\n\"a, \"\"b\"\"\",1,\n\"two\nlines\",2,\"plugin: \"\"x\"\"\"\n";
+  const auto csv = mfal::test::read_csv(file);
+  ASSERT_EQ(csv.rows.size(), 2u);
+  EXPECT_EQ(csv.rows[0], (std::vector<std::string>{"a, \"b\"", "1", ""}));
+  EXPECT_EQ(csv.rows[1], (std::vector<std::string>{"two\nlines", "2", "plugin: \"x\""}));
 }
 
 TEST(CampaignResults, RerunIntoTheSameFolderIsRefused) {

@@ -1,12 +1,13 @@
 // The CSV files the command line writes (evaluations.csv: a header line,
-// then a row an evaluation; no quoted fields), read back by the tests.
+// then a row an evaluation), read back by the tests. A field holding a comma,
+// a quote or a line break is quoted, a quote inside it doubled (RFC 4180).
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <istream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,22 +29,46 @@ struct Csv {
   const std::string &at(size_t row, const std::string &name) const { return rows.at(row).at(column(name)); }
 };
 
-// A line's fields; a trailing comma ends in an empty one.
-inline std::vector<std::string> csv_fields(const std::string &line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  for (std::string field; std::getline(s, field, ',');) out.push_back(field);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
+// Reads one record from `in` into `fields`; false at the end of the input. A
+// quoted field may span lines; a trailing comma ends in an empty field.
+inline bool read_record(std::istream &in, std::vector<std::string> &fields) {
+  fields.clear();
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  std::string field;
+  bool quoted = false;
+  for (size_t i = 0;; ++i) {
+    if (i == line.size()) {
+      if (!quoted) break;
+      if (!std::getline(in, line)) throw std::runtime_error("csv: a quoted field is not closed");
+      field += '\n';
+      i = static_cast<size_t>(-1);
+      continue;
+    }
+    const char ch = line[i];
+    if (quoted) {
+      if (ch != '"') field += ch;
+      else if (i + 1 < line.size() && line[i + 1] == '"') field += '"', ++i;
+      else quoted = false;
+    } else if (ch == '"' && field.empty()) {
+      quoted = true;
+    } else if (ch == ',') {
+      fields.push_back(std::move(field));
+      field.clear();
+    } else {
+      field += ch;
+    }
+  }
+  fields.push_back(std::move(field));
+  return true;
 }
 
 inline Csv read_csv(const std::filesystem::path &file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   Csv csv;
-  std::string line;
-  if (std::getline(in, line)) csv.header = csv_fields(line);
-  while (std::getline(in, line)) csv.rows.push_back(csv_fields(line));
+  read_record(in, csv.header);
+  for (std::vector<std::string> row; read_record(in, row);) csv.rows.push_back(row);
   return csv;
 }
 
