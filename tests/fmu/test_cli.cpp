@@ -216,21 +216,29 @@ TEST(FmuCampaign, FalsifiesThePlantUnderAnMlpControllerOnTwoLevels) {
   EXPECT_GT(run.at("cost_per_level").at(1).get<double>(), 0);
   // Every evaluation's robustness against the closed loop written out here:
   // the plant's exact step under the held input u = clamp(-2 x, -1, 1).
-  const auto a = read_csv(dir / "a" / "evaluations.csv").rows, b = read_csv(dir / "b" / "evaluations.csv").rows;
-  ASSERT_GT(a.size(), 10u);
+  const Csv a = read_csv(dir / "a" / "evaluations.csv"), b = read_csv(dir / "b" / "evaluations.csv");
+  ASSERT_GT(a.rows.size(), 10u);
+  // The input columns lie between the simulator and the robustness.
+  const size_t x0 = a.column("simulator") + 1;
+  ASSERT_EQ(a.column("robustness") - x0, 3u);
   int top_level = 0;
-  for (const auto &row : a) {
-    const double h = row.at(6) == "1" ? 0.05 : 0.25;
-    top_level += row.at(6) == "1";
-    const double rho = closed_loop_robustness(std::stod(row.at(8)), std::stod(row.at(9)), std::stod(row.at(10)), h);
-    EXPECT_NEAR(std::stod(row.at(11)), rho, 1e-9) << "evaluation " << row.at(3);
+  for (size_t i = 0; i < a.rows.size(); ++i) {
+    const auto &row = a.rows[i];
+    const bool top = a.at(i, "level") == "1";
+    top_level += top;
+    const double rho =
+        closed_loop_robustness(std::stod(row.at(x0)), std::stod(row.at(x0 + 1)), std::stod(row.at(x0 + 2)), top ? 0.05 : 0.25);
+    EXPECT_NEAR(std::stod(a.at(i, "robustness")), rho, 1e-9) << "evaluation " << a.at(i, "index");
   }
   EXPECT_GE(top_level, 3);
   // The same campaign and seed give the same evaluations (times aside).
-  ASSERT_EQ(a.size(), b.size());
-  for (size_t i = 0; i < a.size(); ++i)
-    for (size_t c = 0; c < a[i].size(); ++c)
-      if (c < 16 || c > 18) EXPECT_EQ(a[i][c], b[i][c]) << "row " << i << " column " << c;
+  ASSERT_EQ(a.header, b.header);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const std::vector<size_t> times = {a.column("wall_time"), a.column("fit_time"), a.column("acq_time")};
+  for (size_t i = 0; i < a.rows.size(); ++i)
+    for (size_t c = 0; c < a.header.size(); ++c)
+      if (std::find(times.begin(), times.end(), c) == times.end())
+        EXPECT_EQ(a.rows[i].at(c), b.rows[i].at(c)) << "row " << i << " column " << a.header[c];
   fs::remove_all(dir);
 }
 
