@@ -126,8 +126,6 @@ bool searches_inputs(const std::vector<ReportInput> &inputs) {
   return std::any_of(inputs.begin(), inputs.end(), [](const ReportInput &in) { return !in.record.campaign.inputs.empty(); });
 }
 
-std::string falsifying_input_charts(const json &replayed) { return falsifying_input_charts(Episode(replayed)); }
-
 std::string falsifying_input_charts(const Episode &e) {
   const auto &names = e.names;
   const auto &predicates = e.predicates;

@@ -35,6 +35,5 @@ std::string requirement_summary(const std::vector<Requirement> &requirements, Ep
 // with constant bounds as threshold rules and other bounds as dashed lines,
 // over the rows a bounded temporal operator reads.
 std::string falsifying_input_charts(const Episode &replayed);
-std::string falsifying_input_charts(const nlohmann::json &replayed);  // read for the call
 
 }  // namespace mfal::campaign

@@ -95,10 +95,6 @@ std::string worst_trace_section(const json &w, const Episode &e, const std::vect
   return trace_section(w, e, searched, "The worst counterexample (lowest top-level robustness)");
 }
 
-std::string worst_trace_section(const json &w, const std::vector<std::string> &searched) {
-  return worst_trace_section(w, Episode(w), searched);
-}
-
 std::string trace_section(const json &w, const std::vector<std::string> &searched, const std::string &heading) {
   return trace_section(w, Episode(w), searched, heading);
 }

@@ -22,11 +22,9 @@
 namespace mfal::campaign {
 
 // searched: the campaign's searched parameters in its order (listed
-// first); `episode`: `worst` as read for the charts (read for the call
-// where not given).
+// first); `episode`: `worst` as read for the charts.
 std::string worst_trace_section(const nlohmann::json &worst, const Episode &episode,
                                 const std::vector<std::string> &searched);
-std::string worst_trace_section(const nlohmann::json &worst, const std::vector<std::string> &searched);
 // The same for any replayed episode (counterexample_traces.hpp), under `heading`.
 std::string trace_section(const nlohmann::json &replayed, const Episode &episode,
                           const std::vector<std::string> &searched, const std::string &heading);

@@ -115,7 +115,7 @@ json episode() {
 }
 
 TEST(FalsifyingInputCharts, TheInputThenTheComparedExpressionAgainstItsThreshold) {
-  const auto svgs = svgs_of(falsifying_input_charts(episode()));
+  const auto svgs = svgs_of(falsifying_input_charts(Episode(episode())));
   ASSERT_EQ(svgs.size(), 2u);  // u, then y5 - y4 (y4 and y5 alone are not compared with anything)
   EXPECT_EQ(title_of(svgs[0]), "input: u");
   EXPECT_EQ(title_of(svgs[1]), "y5 - y4");
@@ -159,14 +159,14 @@ double last_value(const std::vector<Element> &svg) {
 
 TEST(FalsifyingInputCharts, DrawnAsFarAsTheSpecificationReads) {
   json w = episode();
-  EXPECT_NE(falsifying_input_charts(w).find("Drawn to row 60 (6 s) of 100"), std::string::npos);
+  EXPECT_NE(falsifying_input_charts(Episode(w)).find("Drawn to row 60 (6 s) of 100"), std::string::npos);
   // Nested operators add up: 20 + 30 rows.
   w["predicates"] = {"always[0,20] eventually[0,30] y5 - y4 <= 4e+01"};
-  EXPECT_NEAR(last_value(svgs_of(falsifying_input_charts(w))[1]), 25.0, 0.3);
+  EXPECT_NEAR(last_value(svgs_of(falsifying_input_charts(Episode(w)))[1]), 25.0, 0.3);
   // Unbounded (or open-ended) operators read to the end: every row drawn.
   for (const char *p : {"always y5 - y4 <= 4e+01", "always[0,20] eventually[0,inf] y5 - y4 <= 4e+01"}) {
     w["predicates"] = {p};
-    const std::string html = falsifying_input_charts(w);
+    const std::string html = falsifying_input_charts(Episode(w));
     EXPECT_EQ(html.find("Drawn to row"), std::string::npos) << p;
     EXPECT_NEAR(last_value(svgs_of(html)[1]), 50.0, 0.3) << p;
   }
@@ -175,7 +175,7 @@ TEST(FalsifyingInputCharts, DrawnAsFarAsTheSpecificationReads) {
 TEST(FalsifyingInputCharts, WhatTheTextDoesNotExposeIsDrawnWithoutAThreshold) {
   json w = episode();
   w["predicates"] = {"always[0,60] sin(y5) <= 4e+01"};
-  const std::string html = falsifying_input_charts(w);
+  const std::string html = falsifying_input_charts(Episode(w));
   const auto svgs = svgs_of(html);
   ASSERT_EQ(svgs.size(), 2u);  // u, then y5, the signal the predicate names
   EXPECT_EQ(title_of(svgs[1]), "y5");

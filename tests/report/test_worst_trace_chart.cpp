@@ -62,7 +62,8 @@ double px(const std::vector<ChartElement> &chart, double x, double x0, double x1
 }
 
 TEST(WorstTraceChart, LabelsNeverOverlap) {
-  const auto svgs = charts(worst_trace_section(worst(false), {"a", "b"}));
+  const json w = worst(false);
+  const auto svgs = charts(worst_trace_section(w, Episode(w), {"a", "b"}));
   ASSERT_EQ(svgs.size(), 2u);  // x and theta
   for (const auto &chart : svgs) {
     std::vector<ChartElement> labels;
@@ -85,7 +86,8 @@ TEST(WorstTraceChart, LabelsNeverOverlap) {
 }
 
 TEST(WorstTraceChart, BoundedWindowsAreShadedOverTheirRows) {
-  const auto svgs = charts(worst_trace_section(worst(false), {"a", "b"}));
+  const json w = worst(false);
+  const auto svgs = charts(worst_trace_section(w, Episode(w), {"a", "b"}));
   ASSERT_EQ(svgs.size(), 2u);
   // x: always[20,60] reads rows 20..60 = 0.4..1.2 s of an axis that runs to
   // the step limit, 3 s; "always x < 1.02" is the whole trace: no window.
@@ -104,7 +106,8 @@ TEST(WorstTraceChart, BoundedWindowsAreShadedOverTheirRows) {
 }
 
 TEST(WorstTraceChart, AnEarlyEndIsMarkedWhereItEnded) {
-  const auto early = charts(worst_trace_section(worst(false), {"a", "b"}));
+  const json ended = worst(false), ran = worst(true);
+  const auto early = charts(worst_trace_section(ended, Episode(ended), {"a", "b"}));
   const auto x_marker = of_class(early[0], "marker");
   ASSERT_EQ(x_marker.size(), 1u);
   // The axis runs on to the step limit (3 s), so the steps it never ran show.
@@ -114,7 +117,7 @@ TEST(WorstTraceChart, AnEarlyEndIsMarkedWhereItEnded) {
   EXPECT_NEAR(of_class(early[1], "marker").at(0).num("x1"), px(early[1], 1.98, 0, 4.0), 0.06);
   // An episode cut at its step limit ran its course: no marker, and the x
   // axis ends with the trace (the x window's end is where it was).
-  const auto full = charts(worst_trace_section(worst(true), {"a", "b"}));
+  const auto full = charts(worst_trace_section(ran, Episode(ran), {"a", "b"}));
   for (const auto &chart : full) EXPECT_TRUE(of_class(chart, "marker").empty());
   const auto xw = of_class(full[0], "window").at(0);
   EXPECT_NEAR(xw.num("x") + xw.num("width"), px(full[0], 1.2, 0, 1.98), 0.11);
@@ -123,9 +126,9 @@ TEST(WorstTraceChart, AnEarlyEndIsMarkedWhereItEnded) {
 TEST(WorstTraceChart, TheSearchedInputsHaveTheirOwnChart) {
   json w = worst(true);
   w["predicates"] = {"always x < 1.02"};
-  EXPECT_EQ(charts(worst_trace_section(w, {"a"})).size(), 1u);  // theta is not in the formula
+  EXPECT_EQ(charts(worst_trace_section(w, Episode(w), {"a"})).size(), 1u);  // theta is not in the formula
   w["trace"]["input_names"] = {"theta", "not-a-signal"};
-  const std::string html = worst_trace_section(w, {"a"});
+  const std::string html = worst_trace_section(w, Episode(w), {"a"});
   const auto drawn = charts(html);
   ASSERT_EQ(drawn.size(), 2u);
   // The outputs first, then the inputs under their own heading, in one chart
@@ -137,18 +140,19 @@ TEST(WorstTraceChart, TheSearchedInputsHaveTheirOwnChart) {
   ASSERT_EQ(legend.size(), 1u);
   EXPECT_EQ(legend[0].node.data(), "theta");
   w["predicates"] = {"always x < 1.02", "always theta < 0.2"};
-  const auto both = charts(worst_trace_section(w, {"a"}));
+  const auto both = charts(worst_trace_section(w, Episode(w), {"a"}));
   ASSERT_EQ(both.size(), 2u);
   EXPECT_EQ(of_class(both[0], "legend").size(), 0u);
   EXPECT_EQ(of_class(both[1], "legend").at(0).node.data(), "theta");
 }
 
 TEST(WorstTraceChart, ParametersInTheCampaignsOrder) {
-  const std::string a_first = worst_trace_section(worst(false), {"a", "b"});
+  const json w = worst(false);
+  const std::string a_first = worst_trace_section(w, Episode(w), {"a", "b"});
   EXPECT_NE(a_first.find("<code>a = 2.0000</code>, <code>b = 1.0000</code>, <code>fixed = 3.0000</code>"),
             std::string::npos)
       << a_first;
-  const std::string b_first = worst_trace_section(worst(false), {"b"});
+  const std::string b_first = worst_trace_section(w, Episode(w), {"b"});
   EXPECT_NE(b_first.find("<code>b = 1.0000</code>, <code>fixed = 3.0000</code>, <code>a = 2.0000</code>"),
             std::string::npos)
       << b_first;
