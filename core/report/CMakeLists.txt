@@ -4,8 +4,9 @@
 # the failed evaluations (failures_html.hpp), the progress curves
 # (progress_curves.hpp), the counterexample tables (counterexample_table.hpp),
 # the per-requirement summary (requirement_summary.hpp), the comparisons
-# it reads from a specification's text (comparisons.hpp) and the replayed
-# episodes those charts draw (episode.hpp).
+# it reads from a specification's text (comparisons.hpp), the signals and
+# temporal windows a predicate's text names (predicate_text.hpp) and the
+# replayed episodes those charts draw (episode.hpp).
 add_library(mfal_report STATIC
   svg_plot.cpp
   failures_html.cpp
@@ -16,6 +17,7 @@ add_library(mfal_report STATIC
   counterexample_table.cpp
   comparisons.cpp
   episode.cpp
+  predicate_text.cpp
   requirement_summary.cpp
   report_script.cpp
   report.cpp)

@@ -1,6 +1,6 @@
 #include "report/episode.hpp"
 
-#include "report/worst_trace_chart.hpp"
+#include "report/predicate_text.hpp"
 
 #include <algorithm>
 #include <set>

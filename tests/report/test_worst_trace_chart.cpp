@@ -5,6 +5,7 @@
 // and one that ran its course is not; the parameters keep the campaign's
 // order. And the text helpers it rests on.
 #include "report/comparisons.hpp"
+#include "report/predicate_text.hpp"
 #include "report/svg_plot.hpp"
 #include "report/worst_trace_chart.hpp"
 
