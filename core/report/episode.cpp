@@ -1,6 +1,7 @@
 #include "report/episode.hpp"
 
 #include "report/predicate_text.hpp"
+#include "report/report.hpp"
 
 #include <algorithm>
 #include <set>
@@ -48,9 +49,9 @@ void shade_windows(LineChart &chart, const Episode &e, const std::vector<size_t>
   }
 }
 
-const Episode &Episodes::of(const nlohmann::json &replayed) {
-  std::unique_ptr<Episode> &e = read_[&replayed];
-  if (!e) e = std::make_unique<Episode>(replayed);
+const Episode &Episodes::worst_of(const ReportInput &campaign) {
+  std::unique_ptr<Episode> &e = read_[&campaign];
+  if (!e) e = std::make_unique<Episode>(campaign.worst_trace);
   return *e;
 }
 

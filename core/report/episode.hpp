@@ -46,14 +46,18 @@ struct Episode {
 // `which` (indices, in the order given) that has one, each stretch once.
 void shade_windows(LineChart &chart, const Episode &e, const std::vector<size_t> &which);
 
-// Each worst trace read once, however many parts of the report draw it.
+struct ReportInput;
+
+// Each campaign's worst trace read once, however many parts of the report
+// draw it.
 class Episodes {
  public:
-  // `replayed` must outlive this cache (it is keyed by its address).
-  const Episode &of(const nlohmann::json &replayed);
+  // The episode of `campaign`'s worst_trace.json (it must hold a "trace").
+  // `campaign` must outlive this cache (it is keyed by its address).
+  const Episode &worst_of(const ReportInput &campaign);
 
  private:
-  std::map<const nlohmann::json *, std::unique_ptr<Episode>> read_;
+  std::map<const ReportInput *, std::unique_ptr<Episode>> read_;
 };
 
 }  // namespace mfal::campaign

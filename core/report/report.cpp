@@ -395,7 +395,7 @@ std::string experiment_section(const Requirement &requirement, size_t number, Ep
   // The worst counterexample across the experiment's campaigns.
   const ReportInput *worst = lowest_worst_trace(inputs, "trace");
   if (worst)
-    os << worst_trace_section(worst->worst_trace, episodes.of(worst->worst_trace), worst->record.system.param_names);
+    os << worst_trace_section(worst->worst_trace, episodes.worst_of(*worst), worst->record.system.param_names);
   for (const ReportInput *in : inputs)
     if (in->worst_trace.is_object() && in->worst_trace.contains("replay_failure"))
       os << "<p class=\"note\">" << xml_escape(in->record.campaign.name) << ": "

@@ -96,7 +96,7 @@ std::string requirement_html(const Requirement &r, Episodes &episodes) {
   }
   os << "<p class=\"sys\">specification: <code>" << xml_escape(worst->at("formula").get<std::string>()) << "</code></p>\n";
   if (violated) {
-    if (worst->contains("trace")) os << falsifying_input_charts(episodes.of(*worst));
+    if (worst->contains("trace")) os << falsifying_input_charts(episodes.worst_of(*campaign));
     else os << "<p class=\"note\">" << xml_escape(replay_failure_line(*worst)) << ".</p>\n";
   }
   os << "</div>\n";

@@ -5,7 +5,9 @@
 // and one that ran its course is not; the parameters keep the campaign's
 // order. And the text helpers it rests on.
 #include "report/comparisons.hpp"
+#include "report/episode.hpp"
 #include "report/predicate_text.hpp"
+#include "report/report.hpp"
 #include "report/svg_plot.hpp"
 #include "report/worst_trace_chart.hpp"
 
@@ -157,6 +159,21 @@ TEST(WorstTraceChart, ParametersInTheCampaignsOrder) {
   EXPECT_NE(b_first.find("<code>b = 1.0000</code>, <code>fixed = 3.0000</code>, <code>a = 2.0000</code>"),
             std::string::npos)
       << b_first;
+}
+
+// The summary and the experiment's section draw one campaign's worst trace
+// from one reading; another campaign's, even an equal one, is its own.
+TEST(WorstTraceChart, EachCampaignsWorstTraceIsReadOnce) {
+  ReportInput a, b;
+  a.worst_trace = b.worst_trace = worst(false);
+  b.worst_trace["trace"]["signal_values"][0][0] = 7.0;
+  Episodes episodes;
+  const Episode &first = episodes.worst_of(a);
+  EXPECT_EQ(&episodes.worst_of(a), &first);
+  const Episode &other = episodes.worst_of(b);
+  EXPECT_NE(&other, &first);
+  EXPECT_EQ(first.rows.at(0).at(0), -1.5);
+  EXPECT_EQ(other.rows.at(0).at(0), 7.0);
 }
 
 TEST(WorstTraceChart, PredicateWindows) {
