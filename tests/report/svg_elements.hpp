@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace mfal::campaign::test {
+namespace mfal::test {
 
 struct SvgElement {
   std::string name;
@@ -42,4 +42,4 @@ inline std::vector<std::vector<SvgElement>> svgs_of(const std::string &html) {
   return out;
 }
 
-}  // namespace mfal::campaign::test
+}  // namespace mfal::test

@@ -76,15 +76,15 @@ TEST(Comparisons, LeavesOutWhatItCannotRead) {
   EXPECT_EQ(named[0].read.text(), "x1");
 }
 
-using Element = test::SvgElement;
-using test::svgs_of;
-std::string title_of(const std::vector<Element> &svg) {
+using mfal::test::SvgElement;
+using mfal::test::svgs_of;
+std::string title_of(const std::vector<SvgElement> &svg) {
   for (const auto &e : svg)
     if (e.attr("class") == "title") return e.node.data();
   return "";
 }
 // The value at pixel row `y`, from the chart's y tick labels (end-anchored, left of the plot).
-double value_at(const std::vector<Element> &svg, double y) {
+double value_at(const std::vector<SvgElement> &svg, double y) {
   std::vector<std::pair<double, double>> ticks;  // (pixel, value)
   for (const auto &e : svg)
     if (e.attr("class") == "tick" && e.attr("text-anchor") == "end")
@@ -120,7 +120,7 @@ TEST(FalsifyingInputCharts, TheInputThenTheComparedExpressionAgainstItsThreshold
   EXPECT_EQ(title_of(svgs[0]), "input: u");
   EXPECT_EQ(title_of(svgs[1]), "y5 - y4");
   // The threshold rule at 40, labelled with its comparison.
-  std::vector<Element> rules, labels;
+  std::vector<SvgElement> rules, labels;
   for (const auto &e : svgs[1]) {
     if (e.attr("class") == "rule") rules.push_back(e);
     if (e.attr("class") == "rulelabel") labels.push_back(e);
@@ -129,7 +129,7 @@ TEST(FalsifyingInputCharts, TheInputThenTheComparedExpressionAgainstItsThreshold
   EXPECT_NEAR(value_at(svgs[1], std::stod(rules[0].attr("y1"))), 40.0, 0.05);
   ASSERT_EQ(labels.size(), 1u);
   EXPECT_EQ(labels[0].node.data(), "threshold \u2264 40");
-  EXPECT_TRUE(std::none_of(svgs[0].begin(), svgs[0].end(), [](const Element &e) { return e.attr("class") == "rule"; }));
+  EXPECT_TRUE(std::none_of(svgs[0].begin(), svgs[0].end(), [](const SvgElement &e) { return e.attr("class") == "rule"; }));
   // The expression's values, drawn as far as the specification reads: the
   // line ends at row 60's y5 - y4 = 30 (6 s of the 10 s run).
   std::string path;
@@ -147,7 +147,7 @@ TEST(FalsifyingInputCharts, TheInputThenTheComparedExpressionAgainstItsThreshold
 }
 
 // The last point of a chart's line, as the value its y axis gives it.
-double last_value(const std::vector<Element> &svg) {
+double last_value(const std::vector<SvgElement> &svg) {
   std::string path;
   for (const auto &e : svg)
     if (e.name == "path" && e.attr("class").find("line") != std::string::npos) path = e.attr("d");
@@ -179,7 +179,7 @@ TEST(FalsifyingInputCharts, WhatTheTextDoesNotExposeIsDrawnWithoutAThreshold) {
   const auto svgs = svgs_of(html);
   ASSERT_EQ(svgs.size(), 2u);  // u, then y5, the signal the predicate names
   EXPECT_EQ(title_of(svgs[1]), "y5");
-  EXPECT_TRUE(std::none_of(svgs[1].begin(), svgs[1].end(), [](const Element &e) { return e.attr("class") == "rule"; }));
+  EXPECT_TRUE(std::none_of(svgs[1].begin(), svgs[1].end(), [](const SvgElement &e) { return e.attr("class") == "rule"; }));
   EXPECT_NE(html.find("none could be read from it"), std::string::npos);
 }
 

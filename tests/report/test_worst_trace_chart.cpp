@@ -47,32 +47,31 @@ json worst(bool truncated) {
             {"param_names", {"fixed", "a", "b"}}}}};
 }
 
-using ChartElement = test::SvgElement;
-// Every <svg> of the section, each as its elements in document order.
-std::vector<std::vector<ChartElement>> charts(const std::string &html) { return test::svgs_of(html); }
+using mfal::test::SvgElement;
+using mfal::test::svgs_of;
 
-std::vector<ChartElement> of_class(const std::vector<ChartElement> &chart, const std::string &cls) {
-  std::vector<ChartElement> out;
+std::vector<SvgElement> of_class(const std::vector<SvgElement> &chart, const std::string &cls) {
+  std::vector<SvgElement> out;
   for (const auto &e : chart)
     if (e.attr("class") == cls) out.push_back(e);
   return out;
 }
 
 // Where the chart puts x: from its plot rectangle and the x range [x0, x1].
-double px(const std::vector<ChartElement> &chart, double x, double x0, double x1) {
-  const ChartElement plot = of_class(chart, "plot").at(0);
+double px(const std::vector<SvgElement> &chart, double x, double x0, double x1) {
+  const SvgElement plot = of_class(chart, "plot").at(0);
   return plot.num("x") + (x - x0) / (x1 - x0) * plot.num("width");
 }
 
 TEST(WorstTraceChart, LabelsNeverOverlap) {
   const json w = worst(false);
-  const auto svgs = charts(worst_trace_section(w, Episode(w), {"a", "b"}));
+  const auto svgs = svgs_of(worst_trace_section(w, Episode(w), {"a", "b"}));
   ASSERT_EQ(svgs.size(), 2u);  // x and theta
   for (const auto &chart : svgs) {
-    std::vector<ChartElement> labels;
+    std::vector<SvgElement> labels;
     for (const char *cls : {"rulelabel", "windowlabel", "markerlabel"})
       for (const auto &e : of_class(chart, cls)) labels.push_back(e);
-    auto extent = [](const ChartElement &e) {
+    auto extent = [](const SvgElement &e) {
       const double w = label_width(e.node.data().size(), 10), x = e.num("x");
       return e.attr("text-anchor") == "end" ? std::make_pair(x - w, x) : std::make_pair(x, x + w);
     };
@@ -90,7 +89,7 @@ TEST(WorstTraceChart, LabelsNeverOverlap) {
 
 TEST(WorstTraceChart, BoundedWindowsAreShadedOverTheirRows) {
   const json w = worst(false);
-  const auto svgs = charts(worst_trace_section(w, Episode(w), {"a", "b"}));
+  const auto svgs = svgs_of(worst_trace_section(w, Episode(w), {"a", "b"}));
   ASSERT_EQ(svgs.size(), 2u);
   // x: always[20,60] reads rows 20..60 = 0.4..1.2 s of an axis that runs to
   // the step limit, 3 s; "always x < 1.02" is the whole trace: no window.
@@ -104,13 +103,13 @@ TEST(WorstTraceChart, BoundedWindowsAreShadedOverTheirRows) {
   const auto tw = of_class(svgs[1], "window");
   ASSERT_EQ(tw.size(), 1u);
   EXPECT_NEAR(tw[0].num("x"), px(svgs[1], 0.2, 0, 4.0), 0.06);
-  const ChartElement plot = of_class(svgs[1], "plot").at(0);
+  const SvgElement plot = of_class(svgs[1], "plot").at(0);
   EXPECT_NEAR(tw[0].num("x") + tw[0].num("width"), plot.num("x") + plot.num("width"), 0.11);
 }
 
 TEST(WorstTraceChart, AnEarlyEndIsMarkedWhereItEnded) {
   const json ended = worst(false), ran = worst(true);
-  const auto early = charts(worst_trace_section(ended, Episode(ended), {"a", "b"}));
+  const auto early = svgs_of(worst_trace_section(ended, Episode(ended), {"a", "b"}));
   const auto x_marker = of_class(early[0], "marker");
   ASSERT_EQ(x_marker.size(), 1u);
   // The axis runs on to the step limit (3 s), so the steps it never ran show.
@@ -120,7 +119,7 @@ TEST(WorstTraceChart, AnEarlyEndIsMarkedWhereItEnded) {
   EXPECT_NEAR(of_class(early[1], "marker").at(0).num("x1"), px(early[1], 1.98, 0, 4.0), 0.06);
   // An episode cut at its step limit ran its course: no marker, and the x
   // axis ends with the trace (the x window's end is where it was).
-  const auto full = charts(worst_trace_section(ran, Episode(ran), {"a", "b"}));
+  const auto full = svgs_of(worst_trace_section(ran, Episode(ran), {"a", "b"}));
   for (const auto &chart : full) EXPECT_TRUE(of_class(chart, "marker").empty());
   const auto xw = of_class(full[0], "window").at(0);
   EXPECT_NEAR(xw.num("x") + xw.num("width"), px(full[0], 1.2, 0, 1.98), 0.11);
@@ -129,10 +128,10 @@ TEST(WorstTraceChart, AnEarlyEndIsMarkedWhereItEnded) {
 TEST(WorstTraceChart, TheSearchedInputsHaveTheirOwnChart) {
   json w = worst(true);
   w["predicates"] = {"always x < 1.02"};
-  EXPECT_EQ(charts(worst_trace_section(w, Episode(w), {"a"})).size(), 1u);  // theta is not in the formula
+  EXPECT_EQ(svgs_of(worst_trace_section(w, Episode(w), {"a"})).size(), 1u);  // theta is not in the formula
   w["trace"]["input_names"] = {"theta", "not-a-signal"};
   const std::string html = worst_trace_section(w, Episode(w), {"a"});
-  const auto drawn = charts(html);
+  const auto drawn = svgs_of(html);
   ASSERT_EQ(drawn.size(), 2u);
   // The outputs first, then the inputs under their own heading, in one chart
   // whose legend names each input (an input the formula reads moves there too).
@@ -143,7 +142,7 @@ TEST(WorstTraceChart, TheSearchedInputsHaveTheirOwnChart) {
   ASSERT_EQ(legend.size(), 1u);
   EXPECT_EQ(legend[0].node.data(), "theta");
   w["predicates"] = {"always x < 1.02", "always theta < 0.2"};
-  const auto both = charts(worst_trace_section(w, Episode(w), {"a"}));
+  const auto both = svgs_of(worst_trace_section(w, Episode(w), {"a"}));
   ASSERT_EQ(both.size(), 2u);
   EXPECT_EQ(of_class(both[0], "legend").size(), 0u);
   EXPECT_EQ(of_class(both[1], "legend").at(0).node.data(), "theta");
