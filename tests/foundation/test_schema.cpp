@@ -76,6 +76,28 @@ TEST(Schema, CheckThrowsTheFirstViolationNamingTheFile) {
   }
 }
 
+// Each count bound: a document at the bound passes, one past it is refused
+// with the bound's own message (strings count code points: "\u00e9\u00e9" is 2).
+TEST(Schema, EveryCountBoundHasItsMessage) {
+  struct Row {
+    const char *schema, *at_bound, *past, *message;
+  };
+  const Row rows[] = {
+      {R"({"minItems": 2})", "[1, 2]", "[1]", "(root): must have at least 2 items"},
+      {R"({"maxItems": 2})", "[1, 2]", "[1, 2, 3]", "(root): must have at most 2 items"},
+      {R"({"minProperties": 2})", R"({"a": 1, "b": 2})", R"({"a": 1})", "(root): must have at least 2 properties"},
+      {R"({"maxProperties": 2})", R"({"a": 1, "b": 2})", R"({"a": 1, "b": 2, "c": 3})",
+       "(root): must have at most 2 properties"},
+      {R"({"minLength": 2})", R"("\u00e9\u00e9")", R"("\u00e9")", "(root): must have at least 2 characters"},
+      {R"({"maxLength": 2})", R"("\u00e9\u00e9")", R"("abc")", "(root): must have at most 2 characters"},
+  };
+  for (const Row &r : rows) {
+    const Schema s(json::parse(r.schema), "bounds");
+    EXPECT_EQ(messages(s, json::parse(r.at_bound)), std::vector<std::string>{}) << r.schema;
+    EXPECT_EQ(messages(s, json::parse(r.past)), std::vector<std::string>{r.message}) << r.schema;
+  }
+}
+
 TEST(Schema, CombinatorsExplainTheirFailure) {
   const Schema s(json::parse(R"({"anyOf": [{"type": "integer"}, {"type": "string", "maxLength": 1}],
                                  "not": {"const": 5}})"),
