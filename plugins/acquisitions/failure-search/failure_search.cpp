@@ -158,7 +158,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
       overspent_ = overspent_levels(model, probe_floor_);
     top_waits_ = phase_ == Phase::search && lead_ && model.num_levels() > 1 &&
                  top_waits_for_probes(model, probe_floor_, [this](uint32_t l) {
-                   return !trust_.cut(l) && share_.allows(l);
+                   return !trust_.cut(l) && !overspent_[l] && share_.allows(l);
                  });
     exploration_ = phase_ == Phase::coverage && model.num_levels() > 1 && trust_.any_uncut()
                        ? exploration_due(model, explore_share_, width_, [this](uint32_t level) { return probe_cost(level); })

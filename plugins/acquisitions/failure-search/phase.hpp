@@ -48,7 +48,8 @@
 //           preset's on): a top-level run is worth 0 while the top level
 //           has cost more than the probes, each at probe_cost (max(c_l,
 //           f c_T)), minus one top-level run (S_T + c_T > S_P), unless no
-//           lower level may be probed (all cut or capped by their share).
+//           lower level may be probed (all cut, past their balance or
+//           capped by their share).
 //           Before any failure the top level's value is an extrapolation
 //           from a few cheap points, and probes at a tenth of its cost or
 //           less usually find the first cheap failure for less than one
