@@ -96,7 +96,7 @@ std::string requirement_html(const Requirement &r, Episodes &episodes) {
   }
   os << "<p class=\"sys\">specification: <code>" << xml_escape(worst->at("formula").get<std::string>()) << "</code></p>\n";
   if (violated) {
-    if (worst->contains("trace")) os << falsifying_input_charts(episodes.of(*worst));
+    if (worst->contains("trace")) os << falsifying_input_charts(episodes.worst_of(*campaign));
     else os << "<p class=\"note\">" << xml_escape(replay_failure_line(*worst)) << ".</p>\n";
   }
   os << "</div>\n";
@@ -125,8 +125,6 @@ std::optional<size_t> rows_read(const std::vector<std::string> &predicates) {
 bool searches_inputs(const std::vector<ReportInput> &inputs) {
   return std::any_of(inputs.begin(), inputs.end(), [](const ReportInput &in) { return !in.record.campaign.inputs.empty(); });
 }
-
-std::string falsifying_input_charts(const json &replayed) { return falsifying_input_charts(Episode(replayed)); }
 
 std::string falsifying_input_charts(const Episode &e) {
   const auto &names = e.names;
