@@ -3,6 +3,7 @@
 // than the probes (each at probe_cost) minus one top-level run; then, and
 // with the rule off, the value is the one before, bit for bit. A probe's
 // value never changes; a failure seen (coverage) ends the rule.
+#include <algorithm>
 #include "fixture.hpp"
 #include "hand_made_model.hpp"
 #include "phase.hpp"
@@ -95,8 +96,9 @@ TEST(FailureSearchProbeLead, AFailureSeenEndsIt) {
 TEST(FailureSearchProbeLead, NoProbeAllowedTheTopLevelDoesNotWait) {
   HandMadeModel m = searching(10.0, 4, 0);
   const mfal::sdk::ModelView view(m.api());
-  EXPECT_TRUE(fs::top_waits_for_probes(view, 1.0 / 30.0, [](uint32_t) { return true; }));
-  EXPECT_FALSE(fs::top_waits_for_probes(view, 1.0 / 30.0, [](uint32_t) { return false; }));
+  const auto probe_cost = [&](uint32_t level) { return std::max(view.cost(level), view.cost(1) / 30.0); };
+  EXPECT_TRUE(fs::top_waits_for_probes(view, probe_cost, [](uint32_t) { return true; }));
+  EXPECT_FALSE(fs::top_waits_for_probes(view, probe_cost, [](uint32_t) { return false; }));
   EXPECT_TRUE(fs::top_waits(9.999, 0.0, 10.0));
   EXPECT_FALSE(fs::top_waits(10.0, 0.0, 10.0));
   EXPECT_FALSE(fs::top_waits(20.0, 10.0, 10.0));

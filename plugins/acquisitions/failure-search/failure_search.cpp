@@ -156,21 +156,22 @@ class FailureSearch : public mfal::sdk::Acquisition {
     overspent_.assign(model.num_levels(), false);
     if (phase_ == Phase::search && balance_)
       overspent_ = overspent_levels(model, probe_floor_);
-    top_waits_ = phase_ == Phase::search && lead_ && model.num_levels() > 1 &&
-                 top_waits_for_probes(model, probe_floor_, [this](uint32_t l) {
+    const bool top_waits = phase_ == Phase::search && lead_ && model.num_levels() > 1 &&
+                 top_waits_for_probes(model, [this](uint32_t l) { return probe_cost(l); }, [this](uint32_t l) {
                    return !trust_.cut(l) && !overspent_[l] && share_.allows(l);
                  });
     exploration_ = phase_ == Phase::coverage && model.num_levels() > 1 && trust_.any_uncut()
                        ? exploration_due(model, explore_share_, width_, [this](uint32_t level) { return probe_cost(level); })
                        : Exploration::off;
     if (exploration_ == Exploration::due && !any_explorable()) exploration_ = Exploration::spent;
+    top_held_ = exploration_ == Exploration::due || top_waits;  // exploration.hpp; phase.hpp's probe lead
   }
 
   double evaluate(const double *x, uint32_t level, double * /*no gradient*/) override {
+    if (level == top_ && top_held_) return 0.0;
     const double penalty = neighbourhood_penalty(x);
     if (penalty == 0.0) return 0.0;
     if (level != top_) return lower_level_value(x, level, penalty);
-    if (exploration_ == Exploration::due || top_waits_) return 0.0;  // exploration.hpp; phase.hpp's probe lead
     double mean, var;
     model_.predict(x, top_, mean, var);
     return top_level_value(x, penalty, mean, var);
@@ -187,12 +188,14 @@ class FailureSearch : public mfal::sdk::Acquisition {
     batch_index_.clear();
     for (size_t i = 0; i < n; ++i) {
       const double *x = xs + i * dim;
+      if (levels[i] == top_ && top_held_) {
+        values[i] = 0.0;
+        continue;
+      }
       values[i] = neighbourhood_penalty(x);  // the penalty until the value replaces it
       if (values[i] == 0.0) continue;
       if (levels[i] != top_) {
         values[i] = lower_level_value(x, levels[i], values[i]);
-      } else if (exploration_ == Exploration::due || top_waits_) {
-        values[i] = 0.0;
       } else {
         batch_xs_.insert(batch_xs_.end(), x, x + dim);
         batch_index_.push_back(i);
@@ -329,7 +332,7 @@ class FailureSearch : public mfal::sdk::Acquisition {
   Phase phase_ = Phase::coverage;
   bool balance_ = true;          // phase.hpp's spend balance in the search phase
   bool lead_ = false;            // phase.hpp's probe lead (config probe_lead)
-  bool top_waits_ = false;       // this iteration, by the probe lead
+  bool top_held_ = false;        // a top-level run is worth 0 this iteration (exploring, or the lead)
   double explore_share_ = 0.0;   // exploration.hpp
   double explore_doubt_ = 0.8;   // exploration.hpp: explorable_levels
   std::vector<bool> explorable_;  // per lower level

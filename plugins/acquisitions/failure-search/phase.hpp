@@ -120,17 +120,17 @@ inline bool top_waits(double spent_probes, double spent_top, double c_top) {
   return spent_top + c_top > spent_probes;
 }
 
-// The probes' lead from the model's observations, a probe at probe_cost
-// (at least probe_floor c_T); probe_allowed(l): level l may be probed now.
-template <class ProbeAllowed>
-bool top_waits_for_probes(const mfal::sdk::ModelView &model, double probe_floor, ProbeAllowed probe_allowed) {
+// The probes' lead from the model's observations, a probe of level l at
+// probe_cost(l) (the plugin's: at least probe_floor c_T); probe_allowed(l):
+// level l may be probed now.
+template <class ProbeCost, class ProbeAllowed>
+bool top_waits_for_probes(const mfal::sdk::ModelView &model, ProbeCost probe_cost, ProbeAllowed probe_allowed) {
   const uint32_t top = model.top_level();
   bool any = false;
   for (uint32_t l = 0; l < top && !any; ++l) any = probe_allowed(l);
   if (!any) return false;
   const double c_top = model.cost(top);
-  const Spend s = spend_of(
-      model, [&](uint32_t level) { return level == top ? c_top : std::max(model.cost(level), probe_floor * c_top); });
+  const Spend s = spend_of(model, [&](uint32_t level) { return level == top ? c_top : probe_cost(level); });
   return top_waits(s.all - s.per_level[top], s.per_level[top], c_top);
 }
 
