@@ -50,9 +50,7 @@ void shade_windows(LineChart &chart, const Episode &e, const std::vector<size_t>
 }
 
 const Episode &Episodes::worst_of(const ReportInput &campaign) {
-  std::unique_ptr<Episode> &e = read_[&campaign];
-  if (!e) e = std::make_unique<Episode>(campaign.worst_trace);
-  return *e;
+  return read_.try_emplace(&campaign, campaign.worst_trace).first->second;
 }
 
 }  // namespace mfal::campaign

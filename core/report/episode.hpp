@@ -13,7 +13,6 @@
 
 #include <cstddef>
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,7 +56,7 @@ class Episodes {
   const Episode &worst_of(const ReportInput &campaign);
 
  private:
-  std::map<const ReportInput *, std::unique_ptr<Episode>> read_;
+  std::map<const ReportInput *, Episode> read_;  // a map's entries never move
 };
 
 }  // namespace mfal::campaign
