@@ -36,10 +36,11 @@ class Model {
 
 // Throws InvalidArgument(`message`) unless `step` divides `period` (a
 // whole number of times, at least once) to a relative 1e-9.
-inline void require_divides(double period, double step, const std::string &message) {
+inline long long require_divides(double period, double step, const std::string &message) {
   const double ratio = period / step;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
     throw sdk::InvalidArgument(message);
+  return std::llround(ratio);  // how many steps make the period
 }
 
 // For check_step: an integration step `h` must divide a sampled part's

@@ -61,9 +61,8 @@ class ArchSimulator : public sdk::Simulator {
     substeps_ = static_cast<int>(cfg::integer_or(c, "", "substeps", 1));
     if (!(time_step_ > 0)) throw sdk::InvalidArgument("/time_step: must be positive");
     if (substeps_ < 1) throw sdk::InvalidArgument("/substeps: must be at least 1");
-    require_divides(model_->horizon(), time_step_,
-                    "/time_step: must divide the horizon of " + std::to_string(model_->horizon()) + " s");
-    max_steps_ = static_cast<uint64_t>(std::llround(model_->horizon() / time_step_));
+    max_steps_ = static_cast<uint64_t>(require_divides(
+        model_->horizon(), time_step_, "/time_step: must divide the horizon of " + std::to_string(model_->horizon()) + " s"));
     model_->check_step(time_step_ / substeps_);
     params_ = model_->params();
     inputs_ = model_->inputs();
